@@ -1,0 +1,9 @@
+# doppler: binning, peak detection and the peak-gradient v_D / v_R estimate. Pure computation.
+add_library(doppler
+  src/binning.cpp
+  src/peaks.cpp
+  src/peak_gradient.cpp
+)
+target_include_directories(doppler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(doppler PUBLIC radar_io)
+radar_set_target_options(doppler)

@@ -1,0 +1,23 @@
+#pragma once
+// Options of the occupancy map and its 2D slice (configuration section `map`).
+// Sensor-model defaults are OctoMap's own.
+
+namespace omni {
+
+struct MapOptions {
+  double resolution_m = 0.025;
+  double prob_hit = 0.7;
+  double prob_miss = 0.4;
+  double clamp_min = 0.1192;
+  double clamp_max = 0.971;
+  double occupancy_thresh = 0.5;
+  // z band of the 2D navigation slice, in the world frame. Occupied if any occupied voxel in the
+  // band, free if observed free, unknown otherwise.
+  double slice_z_min_m = 0.0;
+  double slice_z_max_m = 0.5;
+  // nav2 map_server thresholds written to the slice YAML.
+  double slice_occupied_thresh = 0.65;
+  double slice_free_thresh = 0.25;
+};
+
+}  // namespace omni
