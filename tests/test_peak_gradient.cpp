@@ -1,0 +1,82 @@
+// Peak-gradient estimate against an analytic pass of a point reflector.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "doppler/peak_gradient.hpp"
+
+namespace omni {
+namespace {
+
+constexpr double kBin = 0.0214;
+
+// A line at radar mileage s (radar at (s, 0)) holding Gaussian peaks at the given ranges.
+RangeLine line_at(double s, const std::vector<double>& ranges_m, const std::vector<double>& heights) {
+  RangeLine line;
+  line.bin_m = kBin;
+  line.mileage_m = s;
+  line.p_world_radar = Vec3(s, 0.0, 0.2);
+  line.stamp_s = s / 0.2;
+  line.magnitude.assign(200, 0.01f);
+  line.cross.assign(200, cfloat{});
+  for (int k = 0; k < 200; ++k) {
+    for (std::size_t i = 0; i < ranges_m.size(); ++i) {
+      const double x = k - ranges_m[i] / kBin;
+      line.magnitude[static_cast<std::size_t>(k)] += static_cast<float>(heights[i] * std::exp(-0.3 * x * x));
+    }
+  }
+  return line;
+}
+
+double range_to(const Vec2& target, double s) { return (target - Vec2(s, 0.0)).norm(); }
+
+TEST(PeakGradient, FollowsTheGeometricCurveOfAPass) {
+  const Vec2 target(1.5, 0.8);  // closest approach 0.8 m at s = 1.5 m
+  DopplerOptions opt;
+  PeakGradientEstimator est(opt);
+  int checked = 0;
+  for (double s = 0.0; s <= 3.0 + 1e-9; s += 0.02) {
+    for (const Detection& d : est.push(line_at(s, {range_to(target, s)}, {1.0}))) {
+      const double s_mid = d.p_world_radar.x();
+      const double expected = (target.x() - s_mid) / range_to(target, s_mid);  // cos(alpha)
+      EXPECT_NEAR(d.ratio, expected, 0.01) << "s=" << s_mid;
+      EXPECT_NEAR(d.range_m, range_to(target, s_mid), 0.002);
+      EXPECT_NEAR(d.v_dir_world.x(), 1.0, 1e-9);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 145);
+  EXPECT_EQ(est.stats().rejected_ratio, 0);
+}
+
+TEST(PeakGradient, RejectsFasterThanTheRadar) {
+  DopplerOptions opt;  // LocSearchArea 2 v_R admits the match, |ratio| > 1 rejects it
+  PeakGradientEstimator est(opt);
+  EXPECT_TRUE(est.push(line_at(0.00, {1.00}, {1.0})).empty());
+  EXPECT_TRUE(est.push(line_at(0.02, {0.97}, {1.0})).empty());  // 3 cm closer per 2 cm: 1.5 v_R
+  EXPECT_EQ(est.stats().rejected_ratio, 1);
+}
+
+TEST(PeakGradient, MatchesOneToOneNearestFirst) {
+  DopplerOptions opt;
+  PeakGradientEstimator est(opt);
+  est.push(line_at(0.00, {1.00, 2.00}, {1.0, 0.5}));
+  const auto d = est.push(line_at(0.02, {0.99, 2.01}, {1.0, 0.5}));
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(d[0].ratio, 0.5, 0.02);
+  EXPECT_NEAR(d[1].ratio, -0.5, 0.02);
+}
+
+TEST(PeakGradient, StandingStillKeepsTheReference) {
+  DopplerOptions opt;
+  PeakGradientEstimator est(opt);
+  est.push(line_at(0.0, {1.0}, {1.0}));
+  EXPECT_TRUE(est.push(line_at(0.0, {1.0}, {1.0})).empty());
+  EXPECT_EQ(est.stats().skipped_still, 1);
+  const auto d = est.push(line_at(0.02, {0.99}, {1.0}));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NEAR(d[0].ratio, 0.5, 0.02);
+}
+
+}  // namespace
+}  // namespace omni

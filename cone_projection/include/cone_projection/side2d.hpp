@@ -1,0 +1,29 @@
+#pragma once
+// Side-looking 2D reprojection (thesis 3.2): a detection at range R with v_D / v_R = cos(alpha)
+// lies at angle alpha from the radar's own velocity, on the side the radar looks to.
+
+#include <optional>
+
+#include "cone_projection/options.hpp"
+#include "doppler/range_line.hpp"
+
+namespace omni {
+
+enum class ProjectionReject { None, NoMotion, AmbiguousSide, OutsideFov };
+
+struct Side2dResult {
+  std::optional<Vec3> p_world;          // mapped point (at the radar's height)
+  ProjectionReject reject = ProjectionReject::None;
+};
+
+// Side of the path the radar looks to: +1 left of its velocity, -1 right, 0 when the boresight
+// lies within `min_side_angle_deg` of the velocity line (forward or backward looking).
+int looking_side(const Vec3& v_dir_world, const Eigen::Quaterniond& q_world_radar,
+                 double min_side_angle_deg);
+
+// Maps one detection in the horizontal plane of the radar. alpha = acos(ratio) is measured from
+// the radar's velocity projected onto the ground plane. Points outside the azimuth field of
+// view (fov_azimuth_deg about the boresight) are rejected.
+Side2dResult project_side2d(const Detection& detection, const ProjectionOptions& options);
+
+}  // namespace omni
