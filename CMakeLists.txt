@@ -20,6 +20,7 @@ endif()
 find_package(PCL REQUIRED COMPONENTS common io)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
 
 add_subdirectory(radar_io)
 add_subdirectory(doppler)

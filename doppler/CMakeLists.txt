@@ -3,6 +3,7 @@ add_library(doppler
   src/binning.cpp
   src/peaks.cpp
   src/peak_gradient.cpp
+  src/tracks.cpp
 )
 target_include_directories(doppler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(doppler PUBLIC radar_io)

@@ -45,35 +45,73 @@ TEST(PeakGradient, FollowsTheGeometricCurveOfAPass) {
       ++checked;
     }
   }
-  EXPECT_GE(checked, 145);
+  EXPECT_GE(checked, 140);
   EXPECT_EQ(est.stats().rejected_ratio, 0);
 }
 
+DopplerOptions three_point_window() {
+  DopplerOptions opt;
+  opt.track_window_m = 0.04;  // 3 lines at 2 cm: a centred difference
+  return opt;
+}
+
+TEST(PeakGradient, WindowIsOddAndAtLeastThree) {
+  DopplerOptions opt;
+  EXPECT_EQ(window_points(opt), 7);  // 0.10 m / 0.02 m -> 5 spacings -> 7 points, centred
+  opt.track_window_m = 0.02;
+  EXPECT_EQ(window_points(opt), 3);
+  opt.track_window_m = 0.04;
+  EXPECT_EQ(window_points(opt), 3);
+}
+
 TEST(PeakGradient, RejectsFasterThanTheRadar) {
-  DopplerOptions opt;  // LocSearchArea 2 v_R admits the match, |ratio| > 1 rejects it
-  PeakGradientEstimator est(opt);
+  PeakGradientEstimator est(three_point_window());  // LocSearchArea 2 v_R admits the matches
   EXPECT_TRUE(est.push(line_at(0.00, {1.00}, {1.0})).empty());
-  EXPECT_TRUE(est.push(line_at(0.02, {0.97}, {1.0})).empty());  // 3 cm closer per 2 cm: 1.5 v_R
+  EXPECT_TRUE(est.push(line_at(0.02, {0.97}, {1.0})).empty());
+  EXPECT_TRUE(est.push(line_at(0.04, {0.94}, {1.0})).empty());  // 3 cm closer per 2 cm: 1.5 v_R
   EXPECT_EQ(est.stats().rejected_ratio, 1);
 }
 
 TEST(PeakGradient, MatchesOneToOneNearestFirst) {
-  DopplerOptions opt;
-  PeakGradientEstimator est(opt);
+  PeakGradientEstimator est(three_point_window());
   est.push(line_at(0.00, {1.00, 2.00}, {1.0, 0.5}));
-  const auto d = est.push(line_at(0.02, {0.99, 2.01}, {1.0, 0.5}));
+  est.push(line_at(0.02, {0.99, 2.01}, {1.0, 0.5}));
+  const auto d = est.push(line_at(0.04, {0.98, 2.02}, {1.0, 0.5}));
   ASSERT_EQ(d.size(), 2u);
   EXPECT_NEAR(d[0].ratio, 0.5, 0.02);
+  EXPECT_NEAR(d[0].p_world_radar.x(), 0.02, 1e-12);  // reported at the window centre
   EXPECT_NEAR(d[1].ratio, -0.5, 0.02);
+  EXPECT_EQ(est.stats().tracks, 2);
 }
 
-TEST(PeakGradient, StandingStillKeepsTheReference) {
-  DopplerOptions opt;
+TEST(PeakGradient, ShortTracksYieldNothing) {
+  DopplerOptions opt;  // 7-point window
   PeakGradientEstimator est(opt);
+  long n = 0;
+  for (int i = 0; i < 6; ++i) n += static_cast<long>(est.push(line_at(0.02 * i, {1.0 - 0.01 * i}, {1.0})).size());
+  EXPECT_EQ(n, 0);
+  n += static_cast<long>(est.push(line_at(0.12, {0.94}, {1.0})).size());
+  EXPECT_EQ(n, 1);
+}
+
+TEST(PeakGradient, TrackSurvivesAShortGap) {
+  PeakGradientEstimator est(three_point_window());
+  est.push(line_at(0.00, {1.00}, {1.0}));
+  est.push(line_at(0.02, {}, {}));  // peak missing in one line
+  est.push(line_at(0.04, {0.98}, {1.0}));
+  const auto d = est.push(line_at(0.06, {0.97}, {1.0}));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NEAR(d[0].ratio, 0.5, 0.02);
+  EXPECT_EQ(est.stats().tracks, 1);
+}
+
+TEST(PeakGradient, StandingStillKeepsTheTracks) {
+  PeakGradientEstimator est(three_point_window());
   est.push(line_at(0.0, {1.0}, {1.0}));
   EXPECT_TRUE(est.push(line_at(0.0, {1.0}, {1.0})).empty());
   EXPECT_EQ(est.stats().skipped_still, 1);
-  const auto d = est.push(line_at(0.02, {0.99}, {1.0}));
+  est.push(line_at(0.02, {0.99}, {1.0}));
+  const auto d = est.push(line_at(0.04, {0.98}, {1.0}));
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NEAR(d[0].ratio, 0.5, 0.02);
 }

@@ -1,0 +1,467 @@
+#include "octo_server/config_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+namespace omni {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::string_literals;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string compose(const std::string& file, const std::string& key, const std::string& message,
+                    bool from_override) {
+  std::string s = file + ": ";
+  if (!key.empty()) s += (from_override ? "--set " : "") + key + ": ";
+  return s + message;
+}
+
+// One given value: the YAML node, whether it came from --set, and the directory relative paths
+// in it are taken against ("" = the current directory).
+struct Entry {
+  YAML::Node node;
+  bool from_override = false;
+  fs::path base_dir;
+};
+using Flat = std::map<std::string, Entry>;  // dotted key path -> value
+
+// The key being parsed, for error messages.
+struct Ctx {
+  const std::string& file;
+  const std::string& key;
+  const Entry& entry;
+  [[noreturn]] void fail(const std::string& message) const {
+    throw ConfigError(file, key, message, entry.from_override);
+  }
+};
+
+// Shortest text that reads back as v; plain decimals (0.0005, 25000000) unless very long.
+std::string fmt(double v) {
+  char buf[64];
+  const auto fixed = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+  if (fixed.ec == std::errc() && fixed.ptr - buf <= 12) return {buf, fixed.ptr};
+  return {buf, std::to_chars(buf, buf + sizeof buf, v).ptr};
+}
+
+std::string shown(const YAML::Node& n) {
+  if (n.IsNull()) return "an empty value";
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  return "'" + n.Scalar() + "'";
+}
+
+// The text of an unquoted scalar (numbers and booleans must not be quoted).
+const std::string& plain_scalar(const Ctx& x, const std::string& expected) {
+  const YAML::Node& n = x.entry.node;
+  if (!n.IsScalar() || n.Tag() != "?")
+    x.fail("expected " + expected + ", got " + shown(n) + (n.IsScalar() ? " (quoted: a string)" : ""));
+  return n.Scalar();
+}
+
+double parse_number(const Ctx& x) {
+  const std::string& s = plain_scalar(x, "a number");
+  std::string_view t = s;
+  if (t.starts_with('+') && !t.starts_with("+-")) t.remove_prefix(1);
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v))
+    x.fail("expected a number, got '" + s + "'");
+  return v;
+}
+
+std::string parse_text(const Ctx& x) {
+  const YAML::Node& n = x.entry.node;
+  if (n.IsNull()) return "";
+  if (!n.IsScalar()) x.fail("expected a string, got " + shown(n));
+  return n.Scalar();
+}
+
+// Allowed values of a number: an interval with open or closed ends (infinite = unbounded).
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+
+  bool contains(double v) const {
+    return (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+  }
+  bool unbounded() const { return lo == -kInf && hi == kInf; }
+  std::string str() const {  // "(0.001, 1]", "> 0", ">= 0"
+    if (hi == kInf) return (lo_open ? "> " : ">= ") + fmt(lo);
+    return (lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + (hi_open ? ")" : "]");
+  }
+};
+Range any() { return {}; }
+Range above(double lo) { return {lo, kInf, true, false}; }
+Range at_least(double lo) { return {lo, kInf, false, false}; }
+Range open(double lo, double hi) { return {lo, hi, true, true}; }
+Range left_open(double lo, double hi) { return {lo, hi, true, false}; }
+Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+
+// One configuration key: its dotted path, how to parse a value into an AppConfig, and how to
+// show the current value (for --help defaults).
+struct KeySpec {
+  std::string path, type, help;
+  std::function<void(AppConfig&, const Ctx&)> set;
+  std::function<std::string(const AppConfig&)> show;
+};
+
+template <class Get>
+KeySpec number(std::string path, Get get, Range r, std::string help) {
+  return {std::move(path), r.unbounded() ? "number" : "number " + r.str(), std::move(help),
+          [get, r](AppConfig& c, const Ctx& x) {
+            const double v = parse_number(x);
+            if (!r.contains(v))
+              x.fail("must be " + (r.hi == kInf ? "" : "in "s) + r.str() + " (got " +
+                     x.entry.node.Scalar() + ")");
+            get(c) = v;
+          },
+          [get](const AppConfig& c) { return fmt(get(c)); }};
+}
+
+template <class Get>
+KeySpec count(std::string path, Get get, std::string help) {
+  return {std::move(path), "integer >= 0", std::move(help),
+          [get](AppConfig& c, const Ctx& x) {
+            const std::string& s = plain_scalar(x, "a non-negative integer");
+            std::uint64_t v = 0;
+            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+            if (ec != std::errc() || end != s.data() + s.size())
+              x.fail("expected a non-negative integer, got '" + s + "'");
+            get(c) = v;
+          },
+          [get](const AppConfig& c) { return std::to_string(get(c)); }};
+}
+
+template <class Get>
+KeySpec flag(std::string path, Get get, std::string help) {
+  return {std::move(path), "bool", std::move(help),
+          [get](AppConfig& c, const Ctx& x) {
+            const std::string& s = plain_scalar(x, "true or false");
+            if (s != "true" && s != "false") x.fail("expected true or false, got '" + s + "'");
+            get(c) = s == "true";
+          },
+          [get](const AppConfig& c) -> std::string { return get(c) ? "true" : "false"; }};
+}
+
+template <class E, class Get>
+KeySpec choice(std::string path, Get get, std::vector<std::pair<std::string, E>> names,
+               std::string help) {
+  std::string list;
+  for (const auto& [name, value] : names) list += (list.empty() ? "" : "|") + name;
+  return {std::move(path), list, std::move(help),
+          [get, names, list](AppConfig& c, const Ctx& x) {
+            const std::string& s = plain_scalar(x, "one of " + list);
+            const auto it = std::find_if(names.begin(), names.end(),
+                                         [&](const auto& n) { return n.first == s; });
+            if (it == names.end()) x.fail("expected one of " + list + ", got '" + s + "'");
+            get(c) = it->second;
+          },
+          [get, names](const AppConfig& c) {
+            for (const auto& [name, value] : names)
+              if (value == get(c)) return name;
+            return std::string("?");
+          }};
+}
+
+template <class Get>
+KeySpec text(std::string path, Get get, std::string help) {
+  return {std::move(path), "string", std::move(help),
+          [get](AppConfig& c, const Ctx& x) {
+            std::string s = parse_text(x);
+            if (s.empty()) x.fail("must not be empty");
+            get(c) = std::move(s);
+          },
+          [get](const AppConfig& c) { return "\"" + get(c) + "\""; }};
+}
+
+// `sim:` / `bag:` + relative path: resolved against base (the config file's directory).
+std::string resolve_source(const std::string& uri, const fs::path& base) {
+  for (const std::string_view scheme : {"sim:", "bag:"}) {
+    if (!uri.starts_with(scheme)) continue;
+    const fs::path p(uri.substr(scheme.size()));
+    if (base.empty() || p.empty() || p.is_absolute()) return uri;
+    return std::string(scheme) + (base / p).lexically_normal().string();
+  }
+  return uri;
+}
+
+template <class Get>
+KeySpec source(std::string path, Get get, std::string help) {
+  return {std::move(path), "string", std::move(help),
+          [get](AppConfig& c, const Ctx& x) { get(c) = resolve_source(parse_text(x), x.entry.base_dir); },
+          [get](const AppConfig& c) { return "\"" + get(c) + "\""; }};
+}
+
+// The field of AppConfig a key fills (works on const and non-const configs).
+#define OMNI_FIELD(member) [](auto& c) -> auto& { return c.member; }
+
+const std::vector<KeySpec>& keys() {
+  static const std::vector<KeySpec> table = {
+      number("radar.sample_rate_hz", OMNI_FIELD(radar.sample_rate_hz), above(0), "ADC sample rate per channel (Hz)"),
+      number("radar.bandwidth_hz", OMNI_FIELD(radar.bandwidth_hz), above(0), "sweep bandwidth of one half sweep (Hz)"),
+      number("radar.carrier_hz", OMNI_FIELD(radar.carrier_hz), above(0), "carrier frequency (Hz); wavelength = c / carrier"),
+      number("radar.rx_spacing_m", OMNI_FIELD(radar.rx_spacing_m), above(0), "Rx2 offset along the sensor's +y (m)"),
+      number("radar.t_sweep_s", OMNI_FIELD(radar.t_sweep_s), closed(0.0005, 0.05), "whole triangular sweep, rising + falling half (s)"),
+      number("radar.max_range_m", OMNI_FIELD(radar.max_range_m), left_open(0, 50), "range bins kept up to here (m)"),
+      number("radar.mount.x", OMNI_FIELD(mount.x), any(), "radar position in the base frame, forward (m)"),
+      number("radar.mount.y", OMNI_FIELD(mount.y), any(), "radar position in the base frame, left (m)"),
+      number("radar.mount.z", OMNI_FIELD(mount.z), any(), "radar position in the base frame, up (m)"),
+      number("radar.mount.roll_deg", OMNI_FIELD(mount.roll_deg), closed(-360, 360), "roll about the boresight, applied last (deg)"),
+      number("radar.mount.pitch_deg", OMNI_FIELD(mount.pitch_deg), closed(-360, 360), "pitch, applied after yaw (deg)"),
+      number("radar.mount.yaw_deg", OMNI_FIELD(mount.yaw_deg), closed(-360, 360), "boresight heading, counter-clockwise from base +x (deg)"),
+      flag("radar.inverted", OMNI_FIELD(mount.inverted), "mounted upside down (180 deg about the boresight): negates the DOA"),
+      count("sim.seed", OMNI_FIELD(sim.seed), "random seed of the simulator"),
+      choice<SimLevel>("sim.level", OMNI_FIELD(sim.level), {{"profile", SimLevel::Profile}, {"raw", SimLevel::Raw}}, "profile: complex range profiles; raw: packed echoes"),
+      number("sim.sweep_period_s", OMNI_FIELD(sim.sweep_period_s), left_open(0, 1), "start of one sweep to the next (s)"),
+      number("sim.noise_v", OMNI_FIELD(sim.noise_v), at_least(0), "std-dev of complex noise per range bin and channel (V)"),
+      number("sim.echo_scale_v", OMNI_FIELD(sim.echo_scale_v), above(0), "echo of a 1 m^2 reflector at 1 m on boresight (V)"),
+      number("sim.crosstalk_v", OMNI_FIELD(sim.crosstalk_v), at_least(0), "transmit crosstalk peak at 0 m (V)"),
+      number("sim.body_echo_v", OMNI_FIELD(sim.body_echo_v), at_least(0), "steady robot-body / floor echo (V)"),
+      number("sim.body_echo_range_m", OMNI_FIELD(sim.body_echo_range_m), at_least(0), "range of the body echo (m)"),
+      number("sim.beam_azimuth_3db_deg", OMNI_FIELD(sim.beam_azimuth_3db_deg), left_open(0, 90), "half-power half-angle of the beam in azimuth (deg)"),
+      number("sim.beam_elevation_3db_deg", OMNI_FIELD(sim.beam_elevation_3db_deg), left_open(0, 90), "half-power half-angle of the beam in elevation (deg)"),
+      number("doppler.accumulation_distance_m", OMNI_FIELD(doppler.accumulation_distance_m), left_open(0, 1), "radar travel binned into one range line (m)"),
+      choice<MeanKind>("doppler.mean", OMNI_FIELD(doppler.mean), {{"harmonic", MeanKind::Harmonic}, {"geometric", MeanKind::Geometric}, {"arithmetic", MeanKind::Arithmetic}, {"trimmed50", MeanKind::Trimmed50}, {"median", MeanKind::Median}}, "how the sweeps of a bin are averaged"),
+      number("doppler.d_mute_m", OMNI_FIELD(doppler.d_mute_m), at_least(0), "ranges below this are muted (crosstalk, body echo) (m)"),
+      number("doppler.min_peak_height", OMNI_FIELD(doppler.min_peak_height), at_least(0), "absolute floor on peak height (V), 0 = off"),
+      number("doppler.min_peak_snr_db", OMNI_FIELD(doppler.min_peak_snr_db), at_least(0), "peak height above the line's median (dB)"),
+      number("doppler.value_search_area_per_m", OMNI_FIELD(doppler.value_search_area_per_m), above(0), "ValueSearchArea: |ln(I_k / I_k-1)| per metre travelled (1/m)"),
+      number("doppler.loc_search_area", OMNI_FIELD(doppler.loc_search_area), above(0), "LocSearchArea: |range change| per metre travelled (v_R)"),
+      number("doppler.min_line_travel_m", OMNI_FIELD(doppler.min_line_travel_m), above(0), "lines closer than this in mileage are not compared (m)"),
+      choice<GeometryMode>("geometry.mode", OMNI_FIELD(geometry.mode), {{"side2d", GeometryMode::Side2d}, {"forward2d", GeometryMode::Forward2d}, {"ring3d", GeometryMode::Ring3d}, {"two_sensor3d", GeometryMode::TwoSensor3d}}, "reprojection geometry"),
+      number("geometry.fov_azimuth_deg", OMNI_FIELD(geometry.fov_azimuth_deg), left_open(0, 180), "half-angle of the azimuth field of view (deg)"),
+      number("geometry.fov_elevation_deg", OMNI_FIELD(geometry.fov_elevation_deg), left_open(0, 90), "half-angle of the elevation field of view (deg)"),
+      number("map.resolution_m", OMNI_FIELD(map.resolution_m), left_open(0.001, 1), "voxel edge length (m)"),
+      number("map.prob_hit", OMNI_FIELD(map.prob_hit), open(0.5, 1), "occupancy probability of a hit"),
+      number("map.prob_miss", OMNI_FIELD(map.prob_miss), open(0, 0.5), "occupancy probability of a miss"),
+      number("map.clamp_min", OMNI_FIELD(map.clamp_min), open(0, 1), "lower clamping probability"),
+      number("map.clamp_max", OMNI_FIELD(map.clamp_max), open(0, 1), "upper clamping probability"),
+      number("map.occupancy_thresh", OMNI_FIELD(map.occupancy_thresh), open(0, 1), "a voxel above this probability is occupied"),
+      number("map.slice_z_min_m", OMNI_FIELD(map.slice_z_min_m), any(), "bottom of the 2D slice's z band, world frame (m)"),
+      number("map.slice_z_max_m", OMNI_FIELD(map.slice_z_max_m), any(), "top of the 2D slice's z band, world frame (m)"),
+      number("map.slice_occupied_thresh", OMNI_FIELD(map.slice_occupied_thresh), open(0, 1), "occupied_thresh written to the slice YAML"),
+      number("map.slice_free_thresh", OMNI_FIELD(map.slice_free_thresh), open(0, 1), "free_thresh written to the slice YAML"),
+      source("source.uri", OMNI_FIELD(source_uri), "sim:SCENE.yaml | bag:FILE.bag | usb[:SERIAL] | tcp:HOST:PORT; relative paths from the file are taken from its directory"),
+      text("output.prefix", OMNI_FIELD(out_prefix), "output path prefix, relative to the current directory"),
+      number("output.progress_interval_s", OMNI_FIELD(progress_interval_s), above(0), "period of the progress line (s)"),
+  };
+  return table;
+}
+
+// A rule between keys. The error names the key among `keys` that the user set last.
+struct Rule {
+  std::vector<std::string> keys;
+  std::string text;  // for --help
+  std::function<std::optional<std::string>(const AppConfig&)> violation;
+};
+
+template <class GetA, class GetB>
+Rule ordered(std::string a, GetA get_a, std::string op, std::string b, GetB get_b) {
+  std::string text = a + " " + op + " " + b;
+  return {{a, b}, text, [=](const AppConfig& c) -> std::optional<std::string> {
+            const double va = get_a(c), vb = get_b(c);
+            if (op == "<" ? va < vb : va <= vb) return std::nullopt;
+            return a + " (" + fmt(va) + ") must be " + op + " " + b + " (" + fmt(vb) + ")";
+          }};
+}
+
+Rule for_sim_sources(Rule r) {
+  r.text += " (sim: sources)";
+  r.violation = [v = r.violation](const AppConfig& c) -> std::optional<std::string> {
+    return c.source_uri.starts_with("sim:") ? v(c) : std::nullopt;
+  };
+  return r;
+}
+
+const std::vector<Rule>& rules() {
+  static const std::vector<Rule> table = {
+      for_sim_sources(ordered("radar.t_sweep_s", OMNI_FIELD(radar.t_sweep_s), "<=", "sim.sweep_period_s", OMNI_FIELD(sim.sweep_period_s))),
+      {{"radar.rx_spacing_m", "radar.carrier_hz"}, "radar.rx_spacing_m < half the wavelength c / (2 radar.carrier_hz)",
+       [](const AppConfig& c) -> std::optional<std::string> {
+         const double half = c.radar.wavelength_m() / 2.0;
+         if (c.radar.rx_spacing_m < half) return std::nullopt;
+         return "radar.rx_spacing_m (" + fmt(c.radar.rx_spacing_m) + ") must be < half the wavelength (" +
+                fmt(half) + "), or the direction of arrival is ambiguous";
+       }},
+      ordered("doppler.d_mute_m", OMNI_FIELD(doppler.d_mute_m), "<", "radar.max_range_m", OMNI_FIELD(radar.max_range_m)),
+      ordered("map.clamp_min", OMNI_FIELD(map.clamp_min), "<", "map.clamp_max", OMNI_FIELD(map.clamp_max)),
+      ordered("map.clamp_min", OMNI_FIELD(map.clamp_min), "<", "map.occupancy_thresh", OMNI_FIELD(map.occupancy_thresh)),
+      ordered("map.occupancy_thresh", OMNI_FIELD(map.occupancy_thresh), "<", "map.clamp_max", OMNI_FIELD(map.clamp_max)),
+      ordered("map.slice_z_min_m", OMNI_FIELD(map.slice_z_min_m), "<", "map.slice_z_max_m", OMNI_FIELD(map.slice_z_max_m)),
+      ordered("map.slice_free_thresh", OMNI_FIELD(map.slice_free_thresh), "<", "map.slice_occupied_thresh", OMNI_FIELD(map.slice_occupied_thresh)),
+  };
+  return table;
+}
+
+#undef OMNI_FIELD
+
+const KeySpec* find_key(const std::string& path) {
+  const auto& k = keys();
+  const auto it = std::find_if(k.begin(), k.end(), [&](const KeySpec& s) { return s.path == path; });
+  return it == k.end() ? nullptr : &*it;
+}
+
+// Every proper prefix of a key path: "radar", "radar.mount", ...
+const std::set<std::string>& sections() {
+  static const std::set<std::string> all = [] {
+    std::set<std::string> s;
+    for (const KeySpec& k : keys())
+      for (auto dot = k.path.find('.'); dot != std::string::npos; dot = k.path.find('.', dot + 1))
+        s.insert(k.path.substr(0, dot));
+    return s;
+  }();
+  return all;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  std::iota(row.begin(), row.end(), std::size_t{0});
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0u : 1u)});
+      diag = up;
+    }
+  }
+  return row.back();
+}
+
+std::string last_segment(const std::string& path) { return path.substr(path.rfind('.') + 1); }
+
+// "unknown key", with the nearest known key (or section) when it is close or ends alike.
+ConfigError unknown_key(const std::string& file, const std::string& path, bool from_override) {
+  std::vector<std::string> candidates;
+  for (const KeySpec& k : keys()) candidates.push_back(k.path);
+  if (!from_override) candidates.insert(candidates.end(), sections().begin(), sections().end());
+  std::string best;
+  std::size_t best_d = std::max<std::size_t>(2, path.size() / 5) + 1;
+  for (const std::string& c : candidates) {
+    const std::size_t d = last_segment(c) == last_segment(path) ? 0 : edit_distance(path, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return {file, path, "unknown key" + (best.empty() ? "" : " (did you mean " + best + "?)"), from_override};
+}
+
+YAML::Node read_yaml(const fs::path& file, const std::string& name) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec)) throw ConfigError(name, "", "cannot read the configuration: is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ConfigError(name, "", "cannot read the configuration: "s + std::strerror(errno));
+  std::stringstream text;
+  text << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text.str());
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(name, "", "line " + std::to_string(e.mark.line + 1) + ", column " +
+                                    std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (!root.IsNull() && !root.IsMap())
+    throw ConfigError(name, "", "expected a map of sections at the top level, got " + shown(root));
+  return root;
+}
+
+// Walks a YAML map into dotted paths; every key must be known, every section a map.
+void flatten(const YAML::Node& map, const std::string& prefix, const fs::path& base,
+             const std::string& file, Flat& out) {
+  for (const auto& kv : map) {
+    if (!kv.first.IsScalar()) throw ConfigError(file, prefix, "keys must be plain names");
+    const std::string path = prefix.empty() ? kv.first.Scalar() : prefix + "." + kv.first.Scalar();
+    if (find_key(path)) {
+      if (!out.emplace(path, Entry{kv.second, false, base}).second) throw ConfigError(file, path, "duplicate key");
+    } else if (sections().count(path)) {
+      if (kv.second.IsMap()) flatten(kv.second, path, base, file, out);
+      else if (!kv.second.IsNull())
+        throw ConfigError(file, path, "expected a section (a map of keys), got " + shown(kv.second));
+    } else {
+      throw unknown_key(file, path, false);
+    }
+  }
+}
+
+void add_override(const std::string& ov, const std::string& file, Flat& out) {
+  const auto eq = ov.find('=');
+  if (eq == std::string::npos || eq == 0) throw ConfigError(file, ov, "an override must be KEY=VALUE", true);
+  const std::string key = ov.substr(0, eq);
+  if (!find_key(key)) {
+    if (sections().count(key)) throw ConfigError(file, key, "is a section, not a key; set its keys one by one", true);
+    throw unknown_key(file, key, true);
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(ov.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, key, "value is not valid YAML: " + e.msg, true);
+  }
+  out[key] = Entry{value, true, {}};
+}
+
+void check_rules(const AppConfig& cfg, const Flat& given, const std::string& file) {
+  for (const Rule& r : rules()) {
+    const auto message = r.violation(cfg);
+    if (!message) continue;
+    const std::string* blamed = &r.keys.front();
+    int best = 0;  // 0 default, 1 from the file, 2 from an override
+    for (const std::string& k : r.keys) {
+      const auto it = given.find(k);
+      const int rank = it == given.end() ? 0 : it->second.from_override ? 2 : 1;
+      if (rank > best) best = rank, blamed = &k;
+    }
+    throw ConfigError(file, *blamed, *message, best == 2);
+  }
+}
+
+}  // namespace
+
+ConfigError::ConfigError(std::string file, std::string key, const std::string& message, bool from_override)
+    : std::runtime_error(compose(file, key, message, from_override)),
+      file_(std::move(file)),
+      key_(std::move(key)),
+      from_override_(from_override) {}
+
+AppConfig load_config(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  const std::string name = file.string();
+  Flat given;
+  flatten(read_yaml(file, name), "", file.parent_path(), name, given);
+  for (const std::string& ov : overrides) add_override(ov, name, given);
+  AppConfig cfg;
+  for (const KeySpec& k : keys())
+    if (const auto it = given.find(k.path); it != given.end()) k.set(cfg, Ctx{name, k.path, it->second});
+  check_rules(cfg, given, name);
+  return cfg;
+}
+
+std::string config_keys_help() {
+  const AppConfig defaults;
+  std::size_t width = 0;
+  for (const KeySpec& k : keys()) width = std::max(width, k.path.size());
+  std::string out;
+  for (const KeySpec& k : keys())
+    out += "  " + k.path + std::string(width + 2 - k.path.size(), ' ') + k.type + ", default " +
+           k.show(defaults) + ": " + k.help + "\n";
+  out += "Rules between keys:\n";
+  for (const Rule& r : rules()) out += "  " + r.text + "\n";
+  return out;
+}
+
+}  // namespace omni

@@ -1,1 +1,125 @@
-int main() { return 0; }
+// octo_server: maps a moving FMCW radar's range profiles into OctoMap (radar-contract.md section 8).
+//   octo_server --config FILE [--source URI] [--out PREFIX] [--set KEY=VALUE ...] [--realtime]
+// Exit status: 0 done, 2 bad usage or configuration, 1 failure at run time.
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "octo_server/config_loader.hpp"
+#include "octo_server/exports.hpp"
+#include "octo_server/offline_run.hpp"
+#include "octo_server/source_factory.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void on_signal(int) { g_stop.store(true); }
+
+// Creates the output folder if needed and checks it can be written; returns an error text or "".
+std::string check_output_prefix(const std::string& prefix) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(prefix).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return "output folder '" + dir.string() + "' cannot be created: " + ec.message();
+  if (access(dir.c_str(), W_OK) != 0) return "output folder '" + dir.string() + "' is not writable";
+  return "";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  spdlog::set_default_logger(spdlog::stderr_color_mt("octo_server"));
+  spdlog::set_pattern("octo_server: %^%l%$: %v");
+
+  CLI::App app{"octo_server: reprojection mapping with an unsteered FMCW radar (OctoMap 3D + 2D slice)"};
+  std::string config_file, source_uri, out_prefix;
+  std::vector<std::string> overrides;
+  bool realtime = false;
+  app.add_option("--config", config_file, "YAML configuration (e.g. config/default.yaml)")->required();
+  app.add_option("--source", source_uri, "sim:SCENE.yaml (overrides source.uri)");
+  app.add_option("--out", out_prefix, "output prefix: PREFIX.bt .ot .pcd _slice.pgm/.yaml _report.json");
+  app.add_option("--set", overrides, "override a configuration key: --set radar.mount.yaw_deg=-90")
+      ->type_name("KEY=VALUE");
+  app.add_flag("--realtime", realtime, "pace the source at its own time stamps");
+  app.set_version_flag("--version", std::string("octo_server ") + OMNI_VERSION);
+  app.footer("Configuration keys (YAML path = --set KEY):\n" + omni::config_keys_help() +
+             "\nExit status: 0 done, 2 bad usage or configuration, 1 failure at run time.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+
+  // --source and --out are validated like any other override.
+  if (!source_uri.empty()) overrides.push_back("source.uri=" + source_uri);
+  if (!out_prefix.empty()) overrides.push_back("output.prefix=" + out_prefix);
+  omni::AppConfig config;
+  try {
+    config = omni::load_config(config_file, overrides);
+  } catch (const omni::ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  if (config.source_uri.empty()) {
+    spdlog::error("no source: give --source URI or source.uri in {}", config_file);
+    return 2;
+  }
+  if (const std::string err = check_output_prefix(config.out_prefix); !err.empty()) {
+    spdlog::error("{}", err);
+    return 2;
+  }
+
+  std::unique_ptr<omni::Source> source;
+  std::unique_ptr<omni::RadarMap> map;
+  try {
+    source = omni::open_source(config.source_uri, config);
+    map = std::make_unique<omni::RadarMap>(config.map);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  omni::ProgressLine progress(stderr, config.progress_interval_s);
+  omni::RunControls controls{realtime, &g_stop, &progress, config_file};
+  omni::RunResult result;
+  int status = 0;
+  try {
+    result = omni::run_offline(config, *source, *map, controls);
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}: {}", config_file, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    // Keep what was mapped: export it, then report the failure.
+    spdlog::error("{}: {} (exporting what was mapped so far)", source->describe(), e.what());
+    result.slice = omni::make_slice(map->tree(), config.map.slice_z_min_m, config.map.slice_z_max_m);
+    result.report = {{"source", source->describe()}, {"error", e.what()}};
+    status = 1;
+  }
+  if (result.interrupted) spdlog::warn("interrupted: saving the map built so far");
+
+  try {
+    omni::export_all(*map, result.slice, config.map, config.out_prefix, result.report);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  spdlog::info("wrote {}.bt .ot .pcd _slice.pgm _slice.yaml _report.json", config.out_prefix);
+  if (result.quality) {
+    const auto& q = *result.quality;
+    spdlog::info("quality: precision {:.3f} recall {:.3f} f1 {:.3f} chamfer {:.3f} m", q.precision, q.recall,
+                 q.f1, q.chamfer_m);
+  }
+  return status;
+}

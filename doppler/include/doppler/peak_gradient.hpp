@@ -1,43 +1,45 @@
 #pragma once
 // The peak-gradient Doppler estimator (thesis 4.5): peaks of consecutive range lines are matched
-// (ValueSearchArea / LocSearchArea, eq. 4.7-4.8) and v_D / v_R is read off as the range change
-// per metre the radar travelled.
+// into tracks (ValueSearchArea / LocSearchArea, eq. 4.7-4.8) and v_D / v_R is read off as the
+// range change per metre the radar travelled, fitted over a short window along each track.
 
 #include <optional>
 #include <vector>
 
 #include "doppler/options.hpp"
 #include "doppler/range_line.hpp"
+#include "doppler/tracks.hpp"
 
 namespace omni {
 
 struct PeakGradientStats {
   long lines = 0;
   long peaks = 0;
-  long matched = 0;
+  long matched = 0;          // peaks that continued a track
+  long tracks = 0;           // tracks started
   long rejected_ratio = 0;   // |v_D / v_R| > 1: impossible in a static scene
-  long skipped_still = 0;    // lines compared with too little travel in between
+  long skipped_still = 0;    // lines with too little travel since the previous one
 };
-
-// Matches the peaks of `current` against `previous` (one-to-one, nearest range first) and
-// returns the detections; `travel_m` is the mileage between the lines (> 0).
-std::vector<Detection> match_peaks(const RangeLine& previous, const std::vector<Peak>& previous_peaks,
-                                   const RangeLine& current, const std::vector<Peak>& current_peaks,
-                                   const DopplerOptions& options, PeakGradientStats& stats);
 
 class PeakGradientEstimator {
  public:
-  explicit PeakGradientEstimator(const DopplerOptions& options) : options_(options) {}
+  explicit PeakGradientEstimator(const DopplerOptions& options);
 
-  // Consumes the next range line; returns the detections between it and the previous line.
-  std::vector<Detection> push(RangeLine line);
+  // Consumes the next range line; returns the detections it completes (each a track point at
+  // the centre of a full fit window, so they trail the newest line by half a window).
+  std::vector<Detection> push(const RangeLine& line);
 
   const PeakGradientStats& stats() const { return stats_; }
+  std::size_t active_tracks() const { return tracks_.size(); }
 
  private:
+  void extend(Track& track, const TrackPoint& point, std::vector<Detection>& out);
+
   DopplerOptions options_;
-  std::optional<RangeLine> previous_;
-  std::vector<Peak> previous_peaks_;
+  int window_points_;
+  std::optional<double> last_mileage_m_;
+  std::vector<Track> tracks_;
+  long next_track_id_ = 0;
   PeakGradientStats stats_;
 };
 

@@ -17,7 +17,7 @@ struct MapOptions {
   double slice_z_max_m = 0.5;
   // nav2 map_server thresholds written to the slice YAML.
   double slice_occupied_thresh = 0.65;
-  double slice_free_thresh = 0.25;
+  double slice_free_thresh = 0.196;
 };
 
 }  // namespace omni

@@ -1,0 +1,56 @@
+#pragma once
+// Output files of a run (contract section 8), each written atomically (atomic_file.hpp).
+
+#include <octomap/OcTree.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "octo_server/map_options.hpp"
+#include "octo_server/radar_map.hpp"
+#include "octo_server/slice.hpp"
+
+namespace omni {
+
+// Grey values of the slice image (nav2 map_server trinary convention).
+inline constexpr unsigned char kPgmOccupied = 0;
+inline constexpr unsigned char kPgmFree = 254;
+inline constexpr unsigned char kPgmUnknown = 205;
+
+// Throws std::invalid_argument (naming map.slice_*_thresh) unless nav2's trinary loader, reading
+// the slice with these thresholds, gives back exactly the exported cells: that needs
+// free_thresh in (1/255, 50/255] (50/255 = 0.196 is how occupied unknown grey 205 reads) and
+// occupied_thresh in [50/255, 1).
+void check_slice_thresholds(const MapOptions& options);
+
+// OctoMap binary tree (.bt, octovis) via writeBinaryConst: the tree is neither pruned nor
+// thresholded.
+void export_bt(const octomap::OcTree& tree, const std::filesystem::path& path);
+
+// Full log-odds tree (.ot), readable with octomap::AbstractOcTree::read.
+void export_ot(const octomap::OcTree& tree, const std::filesystem::path& path);
+
+// Binary PCD of the centres of all occupied max-depth voxels (pruned leaves expanded), fields
+// x y z occupancy intensity (float): occupancy = node probability, intensity = the map's mean.
+void export_pcd(const RadarMap& map, const std::filesystem::path& path);
+
+// Binary PGM (P5, maxval 255; image row 0 = highest y; occupied 0, free 254, unknown 205) and its
+// map_server YAML (image = the pgm's file name, resolution, origin [x, y, 0.0] of the lower-left
+// corner, negate 0, occupied_thresh, free_thresh, mode trinary). An empty grid is written as one
+// unknown pixel at the grid's origin. Calls check_slice_thresholds first; throws
+// std::invalid_argument for a grid without resolution or with cells not matching width * height.
+void export_slice(const SliceGrid& grid, const std::filesystem::path& pgm_path,
+                  const std::filesystem::path& yaml_path, const MapOptions& options);
+
+// Pretty-printed JSON (2-space indent, trailing newline).
+void export_report(const nlohmann::json& report, const std::filesystem::path& path);
+
+// Writes PREFIX.bt, PREFIX.ot, PREFIX.pcd, PREFIX_slice.pgm, PREFIX_slice.yaml and
+// PREFIX_report.json. Checks the thresholds (std::invalid_argument) and the directory
+// (ExportError) before the first file; on a failure no temporary file remains (files already
+// renamed into place are complete).
+void export_all(const RadarMap& map, const SliceGrid& grid, const MapOptions& options,
+                const std::string& prefix, const nlohmann::json& report);
+
+}  // namespace omni

@@ -1,0 +1,47 @@
+#include "octo_server/offline_run.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include "octo_server/run_report.hpp"
+
+namespace omni {
+
+RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, const RunControls& controls) {
+  using Clock = std::chrono::steady_clock;
+  MappingPipeline pipeline(config, map);
+  const auto t_start = Clock::now();
+  auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - t_start).count(); };
+  std::optional<double> first_stamp_s;
+  RunResult result;
+
+  while (true) {
+    if (controls.stop && controls.stop->load()) {
+      result.interrupted = true;
+      break;
+    }
+    std::optional<Frame> frame = source.next();
+    if (!frame) break;
+    if (!first_stamp_s) first_stamp_s = frame->stamp_s;
+    if (controls.realtime) {
+      const auto due = t_start + std::chrono::duration<double>(frame->stamp_s - *first_stamp_s);
+      std::this_thread::sleep_until(due);
+    }
+    pipeline.process(*frame);
+    if (controls.progress)
+      controls.progress->update(source.progress(), source.data_seconds(), elapsed_s(), pipeline.stats().mapped);
+  }
+  pipeline.finish();
+
+  result.slice = make_slice(map.tree(), config.map.slice_z_min_m, config.map.slice_z_max_m);
+  if (const GroundTruth* truth = source.truth())
+    result.quality = evaluate_quality(result.slice, *truth, config.radar.max_range_m, config.geometry.fov_azimuth_deg);
+  const RunTiming timing{source.data_seconds(), elapsed_s()};
+  if (controls.progress) controls.progress->done(timing.data_s, timing.processing_s, pipeline.stats().mapped);
+  result.report = make_report(source.describe(), controls.config_file, config, pipeline.stats(), map, timing,
+                              result.quality);
+  result.report["interrupted"] = result.interrupted;
+  return result;
+}
+
+}  // namespace omni

@@ -1,0 +1,39 @@
+#pragma once
+// Synthetic range profiles: echoes drawn as Blackman-windowed tones, plus the sensor's own
+// crosstalk and body echo and complex Gaussian noise (contract sections 4-5).
+
+#include <complex>
+#include <random>
+#include <vector>
+
+#include "radar_io/echo_model.hpp"
+#include "radar_io/sim_options.hpp"
+#include "radar_io/types.hpp"
+
+namespace omni {
+
+// Tones are drawn over +-8 bins around their centre (Blackman side lobes there are < -70 dB).
+inline constexpr int kToneHalfWidthBins = 8;
+
+// Spectrum of a Blackman window normalised to 1 at 0, delta_bins away from the tone:
+// [0.42 sinc(d) + 0.25 (sinc(d-1) + sinc(d+1)) + 0.04 (sinc(d-2) + sinc(d+2))] / 0.42,
+// sinc(x) = sin(pi x) / (pi x). Real: the phase reference is the window's centre.
+double blackman_kernel(double delta_bins);
+
+// Adds a tone of complex amplitude `amplitude_v` centred at fractional bin `k_center` to the
+// bins of `spectrum` within kToneHalfWidthBins.
+void add_tone(std::vector<cfloat>& spectrum, double k_center, std::complex<double> amplitude_v);
+
+// The noiseless profile of one sweep: every echo at k = range / bin -+ f_D T_d (rising /
+// falling half, f_D = 2 v_r / lambda, T_d = t_sweep / 2) with carrier phase
+// exp(-j 4 pi R / lambda) in Rx1 and Rx1 * exp(-j 2 pi d sin(theta) / lambda) in Rx2, plus
+// crosstalk_v at 0 m and body_echo_v at body_echo_range_m in all four spectra.
+// bin_m = params.range_resolution_m(), params.n_range_bins() bins.
+RangeProfile render_clean_profile(const std::vector<Echo>& echoes, const RadarParams& params,
+                                  const SimOptions& sim);
+
+// Adds independent complex Gaussian noise with E|n|^2 = noise_v^2 (each of I and Q has std
+// noise_v / sqrt(2)) to every bin of the four spectra, drawn in a fixed order from `rng`.
+void add_noise(RangeProfile& profile, double noise_v, std::mt19937_64& rng);
+
+}  // namespace omni
