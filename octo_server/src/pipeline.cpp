@@ -31,11 +31,13 @@ void MappingPipeline::finish() {
 }
 
 void MappingPipeline::map_line(RangeLine line) {
-  const std::vector<Detection> detections = estimator_.push(std::move(line));
+  if (observer_) observer_->on_line(line);
+  const std::vector<Detection> detections = estimator_.push(line);
   stats_.detections += static_cast<long>(detections.size());
   const double resolution_m = config_.map.resolution_m;
   for (const Detection& d : detections) {
     const Side2dResult r = project_side2d(d, config_.geometry);
+    if (observer_) observer_->on_detection(d, r.p_world);
     switch (r.reject) {
       case ProjectionReject::OutsideFov: ++stats_.rejected_fov; continue;
       case ProjectionReject::AmbiguousSide: ++stats_.rejected_side; continue;

@@ -2,6 +2,7 @@
 // The mapping pipeline: frames -> binned range lines -> peak-gradient detections -> reprojected
 // points -> log-odds evidence in the map. Incremental: only past and present sweeps are used.
 
+#include <optional>
 #include <vector>
 
 #include "doppler/binning.hpp"
@@ -22,6 +23,17 @@ struct PipelineStats {
   PeakGradientStats doppler;
 };
 
+// Optional listener for intermediate results (figures, debugging). Called synchronously from
+// process()/finish(); must not throw.
+class PipelineObserver {
+ public:
+  virtual ~PipelineObserver() = default;
+  // A finished range line (binned sweeps), before peak detection.
+  virtual void on_line(const RangeLine& line) = 0;
+  // A detection and where it was mapped (nullopt when the projection rejected it).
+  virtual void on_detection(const Detection& detection, const std::optional<Vec3>& p_world) = 0;
+};
+
 class MappingPipeline {
  public:
   // Throws std::invalid_argument naming the key when the configuration asks for a geometry
@@ -35,6 +47,9 @@ class MappingPipeline {
 
   PipelineStats stats() const;
 
+  // Registers a listener (not owned; nullptr to remove).
+  void set_observer(PipelineObserver* observer) { observer_ = observer; }
+
  private:
   void map_line(RangeLine line);
 
@@ -44,6 +59,7 @@ class MappingPipeline {
   SweepBinner binner_;
   PeakGradientEstimator estimator_;
   PipelineStats stats_;
+  PipelineObserver* observer_ = nullptr;
 };
 
 }  // namespace omni

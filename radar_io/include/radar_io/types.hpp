@@ -47,6 +47,7 @@ struct Frame {
   double stamp_s = 0.0;
   Iso3 T_world_base = Iso3::Identity();
   RangeProfile profile;
+  int sensor_index = 0;  // which radar of a multi-sensor body (two_sensor3d); 0 otherwise
 };
 
 }  // namespace omni
