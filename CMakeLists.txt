@@ -7,6 +7,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TargetOptions)
+include(RadarAsan)  # AddressSanitizer copies of the libraries for the soak test
 
 # Third-party libraries, all from Debian (see README "Dependencies").
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -26,6 +27,7 @@ add_subdirectory(radar_io)
 add_subdirectory(doppler)
 add_subdirectory(cone_projection)
 add_subdirectory(octo_server)
+add_subdirectory(bench)
 
 include(CTest)
 if(BUILD_TESTING)

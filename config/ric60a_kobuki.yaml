@@ -41,5 +41,16 @@ map:
   slice_z_min_m: 0.0       # z band of the 2D navigation slice, world frame (m)
   slice_z_max_m: 0.5
 
+bag:
+  # Topics and frames of the thesis recordings (`rosbag record /omniradar_node/radar_raw /odom
+  # /tf /map`, radar contract section 2); --record writes the same layout.
+  radar_topic: /omniradar_node/radar_raw  # omniradar/RadarEcho, MD5 f452cab5a434d664e23178fbbb3e03ad
+  odom_topic: /odom          # nav_msgs/Odometry from the Kobuki driver (odom -> base_footprint)
+  tf_topic: /tf              # tf2_msgs/TFMessage: Cartographer's map -> odom correction
+  map_topic: /map            # nav_msgs/OccupancyGrid: the lidar map, compared with the radar map
+  map_frame: map
+  odom_frame: odom
+  odom_duplicate_window_s: 0.005  # the Kobuki driver repeats a pose within ~1 ms: dropped
+
 output:
   prefix: maps/kobuki      # relative to the current directory; --out replaces it

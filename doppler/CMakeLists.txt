@@ -4,7 +4,15 @@ add_library(doppler
   src/peaks.cpp
   src/peak_gradient.cpp
   src/tracks.cpp
+  src/doa.cpp
+  src/subbin_bias.cpp
+  src/cfar.cpp
+  src/interference.cpp
+  src/compensation.cpp
+  src/fmcw_doppler.cpp
 )
 target_include_directories(doppler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(doppler PUBLIC radar_io)
 radar_set_target_options(doppler)
+# Its AddressSanitizer copy doppler_asan, linked only by the soak test (cmake/RadarAsan.cmake); keep last.
+radar_asan_clone(doppler)

@@ -1,6 +1,7 @@
 // The default scene mapped end to end through the library and through the octo_server binary.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>

@@ -33,7 +33,8 @@ double range_to(const Vec2& target, double s) { return (target - Vec2(s, 0.0)).n
 TEST(PeakGradient, FollowsTheGeometricCurveOfAPass) {
   const Vec2 target(1.5, 0.8);  // closest approach 0.8 m at s = 1.5 m
   DopplerOptions opt;
-  PeakGradientEstimator est(opt);
+  opt.subbin_correction = false;  // the test peaks are exact Gaussians
+  PeakGradientEstimator est(opt, RadarParams{});
   int checked = 0;
   for (double s = 0.0; s <= 3.0 + 1e-9; s += 0.02) {
     for (const Detection& d : est.push(line_at(s, {range_to(target, s)}, {1.0}))) {
@@ -51,6 +52,7 @@ TEST(PeakGradient, FollowsTheGeometricCurveOfAPass) {
 
 DopplerOptions three_point_window() {
   DopplerOptions opt;
+  opt.subbin_correction = false;  // the test peaks are exact Gaussians
   opt.track_window_m = 0.04;  // 3 lines at 2 cm: a centred difference
   return opt;
 }
@@ -65,7 +67,7 @@ TEST(PeakGradient, WindowIsOddAndAtLeastThree) {
 }
 
 TEST(PeakGradient, RejectsFasterThanTheRadar) {
-  PeakGradientEstimator est(three_point_window());  // LocSearchArea 2 v_R admits the matches
+  PeakGradientEstimator est(three_point_window(), RadarParams{});  // LocSearchArea 2 v_R admits the matches
   EXPECT_TRUE(est.push(line_at(0.00, {1.00}, {1.0})).empty());
   EXPECT_TRUE(est.push(line_at(0.02, {0.97}, {1.0})).empty());
   EXPECT_TRUE(est.push(line_at(0.04, {0.94}, {1.0})).empty());  // 3 cm closer per 2 cm: 1.5 v_R
@@ -73,7 +75,7 @@ TEST(PeakGradient, RejectsFasterThanTheRadar) {
 }
 
 TEST(PeakGradient, MatchesOneToOneNearestFirst) {
-  PeakGradientEstimator est(three_point_window());
+  PeakGradientEstimator est(three_point_window(), RadarParams{});
   est.push(line_at(0.00, {1.00, 2.00}, {1.0, 0.5}));
   est.push(line_at(0.02, {0.99, 2.01}, {1.0, 0.5}));
   const auto d = est.push(line_at(0.04, {0.98, 2.02}, {1.0, 0.5}));
@@ -86,7 +88,8 @@ TEST(PeakGradient, MatchesOneToOneNearestFirst) {
 
 TEST(PeakGradient, ShortTracksYieldNothing) {
   DopplerOptions opt;  // 7-point window
-  PeakGradientEstimator est(opt);
+  opt.subbin_correction = false;
+  PeakGradientEstimator est(opt, RadarParams{});
   long n = 0;
   for (int i = 0; i < 6; ++i) n += static_cast<long>(est.push(line_at(0.02 * i, {1.0 - 0.01 * i}, {1.0})).size());
   EXPECT_EQ(n, 0);
@@ -95,7 +98,7 @@ TEST(PeakGradient, ShortTracksYieldNothing) {
 }
 
 TEST(PeakGradient, TrackSurvivesAShortGap) {
-  PeakGradientEstimator est(three_point_window());
+  PeakGradientEstimator est(three_point_window(), RadarParams{});
   est.push(line_at(0.00, {1.00}, {1.0}));
   est.push(line_at(0.02, {}, {}));  // peak missing in one line
   est.push(line_at(0.04, {0.98}, {1.0}));
@@ -106,7 +109,7 @@ TEST(PeakGradient, TrackSurvivesAShortGap) {
 }
 
 TEST(PeakGradient, StandingStillKeepsTheTracks) {
-  PeakGradientEstimator est(three_point_window());
+  PeakGradientEstimator est(three_point_window(), RadarParams{});
   est.push(line_at(0.0, {1.0}, {1.0}));
   EXPECT_TRUE(est.push(line_at(0.0, {1.0}, {1.0})).empty());
   EXPECT_EQ(est.stats().skipped_still, 1);
@@ -114,6 +117,29 @@ TEST(PeakGradient, StandingStillKeepsTheTracks) {
   const auto d = est.push(line_at(0.04, {0.98}, {1.0}));
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NEAR(d[0].ratio, 0.5, 0.02);
+}
+
+
+TEST(PeakGradient, RoughFitAlongATrackIsNotMapped) {
+  // A track that jumps between two reflectors 1 cm apart (a crossing) is not a straight line
+  // of range over mileage; the same ranges without the jump are.
+  DopplerOptions opt;
+  opt.subbin_correction = false;
+  const std::vector<double> smooth = {1.000, 0.990, 0.980, 0.970, 0.960, 0.950, 0.940};
+  const std::vector<double> jumpy = {1.000, 0.990, 0.980, 0.985, 0.975, 0.950, 0.940};
+  for (const auto* ranges : {&smooth, &jumpy}) {
+    PeakGradientEstimator est(opt, RadarParams{});
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < ranges->size(); ++i)
+      n += est.push(line_at(0.02 * static_cast<double>(i), {(*ranges)[i]}, {1.0})).size();
+    EXPECT_EQ(n, ranges == &smooth ? 1u : 0u);
+    EXPECT_EQ(est.stats().rejected_fit, ranges == &smooth ? 0 : 1);
+  }
+  opt.max_fit_rms_m = 0.0;  // off
+  PeakGradientEstimator est(opt, RadarParams{});
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < jumpy.size(); ++i) n += est.push(line_at(0.02 * static_cast<double>(i), {jumpy[i]}, {1.0})).size();
+  EXPECT_EQ(n, 1u);
 }
 
 }  // namespace

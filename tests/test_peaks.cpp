@@ -42,6 +42,7 @@ TEST(FindPeaks, SubBinPositionsAndThreshold) {
   // Two strong peaks and one below the SNR threshold (12 dB over a floor of 0.01 = 0.04).
   const RangeLine line = line_with_gaussians({{1.0, 0.5, 40.3}, {0.2, 0.5, 90.8}, {0.02, 0.5, 120.0}}, 0.01);
   DopplerOptions opt;
+  opt.subbin_correction = false;  // the peaks are exact Gaussians here
   const auto peaks = find_peaks(line, opt);
   ASSERT_EQ(peaks.size(), 2u);
   EXPECT_NEAR(peaks[0].range_m / line.bin_m, 40.3, 0.02);
@@ -67,6 +68,36 @@ TEST(FindPeaks, AbsoluteMinimumHeight) {
   const auto peaks = find_peaks(line, opt);
   ASSERT_EQ(peaks.size(), 1u);
   EXPECT_NEAR(peaks[0].height, 1.01, 0.02);
+}
+
+}  // namespace
+}  // namespace omni
+
+#include "doppler/subbin_bias.hpp"
+#include "radar_io/profile_render.hpp"
+
+namespace omni {
+namespace {
+
+// The S-bias of the Gaussian fit on Blackman-windowed peaks (thesis 4.5.8): measured, then
+// removed by the correction table.
+TEST(SubBinBias, MeasuredAndCorrectedOnTheBlackmanKernel) {
+  const SubBinCorrection corr;
+  EXPECT_GT(corr.max_bias_bins(), 0.005);  // the bias is real ...
+  EXPECT_LT(corr.max_bias_bins(), 0.1);    // ... and small
+  double worst_raw = 0.0, worst_corrected = 0.0;
+  for (double delta = -0.5; delta <= 0.5; delta += 0.0137) {
+    const auto fit = fit_gaussian3(std::abs(blackman_kernel(-1.0 - delta)), std::abs(blackman_kernel(-delta)),
+                                   std::abs(blackman_kernel(1.0 - delta)));
+    ASSERT_TRUE(fit);
+    worst_raw = std::max(worst_raw, std::abs(fit->offset_bins - delta));
+    worst_corrected = std::max(worst_corrected, std::abs(corr.correct(fit->offset_bins) - delta));
+  }
+  EXPECT_NEAR(worst_raw, corr.max_bias_bins(), 0.01);
+  EXPECT_LT(worst_corrected, 0.002);
+  // Zero at the bin centre and the bin edge, where both shapes are symmetric.
+  EXPECT_NEAR(corr.fitted_offset(0.0), 0.0, 1e-9);
+  EXPECT_NEAR(corr.fitted_offset(0.5), 0.5, 1e-6);
 }
 
 }  // namespace

@@ -29,30 +29,38 @@ int looking_side(const Vec3& v_dir_world, const Eigen::Quaterniond& q_world_rada
   return sin_angle > 0.0 ? 1 : -1;
 }
 
-Side2dResult project_side2d(const Detection& detection, const ProjectionOptions& options) {
+Side2dResult project_planar(const Detection& detection, int side, const ProjectionOptions& options) {
   Side2dResult result;
   const auto v = horizontal_unit(detection.v_dir_world);
-  if (!v) {
+  const auto boresight = horizontal_unit(detection.q_world_radar * Vec3::UnitX());
+  if (!v || !boresight) {
     result.reject = ProjectionReject::NoMotion;
-    return result;
-  }
-  const int side = looking_side(*v, detection.q_world_radar, kMinSideAngleDeg);
-  if (side == 0) {
-    result.reject = ProjectionReject::AmbiguousSide;
     return result;
   }
   const double alpha = std::acos(std::clamp(detection.ratio, -1.0, 1.0));
   const Vec3 normal = Vec3::UnitZ().cross(*v) * static_cast<double>(side);
   const Vec3 u = std::cos(alpha) * *v + std::sin(alpha) * normal;
-
-  const Vec3 boresight = *horizontal_unit(detection.q_world_radar * Vec3::UnitX());
-  const double off_boresight = std::acos(std::clamp(u.dot(boresight), -1.0, 1.0));
+  const double off_boresight = std::acos(std::clamp(u.dot(*boresight), -1.0, 1.0));
   if (off_boresight > options.fov_azimuth_deg * kDeg) {
     result.reject = ProjectionReject::OutsideFov;
     return result;
   }
   result.p_world = detection.p_world_radar + detection.range_m * u;
   return result;
+}
+
+Side2dResult project_side2d(const Detection& detection, const ProjectionOptions& options) {
+  Side2dResult result;
+  if (!horizontal_unit(detection.v_dir_world)) {
+    result.reject = ProjectionReject::NoMotion;
+    return result;
+  }
+  const int side = looking_side(detection.v_dir_world, detection.q_world_radar, kMinSideAngleDeg);
+  if (side == 0) {
+    result.reject = ProjectionReject::AmbiguousSide;
+    return result;
+  }
+  return project_planar(detection, side, options);
 }
 
 }  // namespace omni

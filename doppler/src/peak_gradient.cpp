@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "doppler/doa.hpp"
 #include "doppler/peaks.hpp"
 
 namespace omni {
@@ -19,8 +20,8 @@ TrackPoint point_of(const RangeLine& line, const Peak& peak) {
 
 }  // namespace
 
-PeakGradientEstimator::PeakGradientEstimator(const DopplerOptions& options)
-    : options_(options), window_points_(window_points(options)) {}
+PeakGradientEstimator::PeakGradientEstimator(const DopplerOptions& options, const RadarParams& radar)
+    : options_(options), radar_(radar), window_points_(window_points(options)) {}
 
 void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::vector<Detection>& out) {
   track.window.push_back(point);
@@ -29,11 +30,33 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
   track.missed_lines = 0;
   track.last_mileage_m = point.mileage_m;
   if (static_cast<int>(track.window.size()) < window_points_) return;
-  Detection d = fit_window(track.window);
+  std::complex<double> cross_sum;
+  double cross_abs = 0.0;
+  Detection d = fit_window(track.window, &cross_sum, &cross_abs);
+  d.track_id = track.id;
   if (std::abs(d.ratio) > 1.0) {
     ++stats_.rejected_ratio;
+    if (++track.over_speed_fits >= options_.dynamic_min_fits && !track.dynamic) {
+      track.dynamic = true;
+      ++stats_.dynamic_tracks;
+    }
     return;
   }
+  track.over_speed_fits = 0;
+  if (options_.max_fit_rms_m > 0.0 && d.fit_rms_m > options_.max_fit_rms_m) {
+    ++stats_.rejected_fit;
+    return;
+  }
+  if (track.dynamic) {
+    ++stats_.suppressed_dynamic;
+    return;
+  }
+  if (d.snr_db >= options_.doa_min_snr_db) {
+    d.doa_theta_rad = doa_theta(cross_sum, cross_abs, radar_.wavelength_m(), radar_.rx_spacing_m,
+                                options_.doa_min_coherence);
+    d.doa_coherence = cross_abs > 0.0 ? std::abs(cross_sum) / cross_abs : 0.0;
+  }
+  if (d.doa_theta_rad) ++stats_.doa_known;
   out.push_back(d);
 }
 
@@ -46,7 +69,8 @@ std::vector<Detection> PeakGradientEstimator::push(const RangeLine& line) {
     return out;
   }
   last_mileage_m_ = line.mileage_m;
-  const std::vector<Peak> peaks = find_peaks(line, options_);
+  std::vector<Peak> peaks = find_peaks(line, options_);
+  attach_doa(line, peaks);
   stats_.peaks += static_cast<long>(peaks.size());
 
   std::vector<Candidate> candidates;

@@ -1,4 +1,5 @@
 #include "doppler/peaks.hpp"
+#include "doppler/subbin_bias.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,29 +30,42 @@ double noise_floor(const std::vector<float>& magnitude, int first_bin, std::vect
 
 std::vector<Peak> find_peaks(const RangeLine& line, const DopplerOptions& options) {
   std::vector<Peak> peaks;
-  const auto& m = line.magnitude;
+  thread_local std::vector<float> compensated;
+  const std::vector<float>* source = &line.magnitude;
+  if (options.range_compensation.enabled) {
+    compensated.resize(line.magnitude.size());
+    for (std::size_t k = 0; k < compensated.size(); ++k)
+      compensated[k] = static_cast<float>(line.magnitude[k] * options.range_compensation.factor(static_cast<double>(k) * line.bin_m));
+    source = &compensated;
+  }
+  const auto& m = *source;
   const int n = static_cast<int>(m.size());
   if (n < 3 || line.bin_m <= 0.0) return peaks;
   const int first_bin = std::max(1, static_cast<int>(std::ceil(options.d_mute_m / line.bin_m)));
+  static const SubBinCorrection correction;  // tabulated once, read-only afterwards
   std::vector<float> scratch;
   const double floor = noise_floor(m, first_bin, scratch);
-  const double threshold =
-      std::max(options.min_peak_height, floor * std::pow(10.0, options.min_peak_snr_db / 20.0));
+  const double median_threshold = floor * std::pow(10.0, options.min_peak_snr_db / 20.0);
+  std::vector<float> cfar;
+  if (options.threshold == ThresholdKind::Cfar) cfar = cfar_thresholds(m, first_bin, options.cfar);
   for (int k = first_bin; k + 1 < n; ++k) {
     // The left neighbour may lie in the muted zone: it still shapes the fit, but a peak whose
     // maximum is the muted zone's edge slope is rejected by requiring a true local maximum.
     if (!(m[k] > m[k - 1] && m[k] >= m[k + 1])) continue;
-    if (m[k] < threshold) continue;
+    const double local = options.threshold == ThresholdKind::Cfar ? cfar[static_cast<std::size_t>(k)] : median_threshold;
+    if (m[k] < std::max(options.min_peak_height, local)) continue;
     const auto fit = fit_gaussian3(m[k - 1], m[k], m[k + 1]);
     Peak p;
     p.bin = k;
-    const double offset = fit ? std::clamp(fit->offset_bins, -0.5, 0.5) : 0.0;
+    double offset = fit ? std::clamp(fit->offset_bins, -0.5, 0.5) : 0.0;
+    if (options.subbin_correction) offset = correction.correct(offset);
     p.range_m = (k + offset) * line.bin_m;
     p.height = fit ? fit->height : m[k];
     p.fwhm_m = (fit ? fit->fwhm_bins : 1.0) * line.bin_m;
     p.snr_db = floor > 0.0 ? 20.0 * std::log10(p.height / floor) : 0.0;
     peaks.push_back(p);
   }
+  if (options.skip_first_peak && !peaks.empty()) peaks.erase(peaks.begin());
   return peaks;
 }
 

@@ -10,12 +10,17 @@ int window_points(const DopplerOptions& options) {
   return 2 * std::max(1, static_cast<int>(half)) + 1;
 }
 
-Detection fit_window(const std::deque<TrackPoint>& window) {
+Detection fit_window(const std::deque<TrackPoint>& window, std::complex<double>* cross_sum,
+                     double* cross_abs_sum) {
   const std::size_t n = window.size();
   const TrackPoint& centre = window[n / 2];
   // Least squares range = a + b (s - s_c), centred on the middle point's mileage.
   double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  if (cross_sum) *cross_sum = {0.0, 0.0};
+  if (cross_abs_sum) *cross_abs_sum = 0.0;
   for (const TrackPoint& tp : window) {
+    if (cross_sum) *cross_sum += tp.peak.doa_cross;
+    if (cross_abs_sum) *cross_abs_sum += tp.peak.doa_cross_abs;
     const double x = tp.mileage_m - centre.mileage_m;
     const double y = tp.peak.range_m;
     sw += 1.0;
@@ -28,7 +33,14 @@ Detection fit_window(const std::deque<TrackPoint>& window) {
   const double slope = denom > 0.0 ? (sw * sxy - sx * sy) / denom : 0.0;
   const double intercept = (sy - slope * sx) / sw;
 
+  double sse = 0.0;
+  for (const TrackPoint& tp : window) {
+    const double e = tp.peak.range_m - (intercept + slope * (tp.mileage_m - centre.mileage_m));
+    sse += e * e;
+  }
+
   Detection d;
+  d.fit_rms_m = std::sqrt(sse / sw);
   d.stamp_s = centre.stamp_s;
   d.range_m = intercept;
   d.ratio = -slope;

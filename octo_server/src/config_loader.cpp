@@ -19,6 +19,8 @@
 #include <string_view>
 #include <utility>
 
+#include "radar_io/usb_ric_config.hpp"
+
 namespace omni {
 
 namespace {
@@ -151,6 +153,45 @@ KeySpec count(std::string path, Get get, std::string help) {
 }
 
 template <class Get>
+KeySpec integer(std::string path, Get get, int lo, int hi, std::string help) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return {std::move(path), "integer " + range, std::move(help),
+          [get, lo, hi, range](AppConfig& c, const Ctx& x) {
+            const std::string& s = plain_scalar(x, "an integer");
+            int v = 0;
+            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+            if (ec != std::errc() || end != s.data() + s.size()) x.fail("expected an integer, got '" + s + "'");
+            if (v < lo || v > hi) x.fail("must be in " + range + " (got " + s + ")");
+            get(c) = v;
+          },
+          [get](const AppConfig& c) { return std::to_string(get(c)); }};
+}
+
+// A list of numbers in `r`, e.g. [-60, -30, 0, 30, 60].
+template <class Get>
+KeySpec number_list(std::string path, Get get, Range r, std::string help) {
+  return {std::move(path), "list of numbers " + r.str(), std::move(help),
+          [get, r](AppConfig& c, const Ctx& x) {
+            const YAML::Node& n = x.entry.node;
+            if (!n.IsSequence()) x.fail("expected a list of numbers, got " + shown(n));
+            std::vector<double> values;
+            for (std::size_t i = 0; i < n.size(); ++i) {
+              const Entry item{n[i], x.entry.from_override, x.entry.base_dir};
+              const std::string key = x.key + "[" + std::to_string(i) + "]";
+              const double v = parse_number(Ctx{x.file, key, item});
+              if (!r.contains(v)) Ctx{x.file, key, item}.fail("must be " + r.str() + " (got " + n[i].Scalar() + ")");
+              values.push_back(v);
+            }
+            get(c) = std::move(values);
+          },
+          [get](const AppConfig& c) {
+            std::string out = "[";
+            for (double v : get(c)) out += (out.size() > 1 ? ", " : "") + fmt(v);
+            return out + "]";
+          }};
+}
+
+template <class Get>
 KeySpec flag(std::string path, Get get, std::string help) {
   return {std::move(path), "bool", std::move(help),
           [get](AppConfig& c, const Ctx& x) {
@@ -210,6 +251,18 @@ KeySpec source(std::string path, Get get, std::string help) {
           [get](const AppConfig& c) { return "\"" + get(c) + "\""; }};
 }
 
+// A file path, "" = none; a relative path from the file is taken from the file's directory.
+template <class Get>
+KeySpec file_path(std::string path, Get get, std::string help) {
+  return {std::move(path), "path", std::move(help),
+          [get](AppConfig& c, const Ctx& x) {
+            const fs::path p(parse_text(x));
+            const bool keep = p.empty() || p.is_absolute() || x.entry.base_dir.empty();
+            get(c) = keep ? p.string() : (x.entry.base_dir / p).lexically_normal().string();
+          },
+          [get](const AppConfig& c) { return "\"" + get(c) + "\""; }};
+}
+
 // The field of AppConfig a key fills (works on const and non-const configs).
 #define OMNI_FIELD(member) [](auto& c) -> auto& { return c.member; }
 
@@ -221,6 +274,7 @@ const std::vector<KeySpec>& keys() {
       number("radar.rx_spacing_m", OMNI_FIELD(radar.rx_spacing_m), above(0), "Rx2 offset along the sensor's +y (m)"),
       number("radar.t_sweep_s", OMNI_FIELD(radar.t_sweep_s), closed(0.0005, 0.05), "whole triangular sweep, rising + falling half (s)"),
       number("radar.max_range_m", OMNI_FIELD(radar.max_range_m), left_open(0, 50), "range bins kept up to here (m)"),
+      choice<RangeFftMode>("radar.range_fft", OMNI_FIELD(range_fft.mode), {{"fast", RangeFftMode::Fast}, {"full", RangeFftMode::Full}}, "packed echoes -> range profiles: fast (decimate the bits, short FFT) or full (reference: full-length FFT)"),
       number("radar.mount.x", OMNI_FIELD(mount.x), any(), "radar position in the base frame, forward (m)"),
       number("radar.mount.y", OMNI_FIELD(mount.y), any(), "radar position in the base frame, left (m)"),
       number("radar.mount.z", OMNI_FIELD(mount.z), any(), "radar position in the base frame, up (m)"),
@@ -228,16 +282,25 @@ const std::vector<KeySpec>& keys() {
       number("radar.mount.pitch_deg", OMNI_FIELD(mount.pitch_deg), closed(-360, 360), "pitch, applied after yaw (deg)"),
       number("radar.mount.yaw_deg", OMNI_FIELD(mount.yaw_deg), closed(-360, 360), "boresight heading, counter-clockwise from base +x (deg)"),
       flag("radar.inverted", OMNI_FIELD(mount.inverted), "mounted upside down (180 deg about the boresight): negates the DOA"),
+      number("radar.mount2.x", OMNI_FIELD(mount2.x), any(), "two_sensor3d: sensor 1's position in the base frame, forward (m)"),
+      number("radar.mount2.y", OMNI_FIELD(mount2.y), any(), "two_sensor3d: sensor 1's position in the base frame, left (m)"),
+      number("radar.mount2.z", OMNI_FIELD(mount2.z), any(), "two_sensor3d: sensor 1's position in the base frame, up (m)"),
+      number("radar.mount2.roll_deg", OMNI_FIELD(mount2.roll_deg), closed(-360, 360), "two_sensor3d: sensor 1's roll about its boresight, applied last (deg)"),
+      number("radar.mount2.pitch_deg", OMNI_FIELD(mount2.pitch_deg), closed(-360, 360), "two_sensor3d: sensor 1's pitch, applied after yaw (deg)"),
+      number("radar.mount2.yaw_deg", OMNI_FIELD(mount2.yaw_deg), closed(-360, 360), "two_sensor3d: sensor 1's boresight heading from base +x (deg)"),
+      flag("radar.inverted2", OMNI_FIELD(mount2.inverted), "two_sensor3d: sensor 1 mounted upside down: negates its DOA"),
       count("sim.seed", OMNI_FIELD(sim.seed), "random seed of the simulator"),
       choice<SimLevel>("sim.level", OMNI_FIELD(sim.level), {{"profile", SimLevel::Profile}, {"raw", SimLevel::Raw}}, "profile: complex range profiles; raw: packed echoes"),
       number("sim.sweep_period_s", OMNI_FIELD(sim.sweep_period_s), left_open(0, 1), "start of one sweep to the next (s)"),
       number("sim.noise_v", OMNI_FIELD(sim.noise_v), at_least(0), "std-dev of complex noise per range bin and channel (V)"),
       number("sim.echo_scale_v", OMNI_FIELD(sim.echo_scale_v), above(0), "echo of a 1 m^2 reflector at 1 m on boresight (V)"),
       number("sim.crosstalk_v", OMNI_FIELD(sim.crosstalk_v), at_least(0), "transmit crosstalk peak at 0 m (V)"),
+      number("sim.raw_crosstalk_v", OMNI_FIELD(sim.raw_crosstalk_v), closed(-1.2, 3.6), "raw level: crosstalk as a DC on each of I and Q (V); the one-bit ADC spans [-1.2, 3.6] V"),
       number("sim.body_echo_v", OMNI_FIELD(sim.body_echo_v), at_least(0), "steady robot-body / floor echo (V)"),
       number("sim.body_echo_range_m", OMNI_FIELD(sim.body_echo_range_m), at_least(0), "range of the body echo (m)"),
       number("sim.beam_azimuth_3db_deg", OMNI_FIELD(sim.beam_azimuth_3db_deg), left_open(0, 90), "half-power half-angle of the beam in azimuth (deg)"),
       number("sim.beam_elevation_3db_deg", OMNI_FIELD(sim.beam_elevation_3db_deg), left_open(0, 90), "half-power half-angle of the beam in elevation (deg)"),
+      integer("sim.receivers", OMNI_FIELD(sim.receivers), 2, 3, "receivers per radar: 2 (Rx1, Rx2) or 3 (Rx3 along the sensor's +z: elevation DOA)"),
       number("doppler.accumulation_distance_m", OMNI_FIELD(doppler.accumulation_distance_m), left_open(0, 1), "radar travel binned into one range line (m)"),
       choice<MeanKind>("doppler.mean", OMNI_FIELD(doppler.mean), {{"harmonic", MeanKind::Harmonic}, {"geometric", MeanKind::Geometric}, {"arithmetic", MeanKind::Arithmetic}, {"trimmed50", MeanKind::Trimmed50}, {"median", MeanKind::Median}}, "how the sweeps of a bin are averaged"),
       number("doppler.d_mute_m", OMNI_FIELD(doppler.d_mute_m), at_least(0), "ranges below this are muted (crosstalk, body echo) (m)"),
@@ -246,9 +309,33 @@ const std::vector<KeySpec>& keys() {
       number("doppler.value_search_area_per_m", OMNI_FIELD(doppler.value_search_area_per_m), above(0), "ValueSearchArea: |ln(I_k / I_k-1)| per metre travelled (1/m)"),
       number("doppler.loc_search_area", OMNI_FIELD(doppler.loc_search_area), above(0), "LocSearchArea: |range change| per metre travelled (v_R)"),
       number("doppler.min_line_travel_m", OMNI_FIELD(doppler.min_line_travel_m), above(0), "lines closer than this in mileage are not compared (m)"),
+      choice<ThresholdKind>("doppler.threshold", OMNI_FIELD(doppler.threshold), {{"median_snr", ThresholdKind::MedianSnr}, {"cfar", ThresholdKind::Cfar}}, "peak threshold: over the line's median, or CFAR"),
+      choice<CfarKind>("doppler.cfar.kind", OMNI_FIELD(doppler.cfar.kind), {{"ca", CfarKind::CellAveraging}, {"os", CfarKind::OrderedStatistic}}, "CFAR: cell-averaging or ordered-statistic"),
+      integer("doppler.cfar.guard_cells", OMNI_FIELD(doppler.cfar.guard_cells), 0, 50, "CFAR guard cells per side"),
+      integer("doppler.cfar.training_cells", OMNI_FIELD(doppler.cfar.training_cells), 1, 200, "CFAR training cells per side"),
+      number("doppler.cfar.pfa", OMNI_FIELD(doppler.cfar.pfa), open(0, 0.5), "CFAR false-alarm probability per cell"),
+      number("doppler.cfar.os_rank", OMNI_FIELD(doppler.cfar.os_rank), left_open(0, 1), "OS-CFAR rank as a fraction of the training cells"),
+      number("doppler.interference.jump_db", OMNI_FIELD(doppler.interference.jump_db), above(0), "noise-floor jump over the running median that skips a sweep (dB)"),
+      integer("doppler.interference.history_sweeps", OMNI_FIELD(doppler.interference.history_sweeps), 5, 100000, "sweeps in the running median of the noise floor"),
+      flag("doppler.skip_first_peak", OMNI_FIELD(doppler.skip_first_peak), "ignore the first peak of every line (SkipFirstPeak)"),
+      flag("doppler.range_compensation.enabled", OMNI_FIELD(doppler.range_compensation.enabled), "apply f_r(d) = (c_a + (d c_b / c_c)^-4)^-1 to the lines"),
+      number("doppler.range_compensation.c_a", OMNI_FIELD(doppler.range_compensation.c_a), above(0), "f_r constant c_a"),
+      number("doppler.range_compensation.c_b", OMNI_FIELD(doppler.range_compensation.c_b), above(0), "f_r constant c_b"),
+      number("doppler.range_compensation.c_c", OMNI_FIELD(doppler.range_compensation.c_c), above(0), "f_r constant c_c (m)"),
+      number_list("doppler.angle_compensation.azimuth_deg", OMNI_FIELD(doppler.angle_compensation.azimuth_deg), closed(-180, 180), "f_a table: azimuths off the boresight, ascending (deg)"),
+      number_list("doppler.angle_compensation.factor", OMNI_FIELD(doppler.angle_compensation.factor), above(0), "f_a table: intensity factor per azimuth"),
+      flag("doppler.subbin_correction", OMNI_FIELD(doppler.subbin_correction), "correct the S-shaped bias of the Gaussian sub-bin fit"),
+      number("doppler.track_window_m", OMNI_FIELD(doppler.track_window_m), left_open(0, 2), "radar travel over which v_D/v_R is fitted along a track (m)"),
+      integer("doppler.max_track_gap_lines", OMNI_FIELD(doppler.max_track_gap_lines), 0, 100, "lines a track may miss before it ends"),
+      number("doppler.max_fit_rms_m", OMNI_FIELD(doppler.max_fit_rms_m), closed(0, 1), "largest RMS residual of a track's range fit that is still mapped (m; 0 = off)"),
+      number("doppler.doa_min_snr_db", OMNI_FIELD(doppler.doa_min_snr_db), at_least(0), "weakest detection (dB over the floor) given a DOA side"),
+      number("doppler.doa_min_coherence", OMNI_FIELD(doppler.doa_min_coherence), closed(0, 1), "least phase coherence along a track for a DOA"),
+      integer("doppler.dynamic_min_fits", OMNI_FIELD(doppler.dynamic_min_fits), 1, 1000, "consecutive |v_D/v_R| > 1 fits that mark a track dynamic"),
       choice<GeometryMode>("geometry.mode", OMNI_FIELD(geometry.mode), {{"side2d", GeometryMode::Side2d}, {"forward2d", GeometryMode::Forward2d}, {"ring3d", GeometryMode::Ring3d}, {"two_sensor3d", GeometryMode::TwoSensor3d}}, "reprojection geometry"),
       number("geometry.fov_azimuth_deg", OMNI_FIELD(geometry.fov_azimuth_deg), left_open(0, 180), "half-angle of the azimuth field of view (deg)"),
       number("geometry.fov_elevation_deg", OMNI_FIELD(geometry.fov_elevation_deg), left_open(0, 90), "half-angle of the elevation field of view (deg)"),
+      choice<UnknownSide>("geometry.unknown_side", OMNI_FIELD(geometry.unknown_side), {{"split", UnknownSide::Split}, {"skip", UnknownSide::Skip}}, "forward2d: a detection whose side the DOA cannot tell"),
+      number("geometry.side_min_separation_deg", OMNI_FIELD(geometry.side_min_separation_deg), closed(0, 90), "forward2d: DOA margin between the mirror candidates (deg)"),
       number("map.resolution_m", OMNI_FIELD(map.resolution_m), left_open(0.001, 1), "voxel edge length (m)"),
       number("map.prob_hit", OMNI_FIELD(map.prob_hit), open(0.5, 1), "occupancy probability of a hit"),
       number("map.prob_miss", OMNI_FIELD(map.prob_miss), open(0, 0.5), "occupancy probability of a miss"),
@@ -262,6 +349,26 @@ const std::vector<KeySpec>& keys() {
       source("source.uri", OMNI_FIELD(source_uri), "sim:SCENE.yaml | bag:FILE.bag | usb[:SERIAL] | tcp:HOST:PORT; relative paths from the file are taken from its directory"),
       text("output.prefix", OMNI_FIELD(out_prefix), "output path prefix, relative to the current directory"),
       number("output.progress_interval_s", OMNI_FIELD(progress_interval_s), above(0), "period of the progress line (s)"),
+      text("source.poses", OMNI_FIELD(poses_uri), "pose input of a pose-less radar (usb): tcp:HOST:PORT (connect) | udp:HOST:PORT (bind); lines 'stamp frame x y z qx qy qz qw [vx vy vz wx wy wz]'"),
+      integer("live.queue_frames", OMNI_FIELD(live.queue_frames), 1, 1000000, "live: whole frames queued between source and mapping; when full the oldest are dropped"),
+      number("live.autosave_s", OMNI_FIELD(live.autosave_s), at_least(0), "live: save the map every this many seconds while it changes (s), 0 = never"),
+      number("live.pose_max_gap_s", OMNI_FIELD(live.pose_match.max_gap_s), above(0), "live: poses further apart are not interpolated between; such sweeps are dropped (s)"),
+      number("live.pose_wait_s", OMNI_FIELD(live.pose_match.wait_s), at_least(0), "live: how long a sweep waits for a pose at or after its stamp (s)"),
+      text("bag.radar_topic", OMNI_FIELD(bag.radar_topic), "bags: topic of the omniradar/RadarEcho messages (read and --record)"),
+      text("bag.odom_topic", OMNI_FIELD(bag.odom_topic), "bags: topic of the nav_msgs/Odometry (odom -> base_footprint)"),
+      text("bag.tf_topic", OMNI_FIELD(bag.tf_topic), "bags: topic of the tf2_msgs/TFMessage carrying the map -> odom correction"),
+      text("bag.map_topic", OMNI_FIELD(bag.map_topic), "bags: topic of the lidar map (nav_msgs/OccupancyGrid) compared with the radar map"),
+      text("bag.map_frame", OMNI_FIELD(bag.map_frame), "bags: parent frame of the correction in /tf (the world frame)"),
+      text("bag.odom_frame", OMNI_FIELD(bag.odom_frame), "bags: odometry frame: child of the correction, parent of the odometry"),
+      number("bag.odom_duplicate_window_s", OMNI_FIELD(bag.odom_duplicate_window_s), closed(0, 1), "bags: odometry repeating the previous pose within this time is dropped (s)"),
+      integer("radar.usb.n_sweeps", OMNI_FIELD(usb.n_sweeps), 1, 50, "usb: sweeps per acquisition, back to back (one message each)"),
+      text("radar.usb.ric_config", OMNI_FIELD(usb.ric_config), "usb: RIC configuration, 19 bytes as hex (other characters separate them)"),
+      file_path("radar.usb.vco_table_file", OMNI_FIELD(usb.vco_table_file), "usb: VCO tuning curve, 2-4096 volts in [0, 3] ('#' comments); \"\" = the 4094-value triangle"),
+      integer("radar.usb.vco_enable_mask", OMNI_FIELD(usb.vco_enable_mask), 1, 3, "usb: VCO tuning outputs driven: 1 VTUNE1, 2 VTUNE2, 3 both"),
+      number("radar.usb.timeout_s", OMNI_FIELD(usb.timeout_s), left_open(0, 60), "usb: a register reply or a sweep not complete within this is a timeout (s)"),
+      number("radar.usb.reset_hold_s", OMNI_FIELD(usb.reset_hold_s), closed(0, 10), "usb: the radar is held in reset this long at start-up (s)"),
+      number("radar.usb.reconnect_min_s", OMNI_FIELD(usb.reconnect_min_s), left_open(0, 60), "usb: first wait after losing the kit; doubles per failed attempt (s)"),
+      number("radar.usb.reconnect_max_s", OMNI_FIELD(usb.reconnect_max_s), left_open(0, 600), "usb: longest wait between reconnection attempts (s)"),
   };
   return table;
 }
@@ -307,6 +414,16 @@ const std::vector<Rule>& rules() {
       ordered("map.occupancy_thresh", OMNI_FIELD(map.occupancy_thresh), "<", "map.clamp_max", OMNI_FIELD(map.clamp_max)),
       ordered("map.slice_z_min_m", OMNI_FIELD(map.slice_z_min_m), "<", "map.slice_z_max_m", OMNI_FIELD(map.slice_z_max_m)),
       ordered("map.slice_free_thresh", OMNI_FIELD(map.slice_free_thresh), "<", "map.slice_occupied_thresh", OMNI_FIELD(map.slice_occupied_thresh)),
+      ordered("radar.usb.reconnect_min_s", OMNI_FIELD(usb.reconnect_min_s), "<=", "radar.usb.reconnect_max_s", OMNI_FIELD(usb.reconnect_max_s)),
+      {{"radar.usb.ric_config"}, "radar.usb.ric_config holds exactly 19 bytes as hex",
+       [](const AppConfig& c) -> std::optional<std::string> {
+         try {
+           usb::parse_ric_config(c.usb.ric_config);
+           return std::nullopt;
+         } catch (const std::invalid_argument& e) {
+           return e.what();
+         }
+       }},
   };
   return table;
 }

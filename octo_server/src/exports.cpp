@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 
 #include "octo_server/atomic_file.hpp"
@@ -178,6 +179,51 @@ void export_all(const RadarMap& map, const SliceGrid& grid, const MapOptions& op
   export_pcd(map, prefix + ".pcd");
   export_slice(grid, prefix + "_slice.pgm", prefix + "_slice.yaml", options);
   export_report(report, prefix + "_report.json");
+}
+
+}  // namespace omni
+
+namespace omni {
+
+namespace {
+
+// The whole output of an OctoMap stream writer.
+std::string stream_bytes(const char* what, const std::function<bool(std::ostream&)>& body) {
+  std::ostringstream out(std::ios::binary);
+  if (!body(out)) throw std::runtime_error(std::string(what) + " failed");
+  return std::move(out).str();
+}
+
+}  // namespace
+
+std::string bt_bytes(const octomap::OcTree& tree) {
+  return stream_bytes("octomap writeBinaryConst", [&tree](std::ostream& out) { return tree.writeBinaryConst(out); });
+}
+
+std::string ot_bytes(const octomap::OcTree& tree) {
+  return stream_bytes("octomap write", [&tree](std::ostream& out) { return tree.write(out); });
+}
+
+std::string pcd_bytes(const RadarMap& map) {
+  // As pcl::PCDWriter::writeBinary lays a file out: its header, "DATA binary", packed fields.
+  const pcl::PointCloud<detail::PcdVoxelPoint> cloud = occupied_voxels(map);
+  std::string out = pcl::PCDWriter::generateHeader<detail::PcdVoxelPoint>(cloud) + "DATA binary\n";
+  const std::size_t header = out.size();
+  constexpr std::size_t kPointBytes = 5 * sizeof(float);
+  out.resize(header + cloud.size() * kPointBytes);
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    const detail::PcdVoxelPoint& p = cloud[i];
+    const float fields[5] = {p.x, p.y, p.z, p.occupancy, p.intensity};
+    std::memcpy(out.data() + header + i * kPointBytes, fields, kPointBytes);
+  }
+  return out;
+}
+
+std::string slice_pgm_bytes(const SliceGrid& grid) { return pgm_bytes(grid); }
+
+std::string slice_yaml_text(const SliceGrid& grid, const std::string& image_name, const MapOptions& options) {
+  check_slice_thresholds(options);
+  return slice_yaml(grid, fs::path(image_name), options);
 }
 
 }  // namespace omni

@@ -4,12 +4,14 @@
 #include <thread>
 
 #include "octo_server/run_report.hpp"
+#include "octo_server/source_report.hpp"
 
 namespace omni {
 
 RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, const RunControls& controls) {
   using Clock = std::chrono::steady_clock;
   MappingPipeline pipeline(config, map);
+  pipeline.set_observer(controls.observer);
   const auto t_start = Clock::now();
   auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - t_start).count(); };
   std::optional<double> first_stamp_s;
@@ -41,6 +43,11 @@ RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, co
   result.report = make_report(source.describe(), controls.config_file, config, pipeline.stats(), map, timing,
                               result.quality);
   result.report["interrupted"] = result.interrupted;
+  add_source_report(source, result.report);
+  if (const OccupancyGrid* lidar = source.reference_map()) {
+    result.lidar = compare_with_lidar(result.slice, *lidar, config.map);
+    result.report["lidar"] = result.lidar->to_json();
+  }
   return result;
 }
 

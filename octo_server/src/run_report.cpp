@@ -41,17 +41,26 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                    {"occupied_voxels", occupied},
                    {"memory_bytes", tree.memoryUsage()}};
   report["counts"] = {{"frames", stats.frames},
+                      {"interfered_sweeps", stats.interfered_sweeps},
                       {"lines", stats.doppler.lines},
                       {"peaks", stats.doppler.peaks},
                       {"matched", stats.doppler.matched},
                       {"rejected_ratio_above_1", stats.doppler.rejected_ratio},
+                      {"rejected_fit_rms", stats.doppler.rejected_fit},
                       {"skipped_standing_still", stats.doppler.skipped_still},
                       {"detections", stats.detections},
                       {"mapped", stats.mapped},
                       {"rejected_outside_fov", stats.rejected_fov},
                       {"rejected_ambiguous_side", stats.rejected_side},
                       {"rejected_no_motion", stats.rejected_motion},
-                      {"voxel_updates", stats.voxel_updates}};
+                      {"voxel_updates", stats.voxel_updates},
+                      {"tracks", stats.doppler.tracks},
+                      {"dynamic_tracks", stats.doppler.dynamic_tracks},
+                      {"suppressed_dynamic", stats.doppler.suppressed_dynamic},
+                      {"doa_known", stats.doppler.doa_known},
+                      {"side_left", stats.side_left},
+                      {"side_right", stats.side_right},
+                      {"side_unknown", stats.side_unknown}};
   const double factor = timing.processing_s > 0.0 ? timing.data_s / timing.processing_s : 0.0;
   report["timing"] = {{"data_s", timing.data_s},
                       {"processing_s", timing.processing_s},

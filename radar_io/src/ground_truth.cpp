@@ -1,6 +1,7 @@
 #include "radar_io/ground_truth.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace omni {
 
@@ -19,6 +20,11 @@ double distance_to_surface_xy(const TruthObject& object, const Vec2& p) {
     }
   }
   return 0.0;
+}
+
+double distance_to_surface_xyz(const TruthObject& object, const Vec3& p) {
+  const double dz_m = std::max({0.0, object.z_min_m - p.z(), p.z() - object.z_max_m});
+  return std::hypot(distance_to_surface_xy(object, p.head<2>()), dz_m);
 }
 
 }  // namespace omni

@@ -89,6 +89,13 @@ SceneObject parse_object(const YAML::Node& node, const std::string& file, std::s
   return obj;
 }
 
+// Optional vertical motion of a straight, arc or turn: climb_mps or dz_m, not both.
+void read_climb(const MapReader& r, TrajectorySegment& s) {
+  if (r.has("climb_mps") && r.has("dz_m")) r.fail("dz_m", "give climb_mps or dz_m, not both");
+  s.climb_mps = r.number_or("climb_mps", 0.0);
+  s.dz_m = r.number_or("dz_m", 0.0);
+}
+
 TrajectorySegment parse_segment(const YAML::Node& node, const std::string& file,
                                 const std::string& path) {
   if (!node.IsMap()) scene_fail(file, path, "must be a map of keys");
@@ -97,24 +104,37 @@ TrajectorySegment parse_segment(const YAML::Node& node, const std::string& file,
   const std::string type = type_node.IsScalar() ? type_node.Scalar() : "";
   TrajectorySegment s;
   if (type == "straight") {
-    const MapReader r(node, file, path, {"type", "length_m", "speed_mps"});
+    const MapReader r(node, file, path, {"type", "length_m", "speed_mps", "climb_mps", "dz_m"});
     s.kind = TrajectorySegment::Kind::Straight;
     s.length_m = positive(r, "length_m");
     s.speed_mps = positive(r, "speed_mps");
+    read_climb(r, s);
   } else if (type == "arc") {
-    const MapReader r(node, file, path, {"type", "radius_m", "angle_deg", "speed_mps"});
+    const MapReader r(node, file, path,
+                      {"type", "radius_m", "angle_deg", "speed_mps", "climb_mps", "dz_m"});
     s.kind = TrajectorySegment::Kind::Arc;
     s.radius_m = positive(r, "radius_m");
     s.angle_deg = non_zero(r, "angle_deg");
     s.speed_mps = positive(r, "speed_mps");
+    read_climb(r, s);
   } else if (type == "turn") {
-    const MapReader r(node, file, path, {"type", "angle_deg", "rate_deg_s"});
+    const MapReader r(node, file, path, {"type", "angle_deg", "rate_deg_s", "climb_mps", "dz_m"});
     s.kind = TrajectorySegment::Kind::Turn;
     s.angle_deg = non_zero(r, "angle_deg");
     s.rate_deg_s = positive(r, "rate_deg_s");
+    read_climb(r, s);
+  } else if (type == "climb") {
+    const MapReader r(node, file, path, {"type", "dz_m", "speed_mps"});
+    s.kind = TrajectorySegment::Kind::Climb;
+    s.dz_m = non_zero(r, "dz_m");
+    s.speed_mps = positive(r, "speed_mps");
+  } else if (type == "hover") {
+    const MapReader r(node, file, path, {"type", "duration_s"});
+    s.kind = TrajectorySegment::Kind::Hover;
+    s.duration_s = positive(r, "duration_s");
   } else {
     scene_fail(file, path + ".type", "unknown segment type '" + type +
-                                         "' (known: straight, arc, turn)");
+                                         "' (known: straight, arc, turn, climb, hover)");
   }
   return s;
 }
@@ -123,8 +143,9 @@ TrajectorySpec parse_trajectory(const MapReader& parent, const std::string& file
   const MapReader r(parent.child("trajectory"), file, "trajectory", {"start", "segments"});
   TrajectorySpec spec;
   if (r.has("start")) {
-    const MapReader s(r.child("start"), file, "trajectory.start", {"x", "y", "yaw_deg"});
+    const MapReader s(r.child("start"), file, "trajectory.start", {"x", "y", "z", "yaw_deg"});
     spec.start = {s.number_or("x", 0.0), s.number_or("y", 0.0), s.number_or("yaw_deg", 0.0) * kDeg};
+    spec.start_z_m = s.number_or("z", 0.0);
   }
   const YAML::Node segments = r.child("segments");
   if (!segments) r.fail("segments", "missing required key");
@@ -138,8 +159,8 @@ TrajectorySpec parse_trajectory(const MapReader& parent, const std::string& file
   return spec;
 }
 
-RadarMount parse_mount(const MapReader& parent, const std::string& file) {
-  const MapReader r(parent.child("radar_mount"), file, "radar_mount",
+RadarMount parse_mount(const YAML::Node& node, const std::string& file, const std::string& path) {
+  const MapReader r(node, file, path,
                     {"x", "y", "z", "roll_deg", "pitch_deg", "yaw_deg", "inverted"});
   RadarMount m;
   m.x = r.number_or("x", 0.0);
@@ -157,7 +178,8 @@ RadarMount parse_mount(const MapReader& parent, const std::string& file) {
 Scene parse_scene(const YAML::Node& root, const std::string& name_for_errors) {
   const std::string& file = name_for_errors;
   const MapReader r(root, file, "",
-                    {"name", "objects", "trajectory", "odometry_noise", "radar_mount"});
+                    {"name", "objects", "trajectory", "odometry_noise", "radar_mount",
+                     "radar_mounts"});
   Scene scene;
   scene.name = r.text_or("name", std::filesystem::path(file).stem().string());
   const YAML::Node objects = r.child("objects");
@@ -174,7 +196,20 @@ Scene parse_scene(const YAML::Node& root, const std::string& name_for_errors) {
     scene.odometry_noise = OdometryNoise{non_negative_or_zero(n, "translation_per_m"),
                                          non_negative_or_zero(n, "yaw_deg_per_m")};
   }
-  if (r.has("radar_mount")) scene.radar_mount = parse_mount(r, file);
+  if (r.has("radar_mount")) {
+    scene.radar_mount = parse_mount(r.child("radar_mount"), file, "radar_mount");
+  }
+  if (r.has("radar_mounts")) {
+    if (r.has("radar_mount")) r.fail("radar_mounts", "give radar_mount or radar_mounts, not both");
+    const YAML::Node mounts = r.child("radar_mounts");
+    if (!mounts.IsSequence() || mounts.size() == 0) {
+      r.fail("radar_mounts", "must be a non-empty list of mounts");
+    }
+    for (std::size_t i = 0; i < mounts.size(); ++i) {
+      scene.radar_mounts.push_back(
+          parse_mount(mounts[i], file, "radar_mounts[" + std::to_string(i) + "]"));
+    }
+  }
   return scene;
 }
 

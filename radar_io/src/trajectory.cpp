@@ -22,9 +22,21 @@ void require_positive(double v, const char* what, std::size_t index) {
 // Checks one segment and returns its duration.
 double segment_duration_s(const TrajectorySegment& s, std::size_t index) {
   using K = TrajectorySegment::Kind;
-  if (s.kind != K::Straight && s.angle_deg == 0.0) {
+  if ((s.kind == K::Arc || s.kind == K::Turn) && s.angle_deg == 0.0) {
     throw std::invalid_argument("trajectory segment " + std::to_string(index) +
                                 ": angle_deg must be non-zero");
+  }
+  if (!std::isfinite(s.climb_mps) || !std::isfinite(s.dz_m)) {
+    throw std::invalid_argument("trajectory segment " + std::to_string(index) +
+                                ": climb_mps and dz_m must be finite");
+  }
+  if (s.kind != K::Climb && s.kind != K::Hover && s.climb_mps != 0.0 && s.dz_m != 0.0) {
+    throw std::invalid_argument("trajectory segment " + std::to_string(index) +
+                                ": give climb_mps or dz_m, not both");
+  }
+  if (s.kind == K::Hover && (s.climb_mps != 0.0 || s.dz_m != 0.0)) {
+    throw std::invalid_argument("trajectory segment " + std::to_string(index) +
+                                ": a hover does not climb (use a climb segment)");
   }
   switch (s.kind) {
     case K::Straight:
@@ -38,28 +50,56 @@ double segment_duration_s(const TrajectorySegment& s, std::size_t index) {
     case K::Turn:
       require_positive(s.rate_deg_s, "rate_deg_s", index);
       return std::abs(s.angle_deg) / s.rate_deg_s;
+    case K::Climb:
+      if (s.dz_m == 0.0) {
+        throw std::invalid_argument("trajectory segment " + std::to_string(index) +
+                                    ": dz_m must be non-zero");
+      }
+      require_positive(s.speed_mps, "speed_mps", index);
+      return std::abs(s.dz_m) / s.speed_mps;
+    case K::Hover:
+      require_positive(s.duration_s, "duration_s", index);
+      return s.duration_s;
   }
   return 0.0;
 }
 
-double segment_length_m(const TrajectorySegment& s) {
+// Constant vertical speed of a segment that lasts duration_s.
+double segment_vz_mps(const TrajectorySegment& s, double duration_s) {
   using K = TrajectorySegment::Kind;
-  if (s.kind == K::Straight) return s.length_m;
-  if (s.kind == K::Arc) return s.radius_m * std::abs(s.angle_deg) * kDeg;
-  return 0.0;
+  if (s.kind == K::Climb) return sign_of(s.dz_m) * s.speed_mps;
+  if (s.kind == K::Hover) return 0.0;
+  return s.dz_m != 0.0 ? s.dz_m / duration_s : s.climb_mps;
+}
+
+// 3D path length: the horizontal length combined with the height change.
+double segment_length_m(const TrajectorySegment& s, double duration_s) {
+  using K = TrajectorySegment::Kind;
+  double horizontal_m = 0.0;
+  if (s.kind == K::Straight) horizontal_m = s.length_m;
+  if (s.kind == K::Arc) horizontal_m = s.radius_m * std::abs(s.angle_deg) * kDeg;
+  const double dz_m = segment_vz_mps(s, duration_s) * duration_s;
+  return dz_m == 0.0 ? horizontal_m : std::hypot(horizontal_m, dz_m);
 }
 
 }  // namespace
 
 Trajectory::Trajectory(const TrajectorySpec& spec) {
   if (spec.segments.empty()) throw std::invalid_argument("trajectory has no segments");
+  if (!std::isfinite(spec.start_z_m)) {
+    throw std::invalid_argument("trajectory start z must be finite");
+  }
   Pose2 pose = spec.start;
   pose.yaw_rad = wrap_angle_rad(pose.yaw_rad);
+  double z_m = spec.start_z_m;
   for (std::size_t i = 0; i < spec.segments.size(); ++i) {
-    Piece piece{spec.segments[i], pose, duration_s_, segment_duration_s(spec.segments[i], i)};
+    const TrajectorySegment& s = spec.segments[i];
+    const double piece_s = segment_duration_s(s, i);
+    Piece piece{s, pose, duration_s_, piece_s, z_m, segment_vz_mps(s, piece_s)};
     pose = pose_in_piece(piece, piece.duration_s);
+    z_m += piece.vz_mps * piece.duration_s;
     duration_s_ += piece.duration_s;
-    length_m_ += segment_length_m(piece.segment);
+    length_m_ += segment_length_m(piece.segment, piece.duration_s);
     pieces_.push_back(piece);
   }
 }
@@ -93,6 +133,9 @@ Pose2 Trajectory::pose_in_piece(const Piece& piece, double dt_s) {
     }
     case K::Turn:
       return {p0.x_m, p0.y_m, wrap_angle_rad(p0.yaw_rad + dir * s.rate_deg_s * kDeg * dt_s)};
+    case K::Climb:
+    case K::Hover:
+      return p0;
   }
   return p0;
 }
@@ -103,16 +146,23 @@ Pose2 Trajectory::at(double t_s) const {
   return pose_in_piece(piece, std::min(t - piece.t0_s, piece.duration_s));
 }
 
+double Trajectory::z_at(double t_s) const {
+  const double t = std::clamp(t_s, 0.0, duration_s_);
+  const Piece& piece = piece_at(t);
+  return piece.z0_m + piece.vz_mps * std::min(t - piece.t0_s, piece.duration_s);
+}
+
 Twist2 Trajectory::velocity_at(double t_s) const {
   using K = TrajectorySegment::Kind;
   if (t_s < 0.0 || t_s > duration_s_) return {};
   const Piece& piece = piece_at(t_s);
   const TrajectorySegment& s = piece.segment;
   const double dir = sign_of(s.angle_deg);
-  if (s.kind == K::Turn) return {0.0, 0.0, dir * s.rate_deg_s * kDeg};
+  if (s.kind == K::Climb || s.kind == K::Hover) return {0.0, 0.0, 0.0, piece.vz_mps};
+  if (s.kind == K::Turn) return {0.0, 0.0, dir * s.rate_deg_s * kDeg, piece.vz_mps};
   const double yaw = pose_in_piece(piece, t_s - piece.t0_s).yaw_rad;
   const double yaw_rate = s.kind == K::Arc ? dir * s.speed_mps / s.radius_m : 0.0;
-  return {s.speed_mps * std::cos(yaw), s.speed_mps * std::sin(yaw), yaw_rate};
+  return {s.speed_mps * std::cos(yaw), s.speed_mps * std::sin(yaw), yaw_rate, piece.vz_mps};
 }
 
 }  // namespace omni

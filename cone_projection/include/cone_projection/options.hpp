@@ -5,10 +5,34 @@ namespace omni {
 
 enum class GeometryMode { Side2d, Forward2d, Ring3d, TwoSensor3d };
 
+// forward2d: what to do with a detection whose side the DOA cannot tell.
+enum class UnknownSide { Split, Skip };
+
 struct ProjectionOptions {
   GeometryMode mode = GeometryMode::Side2d;
   double fov_azimuth_deg = 80.0;    // half-angle of the azimuth field of view about the boresight
   double fov_elevation_deg = 15.0;  // half-angle in elevation (fan beam: narrow)
+
+  // DOA: ring3d narrows its arc to a measured azimuth / elevation +- this; two_sensor3d drops an
+  // intersection candidate whose predicted angle differs from a measured DOA by more.
+  double doa_tolerance_deg = 10.0;
+
+  // two_sensor3d (two_sensor3d.hpp)
+  double two_sensor_gap_m = 0.05;  // association gate and acceptance: largest gap between the circles
+  bool ground_constraint = false;  // drop intersection candidates below ground_z_m (- two_sensor_gap_m)
+  double ground_z_m = 0.0;
+
+  // Free space, the thesis's backward mapping (free_space.hpp): range bins in the field of view
+  // without a peak are miss evidence on their arc (2D) or shell part (3D).
+  bool free_space = false;
+  double free_space_weight = 0.2;          // weight of the miss update of one voxel per scan
+  double free_space_peak_margin_m = 0.03;  // bins within a peak's FWHM / 2 + this are not free
+  double free_space_arc_step_voxels = 0.5;    // 2D stencil sample spacing along the arc (voxels)
+  double free_space_shell_step_voxels = 4.0;  // 3D spacing on the shell (voxels; moving scans fill in)
+  // forward2d: unknown side -> both mirror positions with half weight each (Split), or none.
+  UnknownSide unknown_side = UnknownSide::Split;
+  // forward2d: the DOA bearing must be this much closer (deg) to one mirror candidate.
+  double side_min_separation_deg = 5.0;
 };
 
 }  // namespace omni

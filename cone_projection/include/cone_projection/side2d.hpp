@@ -21,6 +21,11 @@ struct Side2dResult {
 int looking_side(const Vec3& v_dir_world, const Eigen::Quaterniond& q_world_radar,
                  double min_side_angle_deg);
 
+// Maps one detection in the horizontal plane of the radar at +alpha from the radar's horizontal
+// velocity (side = +1, left of the path) or -alpha (side = -1, right). Points outside the
+// azimuth field of view (fov_azimuth_deg about the boresight) are rejected.
+Side2dResult project_planar(const Detection& detection, int side, const ProjectionOptions& options);
+
 // Maps one detection in the horizontal plane of the radar. alpha = acos(ratio) is measured from
 // the radar's velocity projected onto the ground plane. Points outside the azimuth field of
 // view (fov_azimuth_deg about the boresight) are rejected.

@@ -18,12 +18,17 @@ struct PeakGradientStats {
   long matched = 0;          // peaks that continued a track
   long tracks = 0;           // tracks started
   long rejected_ratio = 0;   // |v_D / v_R| > 1: impossible in a static scene
+  long rejected_fit = 0;     // range fit along the track too rough (doppler.max_fit_rms_m)
+  long dynamic_tracks = 0;   // tracks marked as moving by themselves
+  long suppressed_dynamic = 0;  // fits of dynamic tracks kept out of the map
+  long doa_known = 0;        // detections with a DOA estimate
   long skipped_still = 0;    // lines with too little travel since the previous one
 };
 
 class PeakGradientEstimator {
  public:
-  explicit PeakGradientEstimator(const DopplerOptions& options);
+  // `radar` gives the wavelength and receiver spacing for the DOA.
+  PeakGradientEstimator(const DopplerOptions& options, const RadarParams& radar);
 
   // Consumes the next range line; returns the detections it completes (each a track point at
   // the centre of a full fit window, so they trail the newest line by half a window).
@@ -36,6 +41,7 @@ class PeakGradientEstimator {
   void extend(Track& track, const TrackPoint& point, std::vector<Detection>& out);
 
   DopplerOptions options_;
+  RadarParams radar_;
   int window_points_;
   std::optional<double> last_mileage_m_;
   std::vector<Track> tracks_;

@@ -24,8 +24,8 @@ std::optional<GaussianFit> fit_gaussian3(double y0, double y1, double y2);
 // Noise floor of a line: the median magnitude of the bins at or beyond first_bin.
 double noise_floor(const std::vector<float>& magnitude, int first_bin, std::vector<float>& scratch);
 
-// Peaks of `line` beyond d_mute_m whose height exceeds both min_peak_height and the noise floor
-// by min_peak_snr_db, in ascending range order.
+// Peaks of `line` beyond d_mute_m whose height exceeds min_peak_height and either the line's
+// median by min_peak_snr_db or the CFAR threshold at their bin, in ascending range order.
 std::vector<Peak> find_peaks(const RangeLine& line, const DopplerOptions& options);
 
 }  // namespace omni

@@ -1,6 +1,7 @@
 #pragma once
 // Value types of the Doppler stage: binned range lines, peaks and peak-gradient detections.
 
+#include <optional>
 #include <vector>
 
 #include "radar_io/types.hpp"
@@ -27,21 +28,33 @@ struct Peak {
   double height = 0.0;    // interpolated peak height (same unit as the magnitudes)
   double fwhm_m = 0.0;    // full width at half maximum of the fitted Gaussian
   double snr_db = 0.0;    // height over the line's noise floor
+  // DOA evidence (doa.hpp): sum of Rx1 * conj(Rx2) over the bins this peak owns, weighted with
+  // its Gaussian fit, and the sum of the magnitudes of the same terms (for the coherence).
+  std::complex<double> doa_cross{0.0, 0.0};
+  double doa_cross_abs = 0.0;
 };
 
-// A peak matched across two consecutive lines: its range change per metre of radar travel gives
-// v_D / v_R (positive when closing). Pose, range and direction of travel are those of the
-// midpoint between the two lines, where the finite difference is centred.
+// A point of a peak track: v_D / v_R (positive when closing) is the slope of range over radar
+// mileage fitted along the track (tracks.hpp); pose and stamp are those of the fit's centre line.
 struct Detection {
   double stamp_s = 0.0;
   double range_m = 0.0;
   double ratio = 0.0;                    // v_D / v_R = -d(range)/d(mileage), in [-1, 1]
+  double fit_rms_m = 0.0;                // RMS residual of the straight-line range fit along the track
   double height = 0.0;
   double fwhm_m = 0.0;
   double snr_db = 0.0;
   Vec3 p_world_radar = Vec3::Zero();
   Eigen::Quaterniond q_world_radar = Eigen::Quaterniond::Identity();
   Vec3 v_dir_world = Vec3::UnitX();      // unit direction of the radar's own travel
+  // Direction of arrival in the sensor's own frame (+ towards the sensor's +y, contract
+  // section 5), averaged over the peak's FWHM and along the track; unset when the SNR or the
+  // phase coherence is too low to tell. q_world_radar already holds an inverted mount's 180 deg
+  // roll, so q_world_radar * (cos theta, sin theta, 0) is the world bearing for either mount
+  // (equivalently: theta is negated for an inverted mount in the mount's un-rolled frame).
+  std::optional<double> doa_theta_rad;
+  double doa_coherence = 0.0;            // |sum of cross terms| / sum of their magnitudes, [0, 1]
+  long track_id = -1;
 };
 
 }  // namespace omni

@@ -24,6 +24,8 @@ struct Track {
   long length = 0;                // points ever added
   int missed_lines = 0;           // consecutive lines without a match
   double last_mileage_m = 0.0;
+  int over_speed_fits = 0;        // consecutive fits with |v_D / v_R| > 1
+  bool dynamic = false;           // moving by itself: never mapped while tracked
 };
 
 // Number of line points a fit window spans: the odd number closest to
@@ -31,8 +33,10 @@ struct Track {
 int window_points(const DopplerOptions& options);
 
 // Straight-line fit of range over mileage through the window; the detection is reported at the
-// window's centre point (its pose and stamp; range from the fit). ratio = -slope.
-Detection fit_window(const std::deque<TrackPoint>& window);
+// window's centre point (its pose and stamp; range from the fit). ratio = -slope. The DOA cross
+// terms of the window's peaks are summed into `cross_sum` / `cross_abs_sum` when given.
+Detection fit_window(const std::deque<TrackPoint>& window, std::complex<double>* cross_sum = nullptr,
+                     double* cross_abs_sum = nullptr);
 
 // True if a peak of the current line may continue a track whose head is `head`, after
 // `travel_m` of radar travel (LocSearchArea and ValueSearchArea, thesis eq. 4.7-4.8).

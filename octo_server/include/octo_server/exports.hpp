@@ -46,6 +46,14 @@ void export_slice(const SliceGrid& grid, const std::filesystem::path& pgm_path,
 // Pretty-printed JSON (2-space indent, trailing newline).
 void export_report(const nlohmann::json& report, const std::filesystem::path& path);
 
+// The exact bytes export_bt, export_ot, export_pcd and export_slice write, for serving over
+// HTTP without touching the disk. `image_name` is the `image:` entry of the slice YAML.
+std::string bt_bytes(const octomap::OcTree& tree);
+std::string ot_bytes(const octomap::OcTree& tree);
+std::string pcd_bytes(const RadarMap& map);
+std::string slice_pgm_bytes(const SliceGrid& grid);
+std::string slice_yaml_text(const SliceGrid& grid, const std::string& image_name, const MapOptions& options);
+
 // Writes PREFIX.bt, PREFIX.ot, PREFIX.pcd, PREFIX_slice.pgm, PREFIX_slice.yaml and
 // PREFIX_report.json. Checks the thresholds (std::invalid_argument) and the directory
 // (ExportError) before the first file; on a failure no temporary file remains (files already

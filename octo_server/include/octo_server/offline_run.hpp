@@ -1,6 +1,7 @@
 #pragma once
 // One offline run: drain a source through the pipeline into the map, then build the slice,
-// the quality figures (when the source knows the truth) and the report.
+// the quality figures (when the source knows the truth), the comparison with a lidar map (when
+// the source has one) and the report (with the source's own counters and warnings).
 
 #include <atomic>
 #include <optional>
@@ -8,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "octo_server/lidar_compare.hpp"
 #include "octo_server/pipeline.hpp"
 #include "octo_server/progress.hpp"
 #include "octo_server/quality.hpp"
@@ -21,11 +23,13 @@ struct RunControls {
   const std::atomic<bool>* stop = nullptr;   // set from a signal handler: stop reading, keep the map
   ProgressLine* progress = nullptr;
   std::string config_file;                   // for the report
+  PipelineObserver* observer = nullptr;      // sees the pipeline's lines and detections (figures)
 };
 
 struct RunResult {
   SliceGrid slice;
   std::optional<Quality> quality;
+  std::optional<LidarComparison> lidar;  // when the source has a lidar map (a bag's /map)
   nlohmann::json report;
   bool interrupted = false;
 };

@@ -5,7 +5,10 @@
 #include <optional>
 #include <vector>
 
+#include "cone_projection/sample_split.hpp"
+#include "cone_projection/side2d.hpp"
 #include "doppler/binning.hpp"
+#include "doppler/interference.hpp"
 #include "doppler/peak_gradient.hpp"
 #include "octo_server/app_config.hpp"
 #include "octo_server/radar_map.hpp"
@@ -14,12 +17,14 @@ namespace omni {
 
 struct PipelineStats {
   long frames = 0;
+  long interfered_sweeps = 0;  // skipped: noise floor jumped (interference burst)
   long detections = 0;       // matched peaks with |v_D / v_R| <= 1
   long mapped = 0;           // detections projected into the map
   long rejected_fov = 0;     // projected outside the azimuth field of view
   long rejected_side = 0;    // side could not be decided (boresight along the velocity)
   long rejected_motion = 0;  // no horizontal radar motion
   long voxel_updates = 0;
+  long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides from the DOA
   PeakGradientStats doppler;
 };
 
@@ -52,12 +57,18 @@ class MappingPipeline {
 
  private:
   void map_line(RangeLine line);
+  // World points (with evidence weights) of one detection for the configured geometry.
+  std::vector<WeightedPoint> project(const Detection& detection);
+  void count_reject(ProjectionReject reject);
+  // Angle-sensitivity factor f_a for a detection mapped at p_world (1 without a table).
+  double angle_factor(const Detection& detection, const Vec3& p_world) const;
 
   AppConfig config_;
   RadarMap& map_;
   Iso3 T_base_radar_;
   SweepBinner binner_;
   PeakGradientEstimator estimator_;
+  InterferenceGuard interference_;
   PipelineStats stats_;
   PipelineObserver* observer_ = nullptr;
 };

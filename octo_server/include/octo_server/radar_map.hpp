@@ -24,6 +24,12 @@ class RadarMap {
   // Throws std::invalid_argument (naming the map.* key) for values OctoMap cannot use.
   explicit RadarMap(const MapOptions& options);
 
+  // A map continuing `tree` (a saved .ot, see load_map_ot in map_resume.hpp): its nodes and
+  // log-odds as they are, the sensor model and thresholds from options. Intensities start empty
+  // (.ot files do not hold them). Throws std::invalid_argument (naming map.resolution_m) when the
+  // tree's resolution differs from options.resolution_m, or as the constructor above.
+  RadarMap(const MapOptions& options, const octomap::OcTree& tree);
+
   // Adds weight * logodds(prob_hit) to the voxel holding p_world (OctoMap clamps) and
   // weight * intensity to its intensity mean. Ignored (counted in n_rejected) if weight is not
   // positive and finite, intensity is not finite or p_world lies outside the tree's range.
@@ -47,6 +53,12 @@ class RadarMap {
 
   // Forgets all evidence, intensities and counters; options stay.
   void clear();
+
+  // octomap_server's clear_bbx: every known max-depth voxel whose centre lies in the box
+  // [min_world, max_world] becomes free at the clamping minimum and loses its intensity (pruned
+  // leaves straddling the box are split first). Returns the number of voxels cleared. Throws
+  // std::invalid_argument unless min_world <= max_world component-wise and both are finite.
+  std::size_t clear_box(const Vec3& min_world, const Vec3& max_world);
 
  private:
   // Key of p for an update of the given weight, or false (counted) if the update is rejected.

@@ -1,6 +1,7 @@
 #pragma once
 // Opens a frame source from its URI (contract section 8).
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -16,8 +17,16 @@ class SourceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// `sim:SCENE.yaml` runs the built-in simulator. Other schemes of the contract (bag:, usb, tcp:)
-// and unknown schemes throw SourceError naming the URI and the schemes this build supports.
-std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& config);
+// Receives the lines a live source reports while it runs (the usb kit: configured with its RIC
+// read-back, glitches, lost and reconnected). Called from the source's thread; must not throw.
+using SourceLog = std::function<void(const std::string&)>;
+
+// `sim:SCENE.yaml` runs the built-in simulator. `bag:FILE.bag` reads a ROS bag in the thesis
+// layout (bag_source.hpp; a bag without the radar or odometry topic is a SourceError naming the
+// topic and listing the bag's). `usb[:SERIAL]` opens and configures the RIC60A kit (usb_source.hpp)
+// and takes its poses from source.poses (--poses); a kit that cannot be opened is a SourceError
+// saying why (not found, busy, no permission with the udev rule). Unknown schemes throw
+// SourceError naming the URI and the schemes this build supports.
+std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& config, const SourceLog& log = {});
 
 }  // namespace omni

@@ -4,7 +4,16 @@
 // Reflecting point: walls only at the specular point, the foot of the perpendicular from the
 // radar onto the wall line when it lies within the segment; cylinders and bars at the point of
 // their circle nearest the radar; points at themselves. Vertical objects reflect back only
-// horizontally, so the point's height is the radar height clamped to [z_min_m, z_max_m].
+// horizontally, so the point's height is the radar height clamped to [z_min_m, z_max_m]. This
+// holds for any sensor attitude: a vertical surface's normal is horizontal, so its monostatic
+// specular point does not move when the radar pitches or rolls; the attitude only changes where
+// the point lies in the beam. A radar above or below the object's extent sees its end edge (the
+// clamped height) along a slanted line of sight, with the side's strength.
+//
+// Angles are in the sensor frame of the true T_world_radar (the mount's yaw, pitch, roll and
+// `inverted` included): azimuth = atan2(q_y, q_x), elevation = atan2(q_z, |q_xy|) for the line of
+// sight q, so a radar pitched down by p sees a target level with it at elevation +p, and one
+// flying above a point reflector sees it at negative elevation.
 // Amplitude (volts, peak of the range profile):
 //   wall        echo_scale_v * kWallEchoScale_m * reflectivity * gain / R          (plane: 1/R)
 //   cylinder    echo_scale_v * kCylinderEchoScale * sqrt(radius_m) * reflectivity * gain / R^2
@@ -13,7 +22,8 @@
 // gain is the fan beam's (beam_gain). No echo behind the sensor (|azimuth| >= 90 deg), beyond
 // max_range_m, or from inside a cylinder. Not modelled: multipath, second-bounce ghosts,
 // diffuse scattering off walls away from the specular point, echoes from behind a penetrated
-// object's far side (e.g. the back of a bottle).
+// object's far side (e.g. the back of a bottle), the weaker diffraction off an end edge, the
+// floor or ground as a reflector.
 
 #include <optional>
 #include <vector>

@@ -31,11 +31,22 @@ struct GroundTruth {
   std::vector<Vec2> seen_surface_xy;
   double surface_cell_m = 0.0;
   // True radar poses T_world_radar along the run (one at least every centimetre of radar travel
-  // and every degree of turn), for the observed region and plots.
+  // and every degree of turn), for the observed region and plots. Sensor 0 of a multi-sensor body.
   std::vector<Iso3> radar_path;
+  // 3D: the seen surface points with their world height (the reflecting point of each echo),
+  // deduplicated per cube of surface_cell_m; every sensor's echoes. seen_surface_xy holds the
+  // same points projected (deduplicated per square).
+  std::vector<Vec3> seen_surface_xyz;
+  // The path of every sensor, index = Frame::sensor_index, each sampled like radar_path;
+  // radar_paths[0] equals radar_path.
+  std::vector<std::vector<Iso3>> radar_paths;
 };
 
 // Distance from p to the object's surface in the xy plane (0 inside a cylinder or on a wall).
 double distance_to_surface_xy(const TruthObject& object, const Vec2& p);
+
+// Distance in 3D from p to the object as a solid (a cylinder or wall extruded over
+// [z_min_m, z_max_m], a point at its height): 0 inside or on it.
+double distance_to_surface_xyz(const TruthObject& object, const Vec3& p);
 
 }  // namespace omni

@@ -13,11 +13,13 @@ struct Pose2 {
   double yaw_rad = 0.0;  // counter-clockwise from world +x
 };
 
-// Time derivative of a Pose2: world-frame linear velocity and yaw rate.
+// Time derivative of a Pose2: world-frame linear velocity and yaw rate, plus the vertical speed
+// of a 3D (drone) trajectory, 0 for ground robots.
 struct Twist2 {
   double vx_mps = 0.0;
   double vy_mps = 0.0;
   double yaw_rate_rps = 0.0;
+  double vz_mps = 0.0;
 };
 
 // Angle wrapped into (-pi, pi].
@@ -45,6 +47,13 @@ inline Iso3 to_iso3(const Pose2& p) {
   Iso3 T = Iso3::Identity();
   T.translation() = Vec3(p.x_m, p.y_m, 0.0);
   T.linear() = Eigen::AngleAxisd(p.yaw_rad, Vec3::UnitZ()).toRotationMatrix();
+  return T;
+}
+
+// The planar pose lifted to height z_m (world z): the T_world_base of a level 3D body.
+inline Iso3 to_iso3(const Pose2& p, double z_m) {
+  Iso3 T = to_iso3(p);
+  T.translation().z() = z_m;
   return T;
 }
 

@@ -13,15 +13,28 @@
 //        z_min_m: 0.0, z_max_m: 2.0, material: glass}
 //     - {type: point, name: reflector, x: 2.0, y: 1.0, z: 0.2, rcs_m2: 0.01}
 //   trajectory:                          # required
-//     start: {x: 0.0, y: 0.0, yaw_deg: 0.0}                  # optional, each key defaults to 0
+//     start: {x: 0.0, y: 0.0, z: 0.0, yaw_deg: 0.0}          # optional, each key defaults to 0
 //     segments:                                              # required, at least one
 //       - {type: straight, length_m: 3.0, speed_mps: 0.2}
 //       - {type: arc, radius_m: 1.0, angle_deg: 90, speed_mps: 0.2}  # positive = left turn
 //       - {type: turn, angle_deg: 180, rate_deg_s: 30}               # turn on the spot
+//       - {type: straight, length_m: 3.0, speed_mps: 0.4, climb_mps: 0.1}  # 3D: climbs
+//       - {type: arc, radius_m: 1.0, angle_deg: 90, speed_mps: 0.3, dz_m: -0.5}  # descends
+//       - {type: climb, dz_m: 0.6, speed_mps: 0.3}            # vertical only (drones)
+//       - {type: hover, duration_s: 2.0}                      # stands still
 //   odometry_noise: {translation_per_m: 0.005, yaw_deg_per_m: 0.2}  # optional random walk
 //   radar_mount: {x: 0.1, y: 0.0, z: 0.15, roll_deg: 0, pitch_deg: 0, yaw_deg: 90,
 //                 inverted: false}       # optional (keys default to 0 / false); absent -> the
-//                                        # configuration's mount is used
+//                                        # configuration's mount is used (sensor 0)
+//   radar_mounts:                        # optional, instead of radar_mount: the true mount of
+//     - {y: 0.1, yaw_deg: 90}            # every radar on the body, in sensor_index order; the
+//     - {y: -0.1, yaw_deg: -90}          # configuration must describe as many sensors
+//
+// Trajectory: straight, arc and turn take an optional vertical motion, climb_mps (m/s, up
+// positive) or dz_m (height change over the segment), not both; length_m, speed_mps and radius_m
+// are horizontal, so climbing never changes a segment's duration. climb: dz_m (non-zero) at
+// speed_mps (> 0); hover: duration_s (> 0). Heights are base_footprint's world z; old scenes
+// without z stay on the floor (z = 0).
 //
 // Object keys: name (optional, default "<type>_<index>"); material (optional, default metal;
 // one of materials.hpp); cylinder / bar: x, y, radius_m (> 0), z_max_m, optional z_min_m
@@ -60,6 +73,7 @@ struct Scene {
   TrajectorySpec trajectory;
   std::optional<OdometryNoise> odometry_noise;
   std::optional<RadarMount> radar_mount;  // overrides the configuration's mount when set
+  std::vector<RadarMount> radar_mounts;   // when non-empty: overrides every sensor's mount
 };
 
 // A scene file that cannot be used; the message names the file and the key path, e.g.

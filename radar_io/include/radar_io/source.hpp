@@ -3,8 +3,12 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "radar_io/ground_truth.hpp"
+#include "radar_io/occupancy_grid.hpp"
+#include "radar_io/record_sink.hpp"
 #include "radar_io/types.hpp"
 
 namespace omni {
@@ -22,6 +26,16 @@ class Source {
   virtual const GroundTruth* truth() const { return nullptr; }
   // Human-readable description, e.g. "sim:config/scenes/side_cans.yaml".
   virtual std::string describe() const = 0;
+  // A map of the same world from another sensor (a bag's lidar /map), when the source has one.
+  virtual const OccupancyGrid* reference_map() const { return nullptr; }
+  // Named counts of what the source read, skipped and rejected so far, for the run report.
+  virtual std::vector<std::pair<std::string, double>> counters() const { return {}; }
+  // Problems met so far that did not stop the stream (a truncated bag, skipped messages), as
+  // sentences for the log and the report.
+  virtual std::vector<std::string> warnings() const { return {}; }
+  // Hands the raw radar messages and poses to `sink` (not owned; nullptr detaches) from now on,
+  // for recording; false when this source has no raw messages to give (nothing is recorded).
+  virtual bool attach_recorder(RecordSink* /*sink*/) { return false; }
 };
 
 }  // namespace omni

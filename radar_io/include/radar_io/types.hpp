@@ -34,9 +34,14 @@ struct RadarParams {
 // Complex range profiles of one sweep: bin k lies at range k * bin_m. A tone of complex amplitude
 // A volts shows as a peak of magnitude |A| (spectra are normalised by the window sum).
 // The rising half holds f_R - f_D, the falling half f_R + f_D (read at negative frequency).
+// Third receiver (thesis figure 3.3b, simulator option sim.receivers = 3): Rx3 sits rx_spacing_m
+// along the sensor's +z, so arg(S1 conj(S3)) = 2 pi d sin(elevation) / lambda with elevation
+// positive towards the sensor's +z (as arg(S1 conj(S2)) = 2 pi d u_y / lambda for Rx2, u_y the
+// line of sight's direction cosine along +y).
 struct RangeProfile {
   double bin_m = 0.0;
   std::vector<cfloat> rx1_up, rx2_up, rx1_down, rx2_down;
+  std::vector<cfloat> rx3_up, rx3_down;  // empty unless the sensor has a third receiver
 
   int size() const { return static_cast<int>(rx1_up.size()); }
 };

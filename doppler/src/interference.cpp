@@ -1,0 +1,37 @@
+#include "doppler/interference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace omni {
+
+double sweep_noise_floor(const RangeProfile& profile, int first_bin) {
+  thread_local std::vector<float> values;
+  values.clear();
+  for (const auto* spectrum : {&profile.rx1_up, &profile.rx2_up, &profile.rx1_down, &profile.rx2_down})
+    for (std::size_t k = static_cast<std::size_t>(std::max(0, first_bin)); k < spectrum->size(); ++k)
+      values.push_back(std::abs((*spectrum)[k]));
+  if (values.empty()) return 0.0;
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+bool InterferenceGuard::flag(const RangeProfile& profile, int first_bin) {
+  const double floor = sweep_noise_floor(profile, first_bin);
+  if (history_.size() >= 5) {
+    std::vector<double> sorted(history_.begin(), history_.end());
+    const auto mid = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+    std::nth_element(sorted.begin(), mid, sorted.end());
+    if (floor > *mid * std::pow(10.0, options_.jump_db / 20.0)) {
+      ++flagged_;
+      return true;
+    }
+  }
+  history_.push_back(floor);
+  if (static_cast<int>(history_.size()) > options_.history_sweeps) history_.pop_front();
+  return false;
+}
+
+}  // namespace omni

@@ -1,0 +1,65 @@
+#include "octo_server/live_queue.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace omni {
+
+FrameQueue::FrameQueue(std::size_t capacity) : capacity_(capacity) {
+  if (capacity < 1) throw std::invalid_argument("live.queue_frames must be at least 1");
+}
+
+bool FrameQueue::push(QueuedFrame item, bool drop_oldest) {
+  {
+    std::unique_lock lock(mutex_);
+    if (!drop_oldest) not_full_.wait(lock, [&] { return closed_ || items_.size() < capacity_; });
+    if (closed_) return false;
+    while (items_.size() >= capacity_) {
+      items_.pop_front();
+      ++dropped_;
+    }
+    items_.push_back(std::move(item));
+    high_water_ = std::max(high_water_, items_.size());
+  }
+  not_empty_.notify_one();
+  return true;
+}
+
+std::optional<QueuedFrame> FrameQueue::pop() {
+  std::optional<QueuedFrame> out;
+  {
+    std::unique_lock lock(mutex_);
+    not_empty_.wait(lock, [&] { return closed_ || !items_.empty(); });
+    if (items_.empty()) return std::nullopt;
+    out = std::move(items_.front());
+    items_.pop_front();
+  }
+  not_full_.notify_one();
+  return out;
+}
+
+void FrameQueue::close() {
+  {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+  }
+  not_empty_.notify_all();
+  not_full_.notify_all();
+}
+
+std::size_t FrameQueue::depth() const {
+  std::lock_guard lock(mutex_);
+  return items_.size();
+}
+
+long FrameQueue::dropped() const {
+  std::lock_guard lock(mutex_);
+  return dropped_;
+}
+
+std::size_t FrameQueue::high_water() const {
+  std::lock_guard lock(mutex_);
+  return high_water_;
+}
+
+}  // namespace omni

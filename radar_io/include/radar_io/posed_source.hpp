@@ -1,0 +1,49 @@
+#pragma once
+// A Source from a pose-less sweep feed (the USB kit) and a pose input (`--poses URI`): each sweep,
+// stamped on arrival with the host clock, waits for the poses around its stamp and gets the
+// interpolated one (pose_stream.hpp). Sweeps no pose matches are dropped and counted.
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "radar_io/live_source.hpp"
+#include "radar_io/pose_input.hpp"
+#include "radar_io/pose_stream.hpp"
+#include "radar_io/sweep_feed.hpp"
+
+namespace omni {
+
+class PosedSource : public LiveSource {
+ public:
+  // Starts the pose input on `poses_uri` (throws like PoseInput). Throws std::invalid_argument
+  // for an empty feed.
+  PosedSource(std::unique_ptr<SweepFeed> feed, const std::string& poses_uri, PoseMatchOptions match);
+  ~PosedSource() override;
+
+  // The next sweep with its pose T_world_base (the pose stream's frame is the world).
+  std::optional<Frame> next() override;
+  double data_seconds() const override;
+  // "usb:RDK00042 + poses tcp:127.0.0.1:7000".
+  std::string describe() const override;
+  void interrupt() override;
+  // The feed's counters plus the pose input's and the matching's: "sweeps_before_first_pose",
+  // "sweeps_in_pose_gap", "sweeps_pose_timeout" (their sum is sweeps_without_pose).
+  LinkStatus link_status() const override;
+
+  // The pose input's UDP port (tests bind port 0).
+  std::uint16_t pose_udp_port() const { return input_->udp_port(); }
+
+ private:
+  std::unique_ptr<SweepFeed> feed_;
+  PoseStream poses_;
+  std::unique_ptr<PoseInput> input_;
+  std::atomic<bool> stop_{false};
+  mutable std::mutex mutex_;  // guards the counters below
+  long before_first_ = 0, in_gap_ = 0, timed_out_ = 0;
+  double first_stamp_s_ = 0.0, last_stamp_s_ = 0.0;
+  bool any_ = false;
+};
+
+}  // namespace omni

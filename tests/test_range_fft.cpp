@@ -1,0 +1,207 @@
+// Range transforms: the reference against the RangeProfile convention, tones, resolution and
+// DOA through the whole raw chain (bits -> profile), and fast-vs-reference agreement.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "radar_io/profile_render.hpp"
+#include "radar_io/range_axis.hpp"
+#include "radar_io/range_fft_fast.hpp"
+#include "radar_io/range_fft_full.hpp"
+#include "raw_chain_helpers.hpp"
+
+namespace omni {
+namespace {
+
+using namespace testing_raw;
+
+SimOptions quiet_sim(double noise_v = 0.002) {
+  SimOptions sim;
+  sim.noise_v = noise_v;
+  return sim;
+}
+
+TEST(RangeFftFull, ToneReadsAsTheProfileConventionInBothHalves) {
+  // A tone of complex amplitude A, phase referred to the half's centre, at fractional bin k0
+  // must read A * blackman_kernel(k - k0) (real kernel: the convention of profile_render.hpp).
+  const long n = 4000;
+  const int bins = 120;
+  const double k0 = 37.3;
+  const std::complex<double> a = std::polar(0.5, 0.7);
+  SweepSamples s;
+  s.samples_per_half = n;
+  s.rx1.resize(2 * n);
+  s.rx2.resize(2 * n);
+  const double c = 0.5 * (n - 1);
+  for (long i = 0; i < n; ++i) {
+    const double ph = 2.0 * M_PI * k0 * (static_cast<double>(i) - c) / n;
+    const std::complex<double> up = a * std::polar(1.0, ph), down = a * std::polar(1.0, -ph);
+    s.rx1[static_cast<std::size_t>(i)] = cfloat(static_cast<float>(up.real()), static_cast<float>(up.imag()));
+    s.rx1[static_cast<std::size_t>(n + i)] = cfloat(static_cast<float>(down.real()), static_cast<float>(down.imag()));
+  }
+  s.rx2 = s.rx1;
+  FullRangeFft fft(n, bins);
+  RangeProfile p;
+  fft.transform(s, p);
+  ASSERT_EQ(p.size(), bins);
+  for (int k = 20; k < 55; ++k) {
+    const std::complex<double> expected = a * blackman_kernel(k - k0);
+    EXPECT_NEAR(std::abs(std::complex<double>(p.rx1_up[static_cast<std::size_t>(k)]) - expected), 0.0, 2e-4) << k;
+    EXPECT_NEAR(std::abs(std::complex<double>(p.rx1_down[static_cast<std::size_t>(k)]) - expected), 0.0, 2e-4) << k;
+  }
+}
+
+TEST(RangeFft, RangeAxisOfTheDefaultSweep) {
+  const RadarParams params;
+  const RadarEcho echo = render({}, params, quiet_sim());
+  for (RangeFftMode mode : {RangeFftMode::Fast, RangeFftMode::Full}) {
+    const RangeProfile p = transform(echo, params, mode);
+    EXPECT_NEAR(p.bin_m, params.range_resolution_m(), 1e-12);
+    EXPECT_EQ(p.size(), params.n_range_bins());
+    EXPECT_EQ(p.rx2_down.size(), p.rx1_up.size());
+  }
+  const FastRangeFft fast(62500, params.n_range_bins());
+  EXPECT_EQ(fast.design().fft_size, 500);  // 62500 / 500 = 125 samples per output, exactly
+  EXPECT_DOUBLE_EQ(fast.design().decimation, 125.0);
+}
+
+TEST(RangeFft, FastFallsBackToFullWhenTheBandIsTooWide) {
+  // 2 ms sweeps: 4 m lies at 187 kHz, beyond fs / 256; at 4 ms 94 kHz is within.
+  EXPECT_FALSE(FastRangeFft::applicable(25000, 188));
+  EXPECT_TRUE(FastRangeFft::applicable(50000, 188));
+  RadarParams params;
+  RangeProcessor processor(params, RangeFftOptions{RangeFftMode::Fast});
+  EXPECT_EQ(processor.mode_for(25000, 188), RangeFftMode::Full);
+  EXPECT_EQ(processor.mode_for(62500, 188), RangeFftMode::Fast);
+  EXPECT_THROW(FastRangeFft(25000, 188), std::invalid_argument);
+}
+
+TEST(RangeFft, SingleToneLandsWithinAQuarterBinInBothHalves) {
+  const RadarParams params;
+  const double lambda = params.wavelength_m(), bin = params.range_resolution_m();
+  for (double range : {0.52, 1.2345, 2.71, 3.9}) {
+    for (double v : {0.0, 0.35}) {
+      const RadarEcho echo = render({echo_at(range, 0.05, 10.0, v)}, params, quiet_sim());
+      const double k_doppler = 2.0 * v / lambda * 0.5 * params.t_sweep_s;  // f_D T_d
+      for (RangeFftMode mode : {RangeFftMode::Fast, RangeFftMode::Full}) {
+        const RangeProfile p = transform(echo, params, mode);
+        const double k_up = range / bin - k_doppler, k_down = range / bin + k_doppler;
+        const auto up = peak_near(p.rx1_up, p.rx2_up, k_up);
+        const auto down = peak_near(p.rx1_down, p.rx2_down, k_down);
+        ASSERT_TRUE(up && down) << range;
+        EXPECT_NEAR(up->bin, k_up, 0.25) << range << " m, " << v << " m/s";
+        EXPECT_NEAR(down->bin, k_down, 0.25) << range << " m, " << v << " m/s";
+        EXPECT_NEAR(up->height, 0.05, 0.05 * 0.12) << range;  // within 1 dB
+      }
+    }
+  }
+}
+
+TEST(RangeFft, TwoTargetsTwoBinsApartAreResolved) {
+  // Two equal echoes 2 bins apart whose carrier phases differ by pi/2 (2 bins plus 0.27 mm).
+  // A Blackman window's -6 dB main lobe is 2.3 bins wide: in-phase targets this close merge,
+  // quadrature ones show two maxima with a dip between.
+  const RadarParams params;
+  const double bin = params.range_resolution_m(), lambda = params.wavelength_m();
+  const double r1 = 60 * bin;
+  const double carrier_step = std::remainder(4.0 * M_PI * 2 * bin / lambda, 2.0 * M_PI);
+  const double r2 = r1 + 2 * bin + (M_PI / 2 - carrier_step) * lambda / (4.0 * M_PI);
+  const RadarEcho echo = render({echo_at(r1, 0.1), echo_at(r2, 0.1)}, params, quiet_sim());
+  for (RangeFftMode mode : {RangeFftMode::Fast, RangeFftMode::Full}) {
+    const RangeProfile p = transform(echo, params, mode);
+    for (const auto* s : {&p.rx1_up, &p.rx1_down}) {
+      const auto m = [&](int k) { return std::abs((*s)[static_cast<std::size_t>(k)]); };
+      EXPECT_GT(m(60), m(59));
+      EXPECT_GT(m(60), m(61) * 1.1f);
+      EXPECT_GT(m(62), m(61) * 1.1f);
+      EXPECT_GT(m(62), m(63));
+    }
+  }
+}
+
+TEST(RangeFft, DoaPhaseSignAndValueForKnownAngles) {
+  // Contract section 5: dphi = arg(S1 conj(S2)) = 2 pi d sin(theta) / lambda, theta > 0
+  // towards the sensor's +y. No thermal noise: at 34 dB SNR it alone would scatter dphi by
+  // 0.03 rad.
+  const RadarParams params;
+  const double bin = params.range_resolution_m();
+  for (double az_deg : {-60.0, -25.0, 0.0, 15.0, 45.0, 70.0}) {
+    const RadarEcho echo = render({echo_at(1.5, 0.1, az_deg)}, params, quiet_sim(0.0));
+    const double expected = 2.0 * M_PI * params.rx_spacing_m * std::sin(az_deg * M_PI / 180.0) / params.wavelength_m();
+    for (RangeFftMode mode : {RangeFftMode::Fast, RangeFftMode::Full}) {
+      const RangeProfile p = transform(echo, params, mode);
+      for (bool falling : {false, true}) {
+        const auto pk = falling ? peak_near(p.rx1_down, p.rx2_down, 1.5 / bin) : peak_near(p.rx1_up, p.rx2_up, 1.5 / bin);
+        ASSERT_TRUE(pk);
+        EXPECT_NEAR(wrap_rad(pk->dphi - expected), 0.0, 0.02) << az_deg << " deg";
+        const double theta_deg = std::asin(params.wavelength_m() * pk->dphi / (2.0 * M_PI * params.rx_spacing_m)) * 180.0 / M_PI;
+        EXPECT_NEAR(theta_deg, az_deg, 1.0);
+        if (az_deg != 0.0) {
+          EXPECT_EQ(pk->dphi > 0.0, az_deg > 0.0);
+        }
+      }
+    }
+  }
+}
+
+TEST(RangeFft, FastAgreesWithTheReferenceOverRangesAndSnrs) {
+  // Item 3 of the issue: within 0.1 bin, 0.5 dB and 0.02 rad (Rx1-Rx2 phase) for targets above
+  // 20 dB SNR (peak over noise_v per bin) up to max_range, on the same packed words.
+  const RadarParams params;
+  const double bin = params.range_resolution_m();
+  const SimOptions sim = quiet_sim(0.002);
+  double worst_bin = 0.0, worst_db = 0.0, worst_rad = 0.0;
+  int cases = 0;
+  std::uint64_t seed = 10;
+  for (double snr_db : {20.0, 30.0, 45.0}) {
+    for (double range = 0.37; range < params.max_range_m; range += 0.29) {
+      const double amplitude = sim.noise_v * std::pow(10.0, snr_db / 20.0);
+      const double az = -50.0 + 9.0 * cases;
+      const RadarEcho echo = render({echo_at(range, amplitude, std::fmod(az, 70.0), 0.2)}, params, sim, ++seed);
+      const RangeProfile fast = transform(echo, params, RangeFftMode::Fast);
+      const RangeProfile full = transform(echo, params, RangeFftMode::Full);
+      for (bool falling : {false, true}) {
+        const auto& f1 = falling ? fast.rx1_down : fast.rx1_up;
+        const auto& f2 = falling ? fast.rx2_down : fast.rx2_up;
+        const auto& r1 = falling ? full.rx1_down : full.rx1_up;
+        const auto& r2 = falling ? full.rx2_down : full.rx2_up;
+        const auto pf = peak_near(f1, f2, range / bin), pr = peak_near(r1, r2, range / bin);
+        ASSERT_TRUE(pf && pr) << range;
+        worst_bin = std::max(worst_bin, std::abs(pf->bin - pr->bin));
+        worst_db = std::max(worst_db, std::abs(20.0 * std::log10(pf->height / pr->height)));
+        // Phase difference at the reference's maximum bin in both.
+        const auto k = static_cast<std::size_t>(std::lround(pr->bin));
+        const double dphi_fast = std::arg(f1[k] * std::conj(f2[k])), dphi_full = std::arg(r1[k] * std::conj(r2[k]));
+        worst_rad = std::max(worst_rad, std::abs(wrap_rad(dphi_fast - dphi_full)));
+      }
+      ++cases;
+    }
+  }
+  std::printf("fast vs full over %d sweeps: max |d bin| %.4f, max |d height| %.3f dB, max |d dphi| %.4f rad\n",
+              cases, worst_bin, worst_db, worst_rad);
+  RecordProperty("max_bin_difference", std::to_string(worst_bin));
+  RecordProperty("max_height_difference_db", std::to_string(worst_db));
+  RecordProperty("max_phase_difference_rad", std::to_string(worst_rad));
+  EXPECT_LT(worst_bin, 0.1);
+  EXPECT_LT(worst_db, 0.5);
+  EXPECT_LT(worst_rad, 0.02);
+}
+
+TEST(RangeFft, FastMatchesTheReferenceBinByBinOnACleanSweep) {
+  // Without thermal noise, every kept bin of the fast path (beyond the crosstalk's skirt) lies
+  // within 1% of the strongest echo of the reference.
+  const RadarParams params;
+  const RadarEcho echo = render({echo_at(0.8, 0.2, 20.0), echo_at(2.2, 0.05, -30.0, 0.1), echo_at(3.7, 0.03)},
+                                params, quiet_sim(0.0));
+  const RangeProfile fast = transform(echo, params, RangeFftMode::Fast);
+  const RangeProfile full = transform(echo, params, RangeFftMode::Full);
+  double worst = 0.0;
+  for (int k = 8; k < full.size(); ++k)
+    for (auto member : {&RangeProfile::rx1_up, &RangeProfile::rx2_up, &RangeProfile::rx1_down, &RangeProfile::rx2_down})
+      worst = std::max(worst, static_cast<double>(std::abs((fast.*member)[static_cast<std::size_t>(k)] - (full.*member)[static_cast<std::size_t>(k)])));
+  EXPECT_LT(worst, 0.002) << "largest bin difference " << worst << " V";
+}
+
+}  // namespace
+}  // namespace omni
