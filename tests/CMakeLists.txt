@@ -106,3 +106,7 @@ endif()
 radar_add_test(test_raw_end_to_end
   SOURCES test_raw_end_to_end.cpp
   LIBS octo_server_lib)
+# Every geometry on its shipped scene: forward2d sides, ring3d, two-sensor, free space on/off.
+radar_add_test(test_geometry_scenes
+  SOURCES test_geometry_scenes.cpp
+  LIBS octo_server_lib)

@@ -32,6 +32,7 @@ TEST(EndToEnd, DefaultSceneMeetsTheQualityFloors) {
   ASSERT_TRUE(r.quality);
   const Quality& q = *r.quality;
   EXPECT_GE(q.precision, 0.8);
+  EXPECT_GE(q.f1, 0.92);  // F1 0.929 before DOA, fit gates and free space (issue 5: no worse)
   int cans = 0;
   for (const ObjectQuality& o : q.objects) {
     if (o.kind == ObjectKind::Cylinder && o.name.rfind("can", 0) == 0) {

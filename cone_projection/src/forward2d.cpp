@@ -16,8 +16,8 @@ Forward2dResult project_forward2d(const Detection& detection, PathSide side, con
   }
   const Side2dResult left = project_planar(detection, 1, options);
   const Side2dResult right = project_planar(detection, -1, options);
-  if (left.reject == ProjectionReject::NoMotion) {
-    result.reject = ProjectionReject::NoMotion;
+  if (left.reject == ProjectionReject::NoMotion || left.reject == ProjectionReject::Uncertain) {
+    result.reject = left.reject;  // both mirror points share range and angle
     return result;
   }
   for (const Side2dResult* r : {&left, &right}) {

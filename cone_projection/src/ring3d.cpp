@@ -112,11 +112,17 @@ std::vector<AngleInterval> clip_arc_to_fov(const Circle3& circle, const Iso3& T_
 Ring3dResult project_ring3d(const Detection& detection, const ProjectionOptions& options, double resolution_m,
                             std::optional<double> azimuth_doa_rad, std::optional<double> elevation_doa_rad) {
   Ring3dResult result;
+  if (options.max_cross_range_sigma_m > 0.0 &&
+      cross_range_sigma_m(detection.range_m, detection.ratio, detection.ratio_sigma) > options.max_cross_range_sigma_m) {
+    result.reject = ProjectionReject::Uncertain;
+    return result;
+  }
   const Circle3 circle = ring_circle(detection);
   const SensorWindow window = narrow_by_doa(fov_window(options.fov_azimuth_deg, options.fov_elevation_deg),
                                             azimuth_doa_rad, elevation_doa_rad, options.doa_tolerance_deg * kDeg);
   const std::vector<AngleInterval> arc = clip_arc(circle, detection_pose(detection), window);
   result.voxels = arc_voxels(circle, arc, resolution_m);
+  for (const AngleInterval& i : arc) result.arc_length_m += circle.radius * i.length();
   if (result.voxels.empty()) result.reject = ProjectionReject::OutsideFov;
   return result;
 }

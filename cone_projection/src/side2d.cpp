@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace omni {
 namespace {
@@ -29,8 +30,20 @@ int looking_side(const Vec3& v_dir_world, const Eigen::Quaterniond& q_world_rada
   return sin_angle > 0.0 ? 1 : -1;
 }
 
+double cross_range_sigma_m(double range_m, double ratio, double ratio_sigma) {
+  const double sin_alpha = std::sqrt(std::max(0.0, 1.0 - ratio * ratio));
+  if (ratio_sigma <= 0.0) return 0.0;
+  if (sin_alpha <= 0.0) return std::numeric_limits<double>::infinity();
+  return range_m * ratio_sigma / sin_alpha;
+}
+
 Side2dResult project_planar(const Detection& detection, int side, const ProjectionOptions& options) {
   Side2dResult result;
+  if (options.max_cross_range_sigma_m > 0.0 &&
+      cross_range_sigma_m(detection.range_m, detection.ratio, detection.ratio_sigma) > options.max_cross_range_sigma_m) {
+    result.reject = ProjectionReject::Uncertain;
+    return result;
+  }
   const auto v = horizontal_unit(detection.v_dir_world);
   const auto boresight = horizontal_unit(detection.q_world_radar * Vec3::UnitX());
   if (!v || !boresight) {

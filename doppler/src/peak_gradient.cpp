@@ -66,12 +66,16 @@ std::vector<Detection> PeakGradientEstimator::push(const RangeLine& line) {
   if (last_mileage_m_ && line.mileage_m - *last_mileage_m_ < options_.min_line_travel_m) {
     // Standing still: no range change to read; the tracks wait for motion.
     ++stats_.skipped_still;
+    last_peaks_.clear();
+    last_line_moved_ = false;
     return out;
   }
   last_mileage_m_ = line.mileage_m;
   std::vector<Peak> peaks = find_peaks(line, options_);
   attach_doa(line, peaks);
   stats_.peaks += static_cast<long>(peaks.size());
+  last_peaks_ = peaks;
+  last_line_moved_ = true;
 
   std::vector<Candidate> candidates;
   for (std::size_t t = 0; t < tracks_.size(); ++t) {

@@ -41,6 +41,9 @@ Detection fit_window(const std::deque<TrackPoint>& window, std::complex<double>*
 
   Detection d;
   d.fit_rms_m = std::sqrt(sse / sw);
+  // Standard error of the slope: residual variance over the n - 2 degrees of freedom / Sxx.
+  const double sxx_centred = sxx - sx * sx / sw;
+  if (sw > 2.0 && sxx_centred > 0.0) d.ratio_sigma = std::sqrt(sse / (sw - 2.0) / sxx_centred);
   d.stamp_s = centre.stamp_s;
   d.range_m = intercept;
   d.ratio = -slope;

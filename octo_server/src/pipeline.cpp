@@ -3,48 +3,76 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
+#include "cone_projection/forward2d.hpp"
+#include "cone_projection/ring3d.hpp"
 #include "cone_projection/sample_split.hpp"
 #include "cone_projection/side2d.hpp"
 #include "cone_projection/side_choice.hpp"
+#include "cone_projection/two_sensor3d.hpp"
 
 namespace omni {
+namespace {
 
-MappingPipeline::MappingPipeline(const AppConfig& config, RadarMap& map)
-    : config_(config),
-      map_(map),
-      T_base_radar_(config.mount.T_base_radar()),
-      binner_(config.doppler),
-      estimator_(config.doppler, config.radar),
-      interference_(config.doppler.interference) {
+// A pending batch of the other radar older than this is not paired (it is counted unpaired).
+constexpr double kMaxPairAgeS = 1.0;
+
+void add_stats(PeakGradientStats& sum, const PeakGradientStats& s) {
+  sum.lines += s.lines;
+  sum.peaks += s.peaks;
+  sum.matched += s.matched;
+  sum.tracks += s.tracks;
+  sum.rejected_ratio += s.rejected_ratio;
+  sum.rejected_fit += s.rejected_fit;
+  sum.dynamic_tracks += s.dynamic_tracks;
+  sum.suppressed_dynamic += s.suppressed_dynamic;
+  sum.doa_known += s.doa_known;
+  sum.skipped_still += s.skipped_still;
+}
+
+bool is_3d(GeometryMode mode) { return mode == GeometryMode::Ring3d || mode == GeometryMode::TwoSensor3d; }
+
+}  // namespace
+
+MappingPipeline::MappingPipeline(const AppConfig& config, RadarMap& map) : config_(config), map_(map) {
   const AngleCompensation& table = config.doppler.angle_compensation;
   if (table.azimuth_deg.size() != table.factor.size() ||
       !std::is_sorted(table.azimuth_deg.begin(), table.azimuth_deg.end()))
     throw std::invalid_argument(
         "doppler.angle_compensation: azimuth_deg must ascend and have as many entries as factor");
-  const GeometryMode mode = config.geometry.mode;
-  if (mode != GeometryMode::Side2d && mode != GeometryMode::Forward2d) {
-    throw std::invalid_argument(
-        "geometry.mode: only 'side2d' and 'forward2d' are mapped by this build (ring3d and "
-        "two_sensor3d are not available yet)");
+  for (const RadarMount& mount : configured_mounts(config)) {
+    chains_.push_back(SensorChain{mount.T_base_radar(), SweepBinner(config.doppler),
+                                  PeakGradientEstimator(config.doppler, config.radar),
+                                  InterferenceGuard(config.doppler.interference), std::nullopt, std::nullopt});
   }
 }
 
 void MappingPipeline::process(const Frame& frame) {
+  if (frame.sensor_index < 0 || static_cast<std::size_t>(frame.sensor_index) >= chains_.size())
+    throw std::invalid_argument("frame of radar " + std::to_string(frame.sensor_index) + " but geometry.mode " +
+                                "configures " + std::to_string(chains_.size()) + " radar(s)");
   ++stats_.frames;
+  const std::size_t sensor = static_cast<std::size_t>(frame.sensor_index);
+  SensorChain& chain = chains_[sensor];
   const int first_bin = frame.profile.bin_m > 0.0
                             ? static_cast<int>(std::ceil(config_.doppler.d_mute_m / frame.profile.bin_m))
                             : 0;
-  if (interference_.flag(frame.profile, first_bin)) {
+  if (chain.interference.flag(frame.profile, first_bin)) {
     ++stats_.interfered_sweeps;
     return;
   }
-  const Iso3 T_world_radar = frame.T_world_base * T_base_radar_;
-  if (auto line = binner_.push(frame.stamp_s, T_world_radar, frame.profile)) map_line(std::move(*line));
+  const Iso3 T_world_radar = frame.T_world_base * chain.T_base_radar;
+  if (auto line = chain.binner.push(frame.stamp_s, T_world_radar, frame.profile)) map_line(sensor, std::move(*line));
 }
 
 void MappingPipeline::finish() {
-  if (auto line = binner_.flush()) map_line(std::move(*line));
+  for (std::size_t s = 0; s < chains_.size(); ++s)
+    if (auto line = chains_[s].binner.flush()) map_line(s, std::move(*line));
+  for (auto& pending : pending_) {
+    if (pending) stats_.two_sensor_unpaired += static_cast<long>(pending->detections.size());
+    pending.reset();
+  }
 }
 
 double MappingPipeline::angle_factor(const Detection& d, const Vec3& p_world) const {
@@ -61,62 +89,170 @@ void MappingPipeline::count_reject(ProjectionReject reject) {
     case ProjectionReject::OutsideFov: ++stats_.rejected_fov; break;
     case ProjectionReject::AmbiguousSide: ++stats_.rejected_side; break;
     case ProjectionReject::NoMotion: ++stats_.rejected_motion; break;
+    case ProjectionReject::Uncertain: ++stats_.rejected_uncertain; break;
     case ProjectionReject::None: break;
   }
 }
 
-std::vector<WeightedPoint> MappingPipeline::project(const Detection& d) {
-  std::vector<WeightedPoint> points;
-  auto add = [&](const Side2dResult& r, double weight) {
-    if (r.p_world) points.push_back({*r.p_world, weight});
-    return r.reject;
-  };
+std::vector<WeightedPoint> MappingPipeline::project_planar_mode(const Detection& d) {
   if (config_.geometry.mode == GeometryMode::Side2d) {
-    count_reject(add(project_side2d(d, config_.geometry), 1.0));
-    return points;
+    const Side2dResult r = project_side2d(d, config_.geometry);
+    count_reject(r.reject);
+    if (!r.p_world) return {};
+    return {{*r.p_world, 1.0}};
   }
   // forward2d: the side of the path from the DOA.
   const PathSide side = choose_side(d, config_.geometry.side_min_separation_deg);
-  if (side != PathSide::Unknown) {
-    ++(side == PathSide::Left ? stats_.side_left : stats_.side_right);
-    count_reject(add(project_planar(d, static_cast<int>(side), config_.geometry), 1.0));
-    return points;
+  if (side == PathSide::Left) ++stats_.side_left;
+  if (side == PathSide::Right) ++stats_.side_right;
+  if (side == PathSide::Unknown) ++stats_.side_unknown;
+  const std::optional<double> mismatch = doa_mismatch_rad(d, side);
+  if (mismatch && *mismatch > config_.geometry.doa_tolerance_deg * M_PI / 180.0) {
+    ++stats_.rejected_doa;
+    return {};
   }
-  ++stats_.side_unknown;
-  if (config_.geometry.unknown_side == UnknownSide::Skip) {
-    ++stats_.rejected_side;
-    return points;
-  }
-  const ProjectionReject left = add(project_planar(d, 1, config_.geometry), 0.5);
-  const ProjectionReject right = add(project_planar(d, -1, config_.geometry), 0.5);
-  if (points.empty()) count_reject(left != ProjectionReject::None ? left : right);
-  return points;
+  Forward2dResult r = project_forward2d(d, side, config_.geometry);
+  count_reject(r.reject);
+  return std::move(r.points);
 }
 
-void MappingPipeline::map_line(RangeLine line) {
-  if (observer_) observer_->on_line(line);
-  const std::vector<Detection> detections = estimator_.push(line);
-  stats_.detections += static_cast<long>(detections.size());
+void MappingPipeline::add_points(const Detection& d, const std::vector<WeightedPoint>& points) {
+  if (observer_) observer_->on_detection(d, points.empty() ? std::nullopt : std::optional<Vec3>(points.front().p_world));
+  if (points.empty()) return;
+  ++stats_.mapped;
   const double resolution_m = config_.map.resolution_m;
-  for (const Detection& d : detections) {
-    const std::vector<WeightedPoint> points = project(d);
-    if (observer_) observer_->on_detection(d, points.empty() ? std::nullopt : std::optional<Vec3>(points.front().p_world));
-    if (points.empty()) continue;
-    ++stats_.mapped;
-    for (const WeightedPoint& p : points) {
-      const float intensity = static_cast<float>(d.height * angle_factor(d, p.p_world));
-      for (const WeightedPoint& wp : split_sample_xy(p.p_world, resolution_m)) {
-        if (wp.weight <= 0.0) continue;
-        map_.add_evidence(wp.p_world, p.weight * wp.weight, intensity);
-        ++stats_.voxel_updates;
-      }
+  for (const WeightedPoint& p : points) {
+    const float intensity = static_cast<float>(d.height * angle_factor(d, p.p_world));
+    for (const WeightedPoint& wp : split_sample_xy(p.p_world, resolution_m)) {
+      if (wp.weight <= 0.0) continue;
+      map_.add_evidence(wp.p_world, p.weight * wp.weight, intensity);
+      ++stats_.voxel_updates;
     }
   }
 }
 
+void MappingPipeline::map_ring(const Detection& d) {
+  const double resolution_m = config_.map.resolution_m;
+  // Two receivers measure the direction cosine towards the sensor's +y; near zero elevation
+  // (the fan beam) that is the azimuth.
+  const Ring3dResult r = project_ring3d(d, config_.geometry, resolution_m, d.doa_theta_rad, std::nullopt);
+  count_reject(r.reject);
+  if (r.voxels.empty()) {
+    if (observer_) observer_->on_detection(d, std::nullopt);
+    return;
+  }
+  // The reflector sits somewhere on the visible arc: one detection's hit is spread over the
+  // voxels the arc crosses in proportion to the arc length inside each (weights sum to 1), so a
+  // long, uninformative arc adds little anywhere. Rings from different radar positions meet at
+  // the reflector and add up there; map.occupancy_thresh sets how many rings make a voxel
+  // occupied, free space clears the rest.
+  const WeightedVoxel* best = &r.voxels.front();
+  ++stats_.mapped;
+  for (const WeightedVoxel& v : r.voxels) {
+    const Vec3 c = voxel_centre(v.key, resolution_m);
+    map_.add_evidence(c, v.weight, static_cast<float>(d.height * angle_factor(d, c)));
+    ++stats_.voxel_updates;
+    if (v.weight > best->weight) best = &v;
+  }
+  if (observer_) observer_->on_detection(d, voxel_centre(best->key, resolution_m));
+}
+
+void MappingPipeline::map_detections(const std::vector<Detection>& detections) {
+  for (const Detection& d : detections) {
+    if (config_.geometry.mode == GeometryMode::Ring3d)
+      map_ring(d);
+    else
+      add_points(d, project_planar_mode(d));
+  }
+}
+
+void MappingPipeline::map_two_sensor(std::size_t sensor, std::vector<Detection> detections, double stamp_s) {
+  const std::size_t other = 1 - sensor;
+  std::optional<PendingBatch>& mine = pending_[sensor];
+  std::optional<PendingBatch>& theirs = pending_[other];
+  if (theirs && stamp_s - theirs->stamp_s > kMaxPairAgeS) {
+    stats_.two_sensor_unpaired += static_cast<long>(theirs->detections.size());
+    theirs.reset();
+  }
+  if (!theirs) {
+    // Wait for the other radar's next line; an older batch of ours is superseded.
+    if (mine) stats_.two_sensor_unpaired += static_cast<long>(mine->detections.size());
+    mine = PendingBatch{stamp_s, std::move(detections)};
+    return;
+  }
+  const std::vector<Detection>& a = sensor == 0 ? detections : theirs->detections;
+  const std::vector<Detection>& b = sensor == 0 ? theirs->detections : detections;
+  const std::vector<SensorPairing> pairs = associate_two_sensors(a, b, config_.geometry.two_sensor_gap_m);
+  stats_.two_sensor_pairs += static_cast<long>(pairs.size());
+  stats_.two_sensor_unpaired += static_cast<long>(a.size() + b.size() - 2 * pairs.size());
+  for (const SensorPairing& pair : pairs) {
+    const Detection& da = a[pair.index_a];
+    const Detection& db = b[pair.index_b];
+    const TwoSensorResult r = intersect_two_sensors(da, db, config_.geometry, DoaObservation{da.doa_theta_rad, {}},
+                                                    DoaObservation{db.doa_theta_rad, {}});
+    if (r.points.empty()) ++stats_.two_sensor_rejected;
+    add_points(da, r.points);
+  }
+  theirs.reset();
+}
+
+void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) {
+  const ProjectionOptions& g = config_.geometry;
+  const std::optional<Vec3> previous = chain.last_line_p_world;
+  chain.last_line_p_world = line.p_world_radar;
+  if (!g.free_space || !chain.estimator.last_line_moved() || line.bin_m <= 0.0) return;
+  const int n_bins = static_cast<int>(line.magnitude.size());
+  const double resolution_m = config_.map.resolution_m;
+  if (!chain.stencil || chain.stencil->bin_m != line.bin_m || chain.stencil->n_bins != n_bins) {
+    const bool shell = is_3d(g.mode);
+    chain.stencil = build_free_space_stencil(shell ? FreeSpaceShape::Shell3d : FreeSpaceShape::Arc2d, resolution_m,
+                                             line.bin_m, n_bins, config_.doppler.d_mute_m,
+                                             g.free_space_fov_scale * g.fov_azimuth_deg,
+                                             g.free_space_fov_scale * g.fov_elevation_deg,
+                                             shell ? g.free_space_shell_step_voxels : g.free_space_arc_step_voxels);
+  }
+  std::optional<Vec3> keep_normal;
+  if (g.mode == GeometryMode::Side2d) {
+    // side2d maps one side of the path only; the other half of the arc stays unknown.
+    if (!previous || (line.p_world_radar - *previous).norm() < 1e-9) return;
+    const Vec3 v_dir = (line.p_world_radar - *previous).normalized();
+    const int side = looking_side(v_dir, line.q_world_radar, 10.0);
+    keep_normal = side_half_plane_normal(v_dir, side);
+    if (!keep_normal) return;
+  }
+  std::vector<bool> occupied =
+      occupied_bins(chain.estimator.last_peaks(), n_bins, line.bin_m, g.free_space_peak_margin_m);
+  if (g.free_space_extent == FreeSpaceExtent::FirstPeak) {
+    const auto first = std::find(occupied.begin(), occupied.end(), true);
+    std::fill(first, occupied.end(), true);
+  }
+  Iso3 T_world_radar = Iso3::Identity();
+  T_world_radar.linear() = line.q_world_radar.toRotationMatrix();
+  T_world_radar.translation() = line.p_world_radar;
+  for (const WeightedVoxel& v : free_space_misses(*chain.stencil, T_world_radar, occupied, g.free_space_weight, keep_normal)) {
+    map_.add_miss(voxel_centre(v.key, resolution_m), v.weight);
+    ++stats_.free_space_updates;
+  }
+}
+
+void MappingPipeline::map_line(std::size_t sensor, RangeLine line) {
+  if (observer_) observer_->on_line(line);
+  SensorChain& chain = chains_[sensor];
+  std::vector<Detection> detections = chain.estimator.push(line);
+  stats_.detections += static_cast<long>(detections.size());
+  // Misses first: a voxel that this line both frees and hits (voxel edges) keeps the hit.
+  map_free_space(chain, line);
+  if (config_.geometry.mode == GeometryMode::TwoSensor3d) {
+    map_two_sensor(sensor, std::move(detections), line.stamp_s);
+    return;
+  }
+  map_detections(detections);
+}
+
 PipelineStats MappingPipeline::stats() const {
   PipelineStats s = stats_;
-  s.doppler = estimator_.stats();
+  s.doppler = PeakGradientStats{};
+  for (const SensorChain& c : chains_) add_stats(s.doppler, c.estimator.stats());
   return s;
 }
 

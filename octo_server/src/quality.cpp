@@ -181,6 +181,7 @@ nlohmann::json Quality::to_json() const {
           {"recall", recall},
           {"f1", f1},
           {"chamfer_m", chamfer_m},
+          {"position_error_median_m", position_error_median_m},
           {"n_mapped_cells", n_mapped_cells},
           {"n_truth_cells", n_truth_cells},
           {"objects", std::move(objs)}};
@@ -234,6 +235,14 @@ Quality evaluate_quality(const SliceGrid& grid, const GroundTruth& truth, double
     const TruthObject& o = truth.objects[i];
     q.objects.push_back(o.kind == ObjectKind::Wall ? wall_object(i, o, grid, mapped, truth_cells)
                                                    : compact_object(o, grid, mapped));
+  }
+  std::vector<double> errors;
+  for (const ObjectQuality& o : q.objects)
+    if (o.found && o.position_error_m >= 0.0) errors.push_back(o.position_error_m);
+  if (!errors.empty()) {
+    std::sort(errors.begin(), errors.end());
+    const std::size_t n = errors.size();
+    q.position_error_median_m = n % 2 ? errors[n / 2] : 0.5 * (errors[n / 2 - 1] + errors[n / 2]);
   }
   return q;
 }

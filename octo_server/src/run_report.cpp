@@ -53,6 +53,8 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"rejected_outside_fov", stats.rejected_fov},
                       {"rejected_ambiguous_side", stats.rejected_side},
                       {"rejected_no_motion", stats.rejected_motion},
+                      {"rejected_uncertain", stats.rejected_uncertain},
+                      {"rejected_doa_mismatch", stats.rejected_doa},
                       {"voxel_updates", stats.voxel_updates},
                       {"tracks", stats.doppler.tracks},
                       {"dynamic_tracks", stats.doppler.dynamic_tracks},
@@ -60,7 +62,11 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"doa_known", stats.doppler.doa_known},
                       {"side_left", stats.side_left},
                       {"side_right", stats.side_right},
-                      {"side_unknown", stats.side_unknown}};
+                      {"side_unknown", stats.side_unknown},
+                      {"free_space_updates", stats.free_space_updates},
+                      {"two_sensor_pairs", stats.two_sensor_pairs},
+                      {"two_sensor_unpaired", stats.two_sensor_unpaired},
+                      {"two_sensor_rejected", stats.two_sensor_rejected}};
   const double factor = timing.processing_s > 0.0 ? timing.data_s / timing.processing_s : 0.0;
   report["timing"] = {{"data_s", timing.data_s},
                       {"processing_s", timing.processing_s},

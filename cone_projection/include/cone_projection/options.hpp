@@ -8,13 +8,24 @@ enum class GeometryMode { Side2d, Forward2d, Ring3d, TwoSensor3d };
 // forward2d: what to do with a detection whose side the DOA cannot tell.
 enum class UnknownSide { Split, Skip };
 
+// Free space: which empty range bins of a line are free. FirstPeak: only those nearer than the
+// line's first peak (nothing can hide in front of the nearest echo; safe with specular walls,
+// which echo only at normal incidence and would otherwise be carved away from every other
+// view). AllBins: every bin without a peak (the thesis's backward mapping; only for diffuse scenes).
+enum class FreeSpaceExtent { FirstPeak, AllBins };
+
 struct ProjectionOptions {
   GeometryMode mode = GeometryMode::Side2d;
   double fov_azimuth_deg = 80.0;    // half-angle of the azimuth field of view about the boresight
   double fov_elevation_deg = 15.0;  // half-angle in elevation (fan beam: narrow)
+  // Detections whose angle is too poorly conditioned to place (close to the direction of travel,
+  // where alpha = acos(v_D / v_R) is steep) are not mapped: largest cross-range standard error
+  // R * sigma(v_D / v_R) / sin(alpha) accepted, in metres (0 = off).
+  double max_cross_range_sigma_m = 0.05;
 
   // DOA: ring3d narrows its arc to a measured azimuth / elevation +- this; two_sensor3d drops an
-  // intersection candidate whose predicted angle differs from a measured DOA by more.
+  // intersection candidate whose predicted angle differs from a measured DOA by more; forward2d
+  // drops a detection whose Doppler angle lies further than this from its DOA bearing.
   double doa_tolerance_deg = 10.0;
 
   // two_sensor3d (two_sensor3d.hpp)
@@ -26,6 +37,10 @@ struct ProjectionOptions {
   // without a peak are miss evidence on their arc (2D) or shell part (3D).
   bool free_space = false;
   double free_space_weight = 0.2;          // weight of the miss update of one voxel per scan
+  FreeSpaceExtent free_space_extent = FreeSpaceExtent::FirstPeak;
+  // Free space is claimed only inside this fraction of the field of view's half-angles: towards
+  // the FOV edge the antenna gain falls and a weak reflector can go undetected.
+  double free_space_fov_scale = 1.0;
   double free_space_peak_margin_m = 0.03;  // bins within a peak's FWHM / 2 + this are not free
   double free_space_arc_step_voxels = 0.5;    // 2D stencil sample spacing along the arc (voxels)
   double free_space_shell_step_voxels = 4.0;  // 3D spacing on the shell (voxels; moving scans fill in)

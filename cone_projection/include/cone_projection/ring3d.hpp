@@ -52,6 +52,7 @@ std::vector<WeightedVoxel> arc_voxels(const Circle3& circle, const std::vector<A
 
 struct Ring3dResult {
   std::vector<WeightedVoxel> voxels;  // weights sum to 1 when mapped
+  double arc_length_m = 0.0;          // length of the visible (clipped) arc
   ProjectionReject reject = ProjectionReject::None;  // OutsideFov when no part of the arc is visible
 };
 

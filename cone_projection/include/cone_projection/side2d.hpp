@@ -9,7 +9,17 @@
 
 namespace omni {
 
-enum class ProjectionReject { None, NoMotion, AmbiguousSide, OutsideFov };
+enum class ProjectionReject {
+  None,
+  NoMotion,
+  AmbiguousSide,
+  OutsideFov,
+  Uncertain,  // the cross-range standard error exceeds ProjectionOptions::max_cross_range_sigma_m
+};
+
+// Cross-range standard error (m) of a planar or ring point: an error s in v_D / v_R = cos(alpha)
+// moves the point by R s / sin(alpha) across the line of sight. Infinite at alpha = 0 or 180 deg.
+double cross_range_sigma_m(double range_m, double ratio, double ratio_sigma);
 
 struct Side2dResult {
   std::optional<Vec3> p_world;          // mapped point (at the radar's height)

@@ -36,6 +36,10 @@ class PeakGradientEstimator {
 
   const PeakGradientStats& stats() const { return stats_; }
   std::size_t active_tracks() const { return tracks_.size(); }
+  // The peaks of the last line pushed (with their DOA sums); empty when that line was skipped.
+  const std::vector<Peak>& last_peaks() const { return last_peaks_; }
+  // False when the last line was skipped because the radar had not moved since the previous one.
+  bool last_line_moved() const { return last_line_moved_; }
 
  private:
   void extend(Track& track, const TrackPoint& point, std::vector<Detection>& out);
@@ -45,6 +49,8 @@ class PeakGradientEstimator {
   int window_points_;
   std::optional<double> last_mileage_m_;
   std::vector<Track> tracks_;
+  std::vector<Peak> last_peaks_;
+  bool last_line_moved_ = false;
   long next_track_id_ = 0;
   PeakGradientStats stats_;
 };

@@ -10,7 +10,10 @@ struct MapOptions {
   double prob_miss = 0.4;
   double clamp_min = 0.1192;
   double clamp_max = 0.971;
-  double occupancy_thresh = 0.5;
+  // Evidence arrives in fractions of a hit (bilinear splitting over 4 cells, split sides, arcs):
+  // at OctoMap's 0.5 a sliver of one hit would mark a voxel occupied. 0.6 needs about half a
+  // full hit (log-odds 0.41 of 0.85).
+  double occupancy_thresh = 0.6;
   // z band of the 2D navigation slice, in the world frame. Occupied if any occupied voxel in the
   // band, free if observed free, unknown otherwise.
   double slice_z_min_m = 0.0;

@@ -1,10 +1,13 @@
 #pragma once
 // The mapping pipeline: frames -> binned range lines -> peak-gradient detections -> reprojected
-// points -> log-odds evidence in the map. Incremental: only past and present sweeps are used.
+// points, arcs or intersections -> log-odds evidence in the map. One Doppler chain per radar
+// (Frame::sensor_index); incremental: only past and present sweeps are used.
 
+#include <array>
 #include <optional>
 #include <vector>
 
+#include "cone_projection/free_space.hpp"
 #include "cone_projection/sample_split.hpp"
 #include "cone_projection/side2d.hpp"
 #include "doppler/binning.hpp"
@@ -23,9 +26,15 @@ struct PipelineStats {
   long rejected_fov = 0;     // projected outside the azimuth field of view
   long rejected_side = 0;    // side could not be decided (boresight along the velocity)
   long rejected_motion = 0;  // no horizontal radar motion
-  long voxel_updates = 0;
+  long rejected_doa = 0;        // forward2d: Doppler angle and DOA bearing disagree (geometry.doa_tolerance_deg)
+  long rejected_uncertain = 0;  // cross-range error too large (geometry.max_cross_range_sigma_m)
+  long voxel_updates = 0;    // hit updates
   long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides from the DOA
-  PeakGradientStats doppler;
+  long free_space_updates = 0;  // miss updates (geometry.free_space)
+  long two_sensor_pairs = 0;      // two_sensor3d: associated detection pairs
+  long two_sensor_unpaired = 0;   // two_sensor3d: detections without a partner (not mapped)
+  long two_sensor_rejected = 0;   // two_sensor3d: pairs whose intersection was rejected
+  PeakGradientStats doppler;     // summed over the radars
 };
 
 // Optional listener for intermediate results (figures, debugging). Called synchronously from
@@ -35,19 +44,21 @@ class PipelineObserver {
   virtual ~PipelineObserver() = default;
   // A finished range line (binned sweeps), before peak detection.
   virtual void on_line(const RangeLine& line) = 0;
-  // A detection and where it was mapped (nullopt when the projection rejected it).
+  // A detection and where it was mapped (nullopt when the projection rejected it; for arcs the
+  // arc's heaviest voxel).
   virtual void on_detection(const Detection& detection, const std::optional<Vec3>& p_world) = 0;
 };
 
 class MappingPipeline {
  public:
-  // Throws std::invalid_argument naming the key when the configuration asks for a geometry
-  // this build does not map yet.
+  // One chain per configured radar (configured_mounts). Throws std::invalid_argument naming
+  // the key for an inconsistent angle-compensation table.
   MappingPipeline(const AppConfig& config, RadarMap& map);
 
-  // Feeds one sweep with its robot pose.
+  // Feeds one sweep with its robot pose. Throws std::invalid_argument when the frame's
+  // sensor_index has no configured radar.
   void process(const Frame& frame);
-  // Flushes the partially filled last bin into the map.
+  // Flushes the partially filled last bins into the map.
   void finish();
 
   PipelineStats stats() const;
@@ -56,19 +67,36 @@ class MappingPipeline {
   void set_observer(PipelineObserver* observer) { observer_ = observer; }
 
  private:
-  void map_line(RangeLine line);
-  // World points (with evidence weights) of one detection for the configured geometry.
-  std::vector<WeightedPoint> project(const Detection& detection);
+  struct SensorChain {
+    Iso3 T_base_radar;
+    SweepBinner binner;
+    PeakGradientEstimator estimator;
+    InterferenceGuard interference;
+    std::optional<FreeSpaceStencil> stencil;
+    std::optional<Vec3> last_line_p_world;  // for the travel direction of free space
+  };
+  // two_sensor3d: the latest detections of one radar still waiting for the other's.
+  struct PendingBatch {
+    double stamp_s = 0.0;
+    std::vector<Detection> detections;
+  };
+
+  void map_line(std::size_t sensor, RangeLine line);
+  void map_free_space(SensorChain& chain, const RangeLine& line);
+  void map_detections(const std::vector<Detection>& detections);
+  void map_two_sensor(std::size_t sensor, std::vector<Detection> detections, double stamp_s);
+  void add_points(const Detection& d, const std::vector<WeightedPoint>& points);
+  // World points (with evidence weights) of one planar detection (side2d / forward2d).
+  std::vector<WeightedPoint> project_planar_mode(const Detection& detection);
+  void map_ring(const Detection& detection);
   void count_reject(ProjectionReject reject);
   // Angle-sensitivity factor f_a for a detection mapped at p_world (1 without a table).
   double angle_factor(const Detection& detection, const Vec3& p_world) const;
 
   AppConfig config_;
   RadarMap& map_;
-  Iso3 T_base_radar_;
-  SweepBinner binner_;
-  PeakGradientEstimator estimator_;
-  InterferenceGuard interference_;
+  std::vector<SensorChain> chains_;
+  std::array<std::optional<PendingBatch>, 2> pending_;
   PipelineStats stats_;
   PipelineObserver* observer_ = nullptr;
 };

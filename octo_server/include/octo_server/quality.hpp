@@ -46,11 +46,12 @@ struct Quality {
   double recall = 0.0;
   double f1 = 0.0;
   double chamfer_m = -1.0;
+  double position_error_median_m = -1.0;  // median position error of the found objects (-1: none)
   int n_mapped_cells = 0;
   int n_truth_cells = 0;
   std::vector<ObjectQuality> objects;
 
-  // {"precision", "recall", "f1", "chamfer_m", "n_mapped_cells", "n_truth_cells",
+  // {"precision", "recall", "f1", "chamfer_m", "position_error_median_m", "n_mapped_cells", "n_truth_cells",
   //  "objects": [{"name", "kind", "found", "position_error_m"[, "wall_recall"]}]}
   nlohmann::json to_json() const;
 };

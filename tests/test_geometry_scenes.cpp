@@ -1,0 +1,150 @@
+// Every reprojection geometry end to end on its shipped, seeded simulated scene, with the floors
+// of the forward-looking (DOA side), ring3d, two-sensor and free-space requirements.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+#include "octo_server/config_loader.hpp"
+#include "octo_server/offline_run.hpp"
+#include "octo_server/source_factory.hpp"
+#include "radar_io/scene.hpp"
+
+namespace omni {
+namespace {
+
+const std::string kRoot = OMNI_SOURCE_DIR;
+
+RunResult map_config(const std::string& config_file, const std::vector<std::string>& overrides = {},
+                     PipelineObserver* observer = nullptr) {
+  const AppConfig config = load_config(config_file, overrides);
+  auto source = open_source(config.source_uri, config);
+  RadarMap map(config.map);
+  RunControls controls;
+  controls.config_file = config_file;
+  controls.observer = observer;
+  return run_offline(config, *source, map, controls);
+}
+
+int found_objects(const Quality& q) {
+  int n = 0;
+  for (const ObjectQuality& o : q.objects) n += o.found ? 1 : 0;
+  return n;
+}
+
+// Sign of the side of the horizontal line through p along v on which x lies (+1 left).
+int side_of(const Vec3& p, const Vec3& v, const Vec3& x) {
+  const double c = v.x() * (x.y() - p.y()) - v.y() * (x.x() - p.x());
+  return c > 0.0 ? 1 : -1;
+}
+
+// Attributes every mapped detection to the compact object whose near surface lies at its range
+// (the truth, independent of the mapping) and compares the sides of the path.
+class SideAudit : public PipelineObserver {
+ public:
+  explicit SideAudit(std::vector<SceneObject> objects) : objects_(std::move(objects)) {}
+  void on_line(const RangeLine&) override {}
+  void on_detection(const Detection& d, const std::optional<Vec3>& p_world) override {
+    if (!p_world || !d.doa_theta_rad) return;  // only detections mapped with a DOA side
+    const SceneObject* best = nullptr;
+    double best_miss = 0.03;  // attributed only when one object's range matches to 3 cm
+    for (const SceneObject& o : objects_) {
+      if (o.kind == ObjectKind::Wall) continue;
+      const Vec2 rel = o.center_xy - d.p_world_radar.head<2>();
+      const double miss = std::abs(rel.norm() - o.radius_m - d.range_m);
+      if (miss < best_miss) best_miss = miss, best = &o;
+    }
+    if (!best) return;
+    ++attributed;
+    const Vec3 centre(best->center_xy.x(), best->center_xy.y(), 0.0);
+    if (side_of(d.p_world_radar, d.v_dir_world, centre) == side_of(d.p_world_radar, d.v_dir_world, *p_world)) ++true_side;
+  }
+  long attributed = 0, true_side = 0;
+
+ private:
+  std::vector<SceneObject> objects_;
+};
+
+TEST(GeometryScenes, ForwardLookingPutsDetectionsOnTheTrueSide) {
+  SideAudit audit(load_scene(kRoot + "/config/scenes/forward_obstacles.yaml").objects);
+  const RunResult r = map_config(kRoot + "/config/forward.yaml", {}, &audit);
+  ASSERT_TRUE(r.quality);
+  ASSERT_GT(audit.attributed, 200);
+  const double side_accuracy = static_cast<double>(audit.true_side) / static_cast<double>(audit.attributed);
+  std::printf("forward2d side accuracy: %ld of %ld attributed detections (%.3f)\n", audit.true_side, audit.attributed,
+              side_accuracy);
+  EXPECT_GE(side_accuracy, 0.90) << audit.true_side << " of " << audit.attributed;
+  EXPECT_GE(r.quality->precision, 0.7);
+  // Every obstacle on either side is found (the glass wall parallel to the path is never
+  // illuminated at normal incidence by a forward-looking radar).
+  for (const ObjectQuality& o : r.quality->objects)
+    if (o.kind != ObjectKind::Wall) EXPECT_TRUE(o.found) << o.name;
+  EXPECT_GT(r.report["counts"]["side_left"].get<long>(), 100);
+  EXPECT_GT(r.report["counts"]["side_right"].get<long>(), 100);
+}
+
+TEST(GeometryScenes, Ring3dDroneFindsThePolesAfterThreePasses) {
+  const RunResult r = map_config(kRoot + "/config/demo_drone.yaml");
+  ASSERT_TRUE(r.quality);
+  const Quality& q = *r.quality;
+  const double object_recall = static_cast<double>(found_objects(q)) / static_cast<double>(q.objects.size());
+  EXPECT_GE(object_recall, 0.8);
+  EXPECT_GE(q.precision, 0.5);
+  EXPECT_EQ(r.report["geometry_mode"], "ring3d");
+  EXPECT_GE(r.report["quality"]["position_error_median_m"].get<double>(), 0.0);
+}
+
+TEST(GeometryScenes, TwoSensorIntersectionsLandWithinTwoVoxels) {
+  const RunResult r = map_config(kRoot + "/config/demo_two_sensor.yaml");
+  ASSERT_TRUE(r.quality);
+  const Quality& q = *r.quality;
+  EXPECT_EQ(found_objects(q), static_cast<int>(q.objects.size()));
+  EXPECT_GE(q.position_error_median_m, 0.0);
+  EXPECT_LE(q.position_error_median_m, 2 * 0.025);
+  EXPECT_GT(r.report["counts"]["two_sensor_pairs"].get<long>(), 1000);
+}
+
+struct FreeSpaceCase {
+  const char* config;
+  const char* scene;  // "" keeps the config's own scene
+};
+
+class FreeSpaceScenes : public ::testing::TestWithParam<FreeSpaceCase> {};
+
+TEST_P(FreeSpaceScenes, FreeSpaceDoesNotLowerF1) {
+  const FreeSpaceCase c = GetParam();
+  std::vector<std::string> base;
+  if (*c.scene) base.push_back(std::string("source.uri=sim:") + kRoot + "/config/scenes/" + c.scene);
+  auto with = [&](bool on) {
+    std::vector<std::string> o = base;
+    o.push_back(on ? "geometry.free_space=true" : "geometry.free_space=false");
+    const RunResult r = map_config(kRoot + "/config/" + c.config, o);
+    EXPECT_TRUE(r.quality);
+    if (on) EXPECT_GT(r.report["counts"]["free_space_updates"].get<long>(), 0);
+    return r.quality ? r.quality->f1 : 0.0;
+  };
+  const double off = with(false), on = with(true);
+  EXPECT_GE(on, off - 1e-9) << "free space off " << off << ", on " << on;
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, FreeSpaceScenes,
+                         ::testing::Values(FreeSpaceCase{"default.yaml", ""},
+                                           FreeSpaceCase{"default.yaml", "corridor_glass.yaml"},
+                                           FreeSpaceCase{"default.yaml", "office_chair.yaml"},
+                                           FreeSpaceCase{"forward.yaml", ""},
+                                           FreeSpaceCase{"demo_drone.yaml", ""}));
+
+TEST(GeometryScenes, FrameOfAnUnconfiguredRadarIsRejected) {
+  const AppConfig config = load_config(kRoot + "/config/default.yaml", {});
+  RadarMap map(config.map);
+  MappingPipeline pipeline(config, map);
+  Frame frame;
+  frame.sensor_index = 1;  // side2d configures one radar
+  EXPECT_THROW(pipeline.process(frame), std::invalid_argument);
+  EXPECT_EQ(map.n_updates(), 0u);
+}
+
+}  // namespace
+}  // namespace omni
