@@ -65,8 +65,9 @@ radar_add_test(test_bag
   SOURCES test_bag_poses.cpp test_bag_io.cpp bag_test_support.cpp
   LIBS doppler nlohmann_json::nlohmann_json)
 radar_add_test(test_doppler_scenes
-  SOURCES test_dynamic_interference.cpp
-  LIBS octo_server_lib)
+  SOURCES test_dynamic_interference.cpp test_calibrate.cpp
+  LIBS octo_server_lib yaml-cpp)
+add_dependencies(test_doppler_scenes radar_calibrate)  # RadarCalibrate runs it
 # The 3D simulator: climbing trajectories, elevation, three receivers, several radars on one
 # body, 3D ground truth, backward compatibility, and the drone demo scenes and configs.
 radar_add_test(test_sim3d

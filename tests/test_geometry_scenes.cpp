@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "cone_projection/side_choice.hpp"
 #include "octo_server/config_loader.hpp"
 #include "octo_server/offline_run.hpp"
 #include "octo_server/source_factory.hpp"
@@ -47,7 +48,7 @@ class SideAudit : public PipelineObserver {
   explicit SideAudit(std::vector<SceneObject> objects) : objects_(std::move(objects)) {}
   void on_line(const RangeLine&) override {}
   void on_detection(const Detection& d, const std::optional<Vec3>& p_world) override {
-    if (!p_world || !d.doa_theta_rad) return;  // only detections mapped with a DOA side
+    if (!d.doa_theta_rad) return;  // only detections with a DOA estimate
     const SceneObject* best = nullptr;
     double best_miss = 0.03;  // attributed only when one object's range matches to 3 cm
     for (const SceneObject& o : objects_) {
@@ -57,11 +58,19 @@ class SideAudit : public PipelineObserver {
       if (miss < best_miss) best_miss = miss, best = &o;
     }
     if (!best) return;
-    ++attributed;
     const Vec3 centre(best->center_xy.x(), best->center_xy.y(), 0.0);
-    if (side_of(d.p_world_radar, d.v_dir_world, centre) == side_of(d.p_world_radar, d.v_dir_world, *p_world)) ++true_side;
+    const int truth = side_of(d.p_world_radar, d.v_dir_world, centre);
+    // The DOA's own verdict on every detection clear of the path and strong enough.
+    if (std::abs(*d.doa_theta_rad) > 10.0 * M_PI / 180.0 && d.snr_db > 15.0) {
+      ++doa_clear;
+      if (static_cast<int>(choose_side(d, 5.0)) == truth) ++doa_clear_correct;
+    }
+    if (!p_world) return;  // the rest counts mapped detections only
+    ++attributed;
+    if (truth == side_of(d.p_world_radar, d.v_dir_world, *p_world)) ++true_side;
   }
   long attributed = 0, true_side = 0;
+  long doa_clear = 0, doa_clear_correct = 0;
 
  private:
   std::vector<SceneObject> objects_;
@@ -76,6 +85,11 @@ TEST(GeometryScenes, ForwardLookingPutsDetectionsOnTheTrueSide) {
   std::printf("forward2d side accuracy: %ld of %ld attributed detections (%.3f)\n", audit.true_side, audit.attributed,
               side_accuracy);
   EXPECT_GE(side_accuracy, 0.90) << audit.true_side << " of " << audit.attributed;
+  ASSERT_GT(audit.doa_clear, 200);
+  const double doa_accuracy = static_cast<double>(audit.doa_clear_correct) / static_cast<double>(audit.doa_clear);
+  std::printf("DOA side (|theta| > 10 deg, SNR > 15 dB): %ld of %ld (%.3f)\n", audit.doa_clear_correct,
+              audit.doa_clear, doa_accuracy);
+  EXPECT_GE(doa_accuracy, 0.95);
   EXPECT_GE(r.quality->precision, 0.7);
   // Every obstacle on either side is found (the glass wall parallel to the path is never
   // illuminated at normal incidence by a forward-looking radar).

@@ -35,9 +35,11 @@ AngleCompensation calibrate_angle_table(const std::vector<CalibrationSample>& sa
   if (samples.empty() || n_bins < 2) return table;
   std::vector<double> s1(static_cast<std::size_t>(n_bins), 0.0), s2 = s1, count = s1;
   auto bin_of = [&](double yaw) {
+    // Bins centred on multiples of 360 / n_bins (bin 0 centred on -180 deg), so the table's
+    // azimuths are the centres of the samples they average.
     const double wrapped = std::remainder(yaw, 2.0 * M_PI);  // [-pi, pi]
-    const int b = static_cast<int>(std::floor((wrapped + M_PI) / (2.0 * M_PI) * n_bins));
-    return std::clamp(b, 0, n_bins - 1);
+    const int b = static_cast<int>(std::floor((wrapped + M_PI) / (2.0 * M_PI) * n_bins + 0.5));
+    return b % n_bins;
   };
   for (const CalibrationSample& s : samples) {
     const auto b = static_cast<std::size_t>(bin_of(s.yaw_rad));

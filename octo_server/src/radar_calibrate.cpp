@@ -4,6 +4,8 @@
 // Exit status: 0 done, 2 bad usage or configuration, 1 failure at run time.
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -21,6 +23,51 @@ double window_sum(const std::vector<omni::cfloat>& up, const std::vector<omni::c
   for (int k = lo; k < hi && k < static_cast<int>(up.size()); ++k)
     s += 0.5 * (std::abs(up[static_cast<std::size_t>(k)]) + std::abs(down[static_cast<std::size_t>(k)]));
   return s;
+}
+
+// One sweep of the turn: where the radar was, where it looked, and the reflector's echo.
+struct TurnSweep {
+  omni::Vec2 p_xy;       // radar position (world)
+  double boresight_rad;  // boresight heading (world)
+  double range_m;        // range of the strongest bin in the window
+  double peak;           // its magnitude
+  double s_rx1, s_rx2;   // window sums per receiver
+};
+
+double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+
+// The reflector's position: least squares |p - p_k| = R_k over the sweeps of the main lobe
+// (Gauss-Newton from the strongest sweep's line of sight). The radar sits on a lever arm, so
+// its positions circle the rotation centre and the ranges trilaterate the reflector; without a
+// lever arm (radar on the axis) the line of sight of the strongest sweep is kept.
+omni::Vec2 locate_reflector(const std::vector<TurnSweep>& sweeps) {
+  const auto strongest = std::max_element(sweeps.begin(), sweeps.end(),
+                                          [](const TurnSweep& a, const TurnSweep& b) { return a.peak < b.peak; });
+  omni::Vec2 p = strongest->p_xy + strongest->range_m * omni::Vec2(std::cos(strongest->boresight_rad),
+                                                                   std::sin(strongest->boresight_rad));
+  std::vector<const TurnSweep*> lobe;
+  for (const TurnSweep& s : sweeps)
+    if (s.peak >= 0.5 * strongest->peak) lobe.push_back(&s);
+  for (int it = 0; it < 20; ++it) {
+    Eigen::Matrix2d JtJ = Eigen::Matrix2d::Zero();
+    omni::Vec2 Jtr = omni::Vec2::Zero();
+    for (const TurnSweep* s : lobe) {
+      const omni::Vec2 d = p - s->p_xy;
+      const double n = d.norm();
+      if (n < 1e-9) continue;
+      const omni::Vec2 g = d / n;
+      JtJ += g * g.transpose();
+      Jtr += g * (n - s->range_m);
+    }
+    // The ranges pin the reflector only along the lines of sight; the spread of the radar's
+    // positions across them decides whether the other direction is observable.
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(JtJ);
+    if (eig.eigenvalues()(0) < 1e-3 * std::max(1e-12, eig.eigenvalues()(1))) break;
+    const omni::Vec2 step = JtJ.ldlt().solve(Jtr);
+    p -= step;
+    if (step.norm() < 1e-7) break;
+  }
+  return p;
 }
 
 std::string table_yaml(const omni::AngleCompensation& t) {
@@ -61,15 +108,41 @@ int main(int argc, char** argv) {
     const omni::AppConfig config = omni::load_config(config_file, {"source.uri=" + source_uri});
     auto source = omni::open_source(config.source_uri, config);
     const omni::Iso3 T_base_radar = config.mount.T_base_radar();
-    std::vector<omni::CalibrationSample> samples;
+    std::vector<TurnSweep> sweeps;
     while (auto f = source->next()) {
       const int lo = static_cast<int>(std::floor(r_min / f->profile.bin_m));
-      const int hi = static_cast<int>(std::ceil(r_max / f->profile.bin_m));
+      const int hi = std::min(static_cast<int>(std::ceil(r_max / f->profile.bin_m)),
+                              static_cast<int>(f->profile.rx1_up.size()));
+      if (hi <= lo) continue;
       const omni::Iso3 T = f->T_world_base * T_base_radar;
       const omni::Vec3 boresight = T.rotation() * omni::Vec3::UnitX();
-      samples.push_back({std::atan2(boresight.y(), boresight.x()),
-                         window_sum(f->profile.rx1_up, f->profile.rx1_down, lo, hi),
-                         window_sum(f->profile.rx2_up, f->profile.rx2_down, lo, hi)});
+      TurnSweep s{T.translation().head<2>(), std::atan2(boresight.y(), boresight.x()), 0.0, 0.0,
+                  window_sum(f->profile.rx1_up, f->profile.rx1_down, lo, hi),
+                  window_sum(f->profile.rx2_up, f->profile.rx2_down, lo, hi)};
+      for (int k = lo; k < hi; ++k) {
+        const double m = window_sum(f->profile.rx1_up, f->profile.rx1_down, k, k + 1);
+        if (m > s.peak) s.peak = m, s.range_m = k * f->profile.bin_m;
+      }
+      sweeps.push_back(s);
+    }
+    if (sweeps.empty()) {
+      std::cerr << "radar_calibrate: " << source_uri << ": no sweeps\n";
+      return 1;
+    }
+    // Each sweep's sample sits at the reflector's true azimuth in the sensor frame, its
+    // magnitudes scaled to a common range (a point reflector's echo falls as 1 / R^2).
+    const omni::Vec2 reflector = locate_reflector(sweeps);
+    std::vector<double> ranges;
+    for (const TurnSweep& s : sweeps) ranges.push_back((reflector - s.p_xy).norm());
+    std::vector<double> sorted = ranges;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    const double r_ref = sorted[sorted.size() / 2];
+    std::vector<omni::CalibrationSample> samples;
+    for (std::size_t i = 0; i < sweeps.size(); ++i) {
+      const TurnSweep& s = sweeps[i];
+      const omni::Vec2 d = reflector - s.p_xy;
+      const double scale = (ranges[i] / r_ref) * (ranges[i] / r_ref);
+      samples.push_back({wrap(std::atan2(d.y(), d.x()) - s.boresight_rad), scale * s.s_rx1, scale * s.s_rx2});
     }
     const omni::AngleCompensation table = omni::calibrate_angle_table(samples, n_bins);
     if (table.azimuth_deg.empty()) {
