@@ -219,5 +219,50 @@ TEST_F(OneReflectorFigures, SavedDataRedrawsTheSameFigures) {
   }
 }
 
+
+TEST_F(OneReflectorFigures, OverlayDrawsTheRadarCellsOverTheLidarMap) {
+  // A lidar map holding a wall at y = 1.5 (occupied row), free below it, unknown above.
+  FigureData with_lidar = *data_;
+  SliceGrid lidar;
+  lidar.resolution_m = 0.05;
+  lidar.origin_x_m = -0.5;
+  lidar.origin_y_m = -0.5;
+  lidar.width = 90;
+  lidar.height = 50;
+  lidar.cells.assign(static_cast<std::size_t>(lidar.width * lidar.height), SliceGrid::kUnknown);
+  const int wall_row = 40;  // y = 1.5 .. 1.55
+  for (int iy = 0; iy < wall_row; ++iy)
+    for (int ix = 0; ix < lidar.width; ++ix) lidar.cells[static_cast<std::size_t>(iy * lidar.width + ix)] = SliceGrid::kFree;
+  for (int ix = 0; ix < lidar.width; ++ix) lidar.cells[static_cast<std::size_t>(wall_row * lidar.width + ix)] = SliceGrid::kOccupied;
+  with_lidar.lidar = lidar;
+  EXPECT_EQ(figures_of(*data_).size(), 4u);  // no lidar map, no overlay
+  ASSERT_EQ(figures_of(with_lidar).size(), 5u);
+  const std::string prefix = (dir_ / "overlay_run").string();
+  const std::vector<fs::path> written = draw_all_figures(with_lidar, prefix, find_gnuplot());
+  ASSERT_EQ(written.back(), figure_path(prefix, FigureKind::Overlay));
+  const FigureLayout l = map_layout(with_lidar, true);
+  const auto [w, h] = test::png_header_size(written.back());
+  EXPECT_EQ(w, l.width_px);
+  EXPECT_EQ(h, l.height_px);
+  const Image img = test::read_png(written.back());
+  // The wall row is black across the plot; the reflector's cells still show in viridis.
+  const int wall_py = static_cast<int>(l.py_of_y(1.525));
+  int black = 0, viridis = 0;
+  for (int x = static_cast<int>(l.px_of_x(0.0)); x < static_cast<int>(l.px_of_x(3.5)); ++x)
+    black += test::colour_distance(img.at(x, wall_py), kLidarOccupied) < 40.0 ? 1 : 0;
+  EXPECT_GT(black, static_cast<int>(0.9 * 3.5 * l.plot_width_px() / (l.x_max - l.x_min)));
+  for (int y = static_cast<int>(l.py_of_y(kCentre.y() + 0.15)); y < static_cast<int>(l.py_of_y(kCentre.y() - 0.15)); ++y)
+    for (int x = static_cast<int>(l.px_of_x(kCentre.x() - 0.15)); x < static_cast<int>(l.px_of_x(kCentre.x() + 0.15)); ++x)
+      viridis += test::distance_to_colour_map(img.at(x, y), kViridis) <= 8.0 ? 1 : 0;
+  EXPECT_GT(viridis, 10);
+  // The lidar map travels in the data file.
+  save_figure_data(with_lidar, figure_data_path(prefix));
+  const FigureData back = load_figure_data(figure_data_path(prefix));
+  ASSERT_TRUE(back.lidar);
+  EXPECT_EQ(back.lidar->cells, lidar.cells);
+  EXPECT_EQ(back.lidar->width, lidar.width);
+  EXPECT_DOUBLE_EQ(back.lidar->origin_y_m, lidar.origin_y_m);
+}
+
 }  // namespace
 }  // namespace omni

@@ -129,6 +129,13 @@ void validate_figure_data(const FigureData& d, const std::string& what_for) {
   if (!s.empty() && !(s.resolution_m > 0.0)) fail("slice.resolution_m must be > 0");
   for (const OccupiedCell& c : d.occupied)
     if (c.ix < 0 || c.iy < 0 || c.ix >= s.width || c.iy >= s.height) fail("occupied: cell outside the slice");
+  if (d.lidar) {
+    const SliceGrid& l = *d.lidar;
+    if (l.width < 0 || l.height < 0) fail("lidar: negative size");
+    if (l.cells.size() != static_cast<std::size_t>(l.width) * static_cast<std::size_t>(l.height))
+      fail("lidar_cells: size does not match width * height");
+    if (!l.empty() && !(l.resolution_m > 0.0)) fail("lidar.resolution_m must be > 0");
+  }
 }
 
 void save_figure_data(const FigureData& d, const fs::path& path) {
@@ -156,7 +163,12 @@ void save_figure_data(const FigureData& d, const fs::path& path) {
       {"slice_cells", json::binary(to_le_bytes(d.slice.cells))},
       {"occupied_ixy", json::binary(to_le_bytes(occ_index))},
       {"occupied_v", json::binary(to_le_bytes(occ_value))},
-      {"truth", d.truth ? truth_to_json(*d.truth) : json(nullptr)}};
+      {"truth", d.truth ? truth_to_json(*d.truth) : json(nullptr)},
+      {"lidar", d.lidar ? json{{"resolution_m", d.lidar->resolution_m}, {"origin_x_m", d.lidar->origin_x_m},
+                               {"origin_y_m", d.lidar->origin_y_m}, {"width", d.lidar->width},
+                               {"height", d.lidar->height}}
+                        : json(nullptr)},
+      {"lidar_cells", json::binary(d.lidar ? to_le_bytes(d.lidar->cells) : std::vector<std::uint8_t>{})}};
   const std::vector<std::uint8_t> bytes = json::to_cbor(j);
   write_file_atomically(path, std::string(bytes.begin(), bytes.end()));
 }
@@ -220,6 +232,18 @@ FigureData load_figure_data(const fs::path& path) {
       objects.push_back(o);
     }
     d.truth = std::move(objects);
+  }
+  // Files written before the lidar overlay have no "lidar" key: no lidar map.
+  if (j.contains("lidar") && !j["lidar"].is_null()) {
+    const json& l = r.at(j, "lidar", "");
+    SliceGrid g;
+    g.resolution_m = r.get<double>(l, "resolution_m", "lidar.");
+    g.origin_x_m = r.get<double>(l, "origin_x_m", "lidar.");
+    g.origin_y_m = r.get<double>(l, "origin_y_m", "lidar.");
+    g.width = r.get<int>(l, "width", "lidar.");
+    g.height = r.get<int>(l, "height", "lidar.");
+    g.cells = r.array<std::int8_t>(j, "lidar_cells");
+    d.lidar = std::move(g);
   }
   validate_figure_data(d, path.string());
   return d;

@@ -56,13 +56,15 @@ std::string truth_outlines(const std::vector<TruthObject>& objects) {
 
 }  // namespace
 
-FigureLayout map_layout(const FigureData& d) {
+FigureLayout map_layout(const FigureData& d, bool overlay) {
   Box box;
-  if (!d.slice.empty()) {
-    box.add(d.slice.origin_x_m, d.slice.origin_y_m);
-    box.add(d.slice.origin_x_m + d.slice.width * d.slice.resolution_m,
-            d.slice.origin_y_m + d.slice.height * d.slice.resolution_m);
-  }
+  auto add_grid = [&](const SliceGrid& g) {
+    if (g.empty()) return;
+    box.add(g.origin_x_m, g.origin_y_m);
+    box.add(g.origin_x_m + g.width * g.resolution_m, g.origin_y_m + g.height * g.resolution_m);
+  };
+  add_grid(d.slice);
+  if (overlay && d.lidar) add_grid(*d.lidar);
   for (const Vec2& p : d.path_xy) box.add(p.x(), p.y());
   if (d.truth) {
     for (const TruthObject& o : *d.truth) {
@@ -95,10 +97,12 @@ FigureLayout map_layout(const FigureData& d) {
 
 namespace detail {
 
-std::string map_script(const FigureData& d, const PlotWorkspace& ws, const std::string& out_path) {
-  const FigureLayout layout = map_layout(d);
+std::string map_script(const FigureData& d, const PlotWorkspace& ws, const std::string& out_path, bool overlay) {
+  overlay = overlay && d.lidar.has_value();
+  const FigureLayout layout = map_layout(d, overlay);
   std::ostringstream s = script_stream();
-  s << gnuplot_frame(layout, out_path, d.run_name + ": reprojection map (2D slice)  (" + d.source + ")",
+  const std::string what = overlay ? ": radar slice over the lidar map" : ": reprojection map (2D slice)";
+  s << gnuplot_frame(layout, out_path, d.run_name + what + "  (" + d.source + ")",
                      "x (m, map frame)", "y (m, map frame)", "echo magnitude of occupied cells (dBV)")
     << gnuplot_palette(kViridis) << gnuplot_background(kMapUnknown)
     // The key sits in the top margin, left above the plot, so it hides no map cell.
@@ -123,6 +127,27 @@ std::string map_script(const FigureData& d, const PlotWorkspace& ws, const std::
   if (d.truth) s << truth_outlines(*d.truth);
 
   std::string plots;
+  auto grid_geometry = [](const SliceGrid& grid) {
+    std::ostringstream geometry = script_stream();
+    geometry << " binary array=(" << grid.width << "," << grid.height << ") dx=" << grid.resolution_m
+             << " dy=" << grid.resolution_m << " origin=(" << grid.origin_x_m + 0.5 * grid.resolution_m << ","
+             << grid.origin_y_m + 0.5 * grid.resolution_m << ")";
+    return geometry.str();
+  };
+  if (overlay && !d.lidar->empty()) {
+    // The lidar map as the background: occupied black, free and unknown as in the map figure.
+    const SliceGrid& l = *d.lidar;
+    std::vector<std::uint8_t> rgb(3 * l.cells.size());
+    for (std::size_t i = 0; i < l.cells.size(); ++i) {
+      const Rgb& c = l.cells[i] == SliceGrid::kOccupied ? kLidarOccupied
+                     : l.cells[i] == SliceGrid::kFree   ? kMapFree
+                                                        : kMapUnknown;
+      std::copy(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * i));
+    }
+    plots += gnuplot_quote(ws.write("lidar.bin", rgb.data(), rgb.size()).string()) + grid_geometry(l) +
+             " format='%uchar%uchar%uchar' with rgbimage notitle, ";
+    plots += "NaN with boxes fc rgb '" + hex(kLidarOccupied) + "' fs solid title 'lidar occupied', ";
+  }
   const SliceGrid& g = d.slice;
   if (!g.empty()) {
     std::vector<std::uint8_t> rgb(3 * g.cells.size());
@@ -136,12 +161,11 @@ std::string map_script(const FigureData& d, const PlotWorkspace& ws, const std::
       occupied_db[i] = c.intensity_v > 0.0f ? static_cast<float>(20.0 * std::log10(static_cast<double>(c.intensity_v)))
                                             : static_cast<float>(lo);
     }
-    std::ostringstream geometry = script_stream();
-    geometry << " binary array=(" << g.width << "," << g.height << ") dx=" << g.resolution_m << " dy=" << g.resolution_m
-             << " origin=(" << g.origin_x_m + 0.5 * g.resolution_m << "," << g.origin_y_m + 0.5 * g.resolution_m << ")";
-    plots += gnuplot_quote(ws.write("slice.bin", rgb.data(), rgb.size()).string()) + geometry.str() +
-             " format='%uchar%uchar%uchar' with rgbimage notitle, ";
-    plots += gnuplot_quote(ws.write_floats("occupied.bin", occupied_db).string()) + geometry.str() +
+    const std::string geometry = grid_geometry(g);
+    if (!overlay)
+      plots += gnuplot_quote(ws.write("slice.bin", rgb.data(), rgb.size()).string()) + geometry +
+               " format='%uchar%uchar%uchar' with rgbimage notitle, ";
+    plots += gnuplot_quote(ws.write_floats("occupied.bin", occupied_db).string()) + geometry +
              " format='%float32' with image notitle, ";
   } else {
     // Keeps the colour box when nothing was mapped.

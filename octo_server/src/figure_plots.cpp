@@ -85,6 +85,7 @@ const char* figure_name(FigureKind kind) {
     case FigureKind::Doppler: return "doppler";
     case FigureKind::Doa: return "doa";
     case FigureKind::Map: return "map";
+    case FigureKind::Overlay: return "overlay";
   }
   return "figure";
 }
@@ -125,14 +126,24 @@ void draw_figure(FigureKind kind, const FigureData& data, const fs::path& path, 
       case FigureKind::Doppler: script = detection_script(data, ws, tmp.string(), false); break;
       case FigureKind::Doa: script = detection_script(data, ws, tmp.string(), true); break;
       case FigureKind::Map: script = detail::map_script(data, ws, tmp.string()); break;
+      case FigureKind::Overlay:
+        if (!data.lidar) throw std::invalid_argument("the overlay figure needs a lidar map");
+        script = detail::map_script(data, ws, tmp.string(), true);
+        break;
     }
     run_gnuplot(gnuplot, ws, script);
   });
 }
 
+std::vector<FigureKind> figures_of(const FigureData& data) {
+  std::vector<FigureKind> kinds(std::begin(kAllFigures), std::end(kAllFigures));
+  if (data.lidar) kinds.push_back(FigureKind::Overlay);
+  return kinds;
+}
+
 std::vector<fs::path> draw_all_figures(const FigureData& data, const std::string& prefix, const fs::path& gnuplot) {
   std::vector<fs::path> written;
-  for (FigureKind kind : kAllFigures) {
+  for (FigureKind kind : figures_of(data)) {
     written.push_back(figure_path(prefix, kind));
     draw_figure(kind, data, written.back(), gnuplot);
   }

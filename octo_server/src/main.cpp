@@ -227,8 +227,13 @@ int main(int argc, char** argv) {
   }
   if (recorder) {
     try {
-      omni::save_run_figures(recorder->finish(result.slice, *map, source->truth()), config.out_prefix, gnuplot);
-      spdlog::info("wrote {}_figdata.cbor _energy.png _doppler.png _doa.png _map.png", config.out_prefix);
+      omni::FigureData figure_data = recorder->finish(result.slice, *map, source->truth());
+      // With a lidar map the overlay is drawn again with axes, title and key (replacing the plain
+      // palette image export_lidar_comparison wrote).
+      if (result.lidar) figure_data.lidar = result.lidar->lidar;
+      omni::save_run_figures(figure_data, config.out_prefix, gnuplot);
+      spdlog::info("wrote {}_figdata.cbor _energy.png _doppler.png _doa.png _map.png{}", config.out_prefix,
+                   result.lidar ? " _overlay.png" : "");
     } catch (const std::exception& e) {
       spdlog::error("--figures: {}", e.what());
       status = 1;

@@ -52,6 +52,7 @@ struct FigureData {
   std::vector<OccupiedCell> occupied;  // every kOccupied cell of the slice
 
   std::optional<std::vector<TruthObject>> truth;  // when the source knows it
+  std::optional<SliceGrid> lidar;  // the lidar map (world frame) when the source has one (a bag's /map)
 };
 
 // A figure data file that cannot be read back; what() names the file and the key.

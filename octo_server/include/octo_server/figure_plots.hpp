@@ -5,6 +5,8 @@
 //   PREFIX_doa.png      the DOA over the same cells, PiYG, clipped at +-60 deg
 //   PREFIX_map.png      top view of the slice, occupied cells by echo intensity (dBV, viridis),
 //                       the radar path in red and the ground truth outlined in magenta
+//   PREFIX_overlay.png  the same radar cells over the lidar map (black: lidar occupied), when
+//                       the source has one (thesis figure 5.2e)
 // Each is written atomically and has axes with units, a title naming the run and a colour bar.
 
 #include <filesystem>
@@ -16,12 +18,15 @@
 
 namespace omni {
 
-enum class FigureKind { Energy, Doppler, Doa, Map };
+enum class FigureKind { Energy, Doppler, Doa, Map, Overlay };
 
 inline constexpr FigureKind kAllFigures[] = {FigureKind::Energy, FigureKind::Doppler, FigureKind::Doa,
                                              FigureKind::Map};
 
-// "energy", "doppler", "doa", "map".
+// The figures a run's data gives: kAllFigures, plus Overlay when data.lidar is set.
+std::vector<FigureKind> figures_of(const FigureData& data);
+
+// "energy", "doppler", "doa", "map", "overlay".
 const char* figure_name(FigureKind kind);
 
 // PREFIX_<name>.png.
@@ -34,7 +39,7 @@ FigureLayout raster_layout(const FigureData& data);
 // Layout of the map figure: the slice, the path and the truth with 0.15 m around them, equal
 // metres per pixel on both axes. The plot area gets up to one pixel per slice cell: its longer
 // side 700 to 3000 px, its shorter side at least 360 px (plus the margins of FigureLayout).
-FigureLayout map_layout(const FigureData& data);
+FigureLayout map_layout(const FigureData& data, bool overlay = false);
 
 // Colour range of the energy figure (dBV): from max(1st percentile, max - 60 dB) to the maximum
 // of the recorded cells; [-60, 0] when there is none.
@@ -56,7 +61,9 @@ std::vector<std::filesystem::path> save_run_figures(const FigureData& data, cons
 class PlotWorkspace;
 namespace detail {
 // gnuplot script of the map figure writing to out_path; its data files go into `workspace`.
-std::string map_script(const FigureData& data, const PlotWorkspace& workspace, const std::string& out_path);
+// overlay: the lidar map (data.lidar) replaces the radar slice's free / unknown background.
+std::string map_script(const FigureData& data, const PlotWorkspace& workspace, const std::string& out_path,
+                       bool overlay = false);
 }  // namespace detail
 
 }  // namespace omni

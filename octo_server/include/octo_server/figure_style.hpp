@@ -25,6 +25,7 @@ inline constexpr Rgb kEnergyNoData = {127, 127, 127};    // muted ranges, rows w
 inline constexpr Rgb kDetectionBackground = {38, 38, 38};  // dark: cells without a detection
 inline constexpr Rgb kMapUnknown = {90, 90, 90};
 inline constexpr Rgb kMapFree = {207, 207, 207};
+inline constexpr Rgb kLidarOccupied = {0, 0, 0};     // overlay: lidar occupied cells
 inline constexpr Rgb kMapPath = {255, 0, 0};             // the radar's path
 inline constexpr Rgb kMapTruth = {255, 0, 255};          // ground-truth outlines
 
