@@ -110,6 +110,15 @@ TEST(GeometryScenes, Ring3dDroneFindsThePolesAfterThreePasses) {
   EXPECT_GE(r.report["quality"]["position_error_median_m"].get<double>(), 0.0);
 }
 
+TEST(GeometryScenes, Ring3dElevationDoaFromAThirdReceiverNarrowsTheArcs) {
+  const RunResult two = map_config(kRoot + "/config/demo_drone.yaml");
+  const RunResult three = map_config(kRoot + "/config/demo_drone.yaml", {"sim.receivers=3"});
+  ASSERT_TRUE(two.quality && three.quality);
+  std::printf("ring3d precision: 2 receivers %.3f, 3 receivers %.3f\n", two.quality->precision, three.quality->precision);
+  EXPECT_GE(three.quality->precision, two.quality->precision + 0.2);
+  EXPECT_GE(found_objects(*three.quality), found_objects(*two.quality));
+}
+
 TEST(GeometryScenes, TwoSensorIntersectionsLandWithinTwoVoxels) {
   const RunResult r = map_config(kRoot + "/config/demo_two_sensor.yaml");
   ASSERT_TRUE(r.quality);

@@ -80,8 +80,16 @@ std::optional<RangeLine> SweepBinner::push(double stamp_s, const Iso3& T_world_r
     bin_index_ = bin_index;
     bin_m_ = profile.bin_m;
     cross_sum_.assign(static_cast<std::size_t>(n_bins), cfloat{});
+    cross_el_sum_.assign(profile.rx3_up.size() == static_cast<std::size_t>(n_bins) ? static_cast<std::size_t>(n_bins) : 0u,
+                         cfloat{});
     magnitudes_.clear();
   }
+  // A bin mixing sweeps with and without Rx3 keeps no elevation.
+  if (profile.rx3_up.size() != cross_el_sum_.size() || profile.rx3_down.size() != cross_el_sum_.size())
+    cross_el_sum_.clear();
+  for (std::size_t k = 0; k < cross_el_sum_.size(); ++k)
+    cross_el_sum_[k] += 0.5f * (profile.rx1_up[k] * std::conj(profile.rx3_up[k]) +
+                                profile.rx1_down[k] * std::conj(profile.rx3_down[k]));
 
   for (int k = 0; k < n_bins; ++k) {
     magnitudes_.push_back(sweep_magnitude(profile, k));
@@ -116,6 +124,8 @@ RangeLine SweepBinner::finish_bin() {
   line.n_sweeps = n_;
   line.magnitude.resize(n_bins);
   line.cross.resize(n_bins);
+  line.cross_el.resize(cross_el_sum_.size());
+  for (std::size_t k = 0; k < cross_el_sum_.size(); ++k) line.cross_el[k] = cross_el_sum_[k] / static_cast<float>(n_);
   for (std::size_t k = 0; k < n_bins; ++k) {
     column_.resize(static_cast<std::size_t>(n_));
     for (int s = 0; s < n_; ++s) column_[static_cast<std::size_t>(s)] = magnitudes_[s * n_bins + k];

@@ -29,7 +29,10 @@ void attach_doa(const RangeLine& line, std::vector<Peak>& peaks) {
   for (Peak& p : peaks) {
     p.doa_cross = {0.0, 0.0};
     p.doa_cross_abs = 0.0;
+    p.doa_cross_el = {0.0, 0.0};
+    p.doa_cross_el_abs = 0.0;
   }
+  const bool elevation = line.cross_el.size() == line.cross.size();
   for (int k = 0; k < n_bins; ++k) {
     const int i = owner[static_cast<std::size_t>(k)];
     if (i < 0) continue;
@@ -40,6 +43,11 @@ void attach_doa(const RangeLine& line, std::vector<Peak>& peaks) {
     const std::complex<double> c(line.cross[static_cast<std::size_t>(k)]);
     p.doa_cross += w * c;
     p.doa_cross_abs += w * std::abs(c);
+    if (elevation) {
+      const std::complex<double> e(line.cross_el[static_cast<std::size_t>(k)]);
+      p.doa_cross_el += w * e;
+      p.doa_cross_el_abs += w * std::abs(e);
+    }
   }
 }
 

@@ -55,6 +55,13 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
     d.doa_theta_rad = doa_theta(cross_sum, cross_abs, radar_.wavelength_m(), radar_.rx_spacing_m,
                                 options_.doa_min_coherence);
     d.doa_coherence = cross_abs > 0.0 ? std::abs(cross_sum) / cross_abs : 0.0;
+    std::complex<double> el_sum{0.0, 0.0};
+    double el_abs = 0.0;
+    for (const TrackPoint& tp : track.window) {
+      el_sum += tp.peak.doa_cross_el;
+      el_abs += tp.peak.doa_cross_el_abs;
+    }
+    d.doa_elevation_rad = doa_theta(el_sum, el_abs, radar_.wavelength_m(), radar_.rx_spacing_m, options_.doa_min_coherence);
   }
   if (d.doa_theta_rad) ++stats_.doa_known;
   out.push_back(d);

@@ -31,6 +31,19 @@ void add_stats(PeakGradientStats& sum, const PeakGradientStats& s) {
   sum.skipped_still += s.skipped_still;
 }
 
+// The DOA angles of a detection in its sensor frame. Rx2 measures the direction cosine towards
+// +y, sin(az) cos(el); with Rx3's elevation the azimuth follows exactly, without it the cosine
+// stands in for the azimuth (the fan beam keeps the elevation small).
+DoaObservation doa_of(const Detection& d) {
+  DoaObservation o;
+  o.elevation_rad = d.doa_elevation_rad;
+  if (d.doa_theta_rad) {
+    const double c = o.elevation_rad ? std::cos(*o.elevation_rad) : 1.0;
+    o.azimuth_rad = c > 1e-6 ? std::asin(std::clamp(std::sin(*d.doa_theta_rad) / c, -1.0, 1.0)) : 0.0;
+  }
+  return o;
+}
+
 bool is_3d(GeometryMode mode) { return mode == GeometryMode::Ring3d || mode == GeometryMode::TwoSensor3d; }
 
 }  // namespace
@@ -133,9 +146,8 @@ void MappingPipeline::add_points(const Detection& d, const std::vector<WeightedP
 
 void MappingPipeline::map_ring(const Detection& d) {
   const double resolution_m = config_.map.resolution_m;
-  // Two receivers measure the direction cosine towards the sensor's +y; near zero elevation
-  // (the fan beam) that is the azimuth.
-  const Ring3dResult r = project_ring3d(d, config_.geometry, resolution_m, d.doa_theta_rad, std::nullopt);
+  const DoaObservation doa = doa_of(d);
+  const Ring3dResult r = project_ring3d(d, config_.geometry, resolution_m, doa.azimuth_rad, doa.elevation_rad);
   count_reject(r.reject);
   if (r.voxels.empty()) {
     if (observer_) observer_->on_detection(d, std::nullopt);
@@ -188,8 +200,7 @@ void MappingPipeline::map_two_sensor(std::size_t sensor, std::vector<Detection> 
   for (const SensorPairing& pair : pairs) {
     const Detection& da = a[pair.index_a];
     const Detection& db = b[pair.index_b];
-    const TwoSensorResult r = intersect_two_sensors(da, db, config_.geometry, DoaObservation{da.doa_theta_rad, {}},
-                                                    DoaObservation{db.doa_theta_rad, {}});
+    const TwoSensorResult r = intersect_two_sensors(da, db, config_.geometry, doa_of(da), doa_of(db));
     if (r.points.empty()) ++stats_.two_sensor_rejected;
     add_points(da, r.points);
   }

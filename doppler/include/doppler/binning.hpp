@@ -39,6 +39,7 @@ class SweepBinner {
   // Accumulators of the open bin.
   std::vector<float> magnitudes_;  // sweep-major: [sweep * n_bins + bin], reused across bins
   std::vector<cfloat> cross_sum_;
+  std::vector<cfloat> cross_el_sum_;  // S1 conj(S3), only while the sweeps carry Rx3
   double stamp_sum_ = 0.0, mileage_sum_ = 0.0;
   Vec3 p_sum_ = Vec3::Zero();
   Eigen::Vector4d q_sum_ = Eigen::Vector4d::Zero();

@@ -19,6 +19,7 @@ struct RangeLine {
   int n_sweeps = 0;
   std::vector<float> magnitude;           // per range bin: mean of the sweeps' magnitudes
   std::vector<cfloat> cross;              // per range bin: mean of S1 * conj(S2) (DOA phase)
+  std::vector<cfloat> cross_el;           // per range bin: mean of S1 * conj(S3); empty without Rx3
 };
 
 // A peak of one range line with its 3-point Gaussian sub-bin fit (thesis 4.5.2).
@@ -32,6 +33,9 @@ struct Peak {
   // its Gaussian fit, and the sum of the magnitudes of the same terms (for the coherence).
   std::complex<double> doa_cross{0.0, 0.0};
   double doa_cross_abs = 0.0;
+  // The same for S1 * conj(S3) (elevation, third receiver); zero without Rx3.
+  std::complex<double> doa_cross_el{0.0, 0.0};
+  double doa_cross_el_abs = 0.0;
 };
 
 // A point of a peak track: v_D / v_R (positive when closing) is the slope of range over radar
@@ -55,6 +59,9 @@ struct Detection {
   // (equivalently: theta is negated for an inverted mount in the mount's un-rolled frame).
   std::optional<double> doa_theta_rad;
   double doa_coherence = 0.0;            // |sum of cross terms| / sum of their magnitudes, [0, 1]
+  // Elevation of arrival in the sensor frame (+ towards its +z) from a third receiver (Rx3
+  // above Rx1), with the same gates; unset without Rx3.
+  std::optional<double> doa_elevation_rad;
   long track_id = -1;
 };
 
