@@ -178,6 +178,11 @@ TEST_F(PythonScene, RecordedRunMapsToTheIdenticalMap) {
   EXPECT_EQ(second.counts.at("radar_messages"), first.counts.at("radar_messages"));
   EXPECT_EQ(second.counts.at("odometry_repeats"), 0);
   EXPECT_EQ(second.counts.at("odometry_invalid"), 0);
+  // The lidar /map travels into the recording: the comparison is the same.
+  ASSERT_TRUE(first.result.lidar);
+  ASSERT_TRUE(second.result.lidar);
+  EXPECT_EQ(second.result.lidar->lidar.cells, first.result.lidar->lidar.cells);
+  EXPECT_EQ(second.result.lidar->on_lidar_occupied, first.result.lidar->on_lidar_occupied);
 }
 
 // The raw-level simulator recorded while it is mapped (octo_server --record with
@@ -195,7 +200,7 @@ TEST(BagMapping, RecordedRawSimulationMapsToTheIdenticalMap) {
     ASSERT_TRUE(sim.attach_recorder(&writer));
     run_offline(config, sim, simulated, controls);
     writer.close();
-    EXPECT_EQ(writer.messages(), 2L * sim.sweep_count());  // an echo and an odometry per sweep
+    EXPECT_EQ(writer.messages(), 2L * sim.sweep_count() + 1);  // an echo and an odometry per sweep, one /tf
   }
   BagSource bag(recorded, config.bag, config.radar, config.range_fft, config.mount);
   RadarMap replayed(config.map);
@@ -304,6 +309,50 @@ TEST(BagMapping, RecordingAProfileLevelSimulationIsRefused) {
   EXPECT_NE(log.find("add --set sim.level=raw"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(out + ".active"));
+}
+
+
+// Streaming: a bag four times longer (the robot shuttling over the same cans, so the map stays
+// the same size) is mapped with the same peak memory, far below the growth of the file.
+TEST(BagMapping, PeakMemoryDoesNotGrowWithTheBagsLength) {
+  const std::string dir = test::test_folder();
+  auto shuttle = [&](int passes) {
+    std::string yaml = "name: shuttle\nobjects:\n"
+                       "  - {type: cylinder, name: can_1, x: 1.0, y: 0.6, radius_m: 0.033, z_min_m: 0.0, z_max_m: 0.6, material: metal}\n"
+                       "  - {type: cylinder, name: can_2, x: 2.0, y: -0.6, radius_m: 0.033, z_min_m: 0.0, z_max_m: 0.6, material: metal}\n"
+                       "trajectory:\n  start: {x: 0.0, y: 0.0, yaw_deg: 0.0}\n  segments:\n";
+    for (int i = 0; i < passes; ++i)
+      yaml += "    - {type: straight, length_m: 3.0, speed_mps: 0.3}\n    - {type: turn, angle_deg: 180, rate_deg_s: 90}\n";
+    const std::string scene = dir + "/shuttle_" + std::to_string(passes) + ".yaml";
+    std::ofstream(scene) << yaml;
+    return scene;
+  };
+  const std::string config = std::string(OMNI_SOURCE_DIR) + "/config/default.yaml";
+  const std::string raw = " --set sim.level=raw --set radar.t_sweep_s=0.001 --set sim.sweep_period_s=0.02";
+  struct Run {
+    double bag_mib = 0.0, peak_rss_mib = 0.0;
+  };
+  auto record_and_map = [&](int passes) {
+    const std::string bag = dir + "/shuttle_" + std::to_string(passes) + ".bag";
+    const std::string out = dir + "/shuttle_" + std::to_string(passes);
+    std::string log;
+    EXPECT_EQ(run_server("--config " + config + " --source sim:" + shuttle(passes) + raw + " --out " + out +
+                             "_sim --record " + bag, &log), 0) << log;
+    EXPECT_EQ(run_server("--config " + config + " --source bag:" + bag + " --out " + out, &log), 0) << log;
+    std::ifstream in(out + "_report.json");
+    const nlohmann::json report = nlohmann::json::parse(in);
+    return Run{static_cast<double>(fs::file_size(bag)) / (1024.0 * 1024.0),
+               report["memory"]["peak_rss_mib"].get<double>()};
+  };
+  const Run short_run = record_and_map(2), long_run = record_and_map(8);
+  RecordProperty("short_bag_mib", std::to_string(short_run.bag_mib));
+  RecordProperty("long_bag_mib", std::to_string(long_run.bag_mib));
+  RecordProperty("short_peak_rss_mib", std::to_string(short_run.peak_rss_mib));
+  RecordProperty("long_peak_rss_mib", std::to_string(long_run.peak_rss_mib));
+  ASSERT_GT(long_run.bag_mib, 3.5 * short_run.bag_mib);
+  EXPECT_LT(long_run.peak_rss_mib - short_run.peak_rss_mib, 0.1 * (long_run.bag_mib - short_run.bag_mib))
+      << "peak RSS " << short_run.peak_rss_mib << " -> " << long_run.peak_rss_mib << " MiB for bags of "
+      << short_run.bag_mib << " -> " << long_run.bag_mib << " MiB";
 }
 
 }  // namespace

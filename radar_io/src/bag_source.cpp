@@ -131,6 +131,7 @@ void BagSource::handle_tf(const std::vector<TransformRecord>& transforms) {
 
 void BagSource::handle_map(const OccupancyGrid& grid) {
   ++stats_.map_messages;
+  if (sink_) sink_->on_map(grid);
   if (valid_grid(grid)) lidar_ = grid;
   else ++stats_.maps_invalid;
 }

@@ -112,6 +112,9 @@ std::optional<Frame> SimSource::next() {
   if (sim_.level == SimLevel::Raw) {
     frame.profile = render_raw(echoes, t_s, sensor);
     if (record_sink_) {
+      // The simulator's odometry is the map frame: one identity map -> odom on /tf, as a bag
+      // recorded without SLAM correction would carry.
+      if (next_index_ == 0) record_sink_->on_map_odom(t_s, Iso3::Identity());
       record_sink_->on_echo(raw_echo_);
       record_sink_->on_odometry(t_s, frame.T_world_base);
     }

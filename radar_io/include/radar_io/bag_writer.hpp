@@ -34,6 +34,8 @@ class BagWriter : public RecordSink {
   void on_odometry(double stamp_s, const Iso3& T_odom_base) override;
   // tf2_msgs/TFMessage holding map_frame -> odom_frame on options.tf_topic.
   void on_map_odom(double stamp_s, const Iso3& T_map_odom) override;
+  // nav_msgs/OccupancyGrid on options.map_topic, as received (a re-recorded bag keeps its /map).
+  void on_map(const OccupancyGrid& grid) override;
 
   // Writes the index and renames the file into place. Idempotent. Throws BagError.
   void close();

@@ -2,6 +2,7 @@
 // Where a source hands its raw data while it runs, for recording (octo_server --record): the
 // radar messages exactly as received and the poses the source used for them.
 
+#include "radar_io/occupancy_grid.hpp"
 #include "radar_io/radar_echo.hpp"
 #include "radar_io/types.hpp"
 
@@ -16,6 +17,8 @@ class RecordSink {
   virtual void on_odometry(double stamp_s, const Iso3& T_odom_base) = 0;
   // One correction of the odometry (SLAM's map -> odom) at stamp_s.
   virtual void on_map_odom(double stamp_s, const Iso3& T_map_odom) = 0;
+  // One reference map (a bag's lidar /map) as received; ignored unless the sink keeps maps.
+  virtual void on_map(const OccupancyGrid& grid) { (void)grid; }
 };
 
 }  // namespace omni

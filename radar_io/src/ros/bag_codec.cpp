@@ -2,6 +2,7 @@
 
 #include <ros/serialization.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -171,6 +172,24 @@ nav_msgs::Odometry to_ros_odometry(const StampedTransform& odometry, std::uint32
   p.orientation.y = odometry.orientation.y();
   p.orientation.z = odometry.orientation.z();
   p.orientation.w = odometry.orientation.w();
+  return msg;
+}
+
+nav_msgs::OccupancyGrid to_ros_grid(const OccupancyGrid& grid, std::uint32_t seq) {
+  nav_msgs::OccupancyGrid msg;
+  msg.header.seq = seq;
+  msg.header.stamp = to_ros_time(grid.stamp_s);
+  msg.header.frame_id = grid.frame_id;
+  msg.info.map_load_time = msg.header.stamp;
+  msg.info.resolution = static_cast<float>(grid.resolution_m);
+  msg.info.width = static_cast<std::uint32_t>(std::max(0, grid.width));
+  msg.info.height = static_cast<std::uint32_t>(std::max(0, grid.height));
+  msg.info.origin.position.x = grid.origin_x_m;
+  msg.info.origin.position.y = grid.origin_y_m;
+  const double yaw = std::isfinite(grid.origin_yaw_rad) ? grid.origin_yaw_rad : 0.0;
+  msg.info.origin.orientation.z = std::sin(0.5 * yaw);
+  msg.info.origin.orientation.w = std::cos(0.5 * yaw);
+  msg.data = grid.cells;
   return msg;
 }
 

@@ -41,5 +41,6 @@ class Decoder {
 omniradar::RadarEcho to_ros(const RadarEcho& echo, std::uint32_t seq);
 nav_msgs::Odometry to_ros_odometry(const StampedTransform& odometry, std::uint32_t seq);
 geometry_msgs::TransformStamped to_ros_transform(const StampedTransform& transform);
+nav_msgs::OccupancyGrid to_ros_grid(const OccupancyGrid& grid, std::uint32_t seq);
 
 }  // namespace omni::rosbag_codec

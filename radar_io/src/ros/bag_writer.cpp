@@ -29,7 +29,7 @@ class BagWriter::Impl {
  public:
   rosbag::Bag bag;
   std::string active_path;
-  std::uint32_t echo_seq = 0, odom_seq = 0;
+  std::uint32_t echo_seq = 0, odom_seq = 0, map_seq = 0;
   bool open = false;
 };
 
@@ -92,6 +92,15 @@ void BagWriter::on_map_odom(double stamp_s, const Iso3& T_map_odom) {
     msg.transforms.push_back(
         rosbag_codec::to_ros_transform(record_of(stamp_s, T_map_odom, options_.map_frame, options_.odom_frame)));
     impl_->bag.write(options_.tf_topic, record_time(msg.transforms[0].header.stamp), msg);
+  });
+  ++messages_;
+}
+
+void BagWriter::on_map(const OccupancyGrid& grid) {
+  if (!impl_->open) throw std::logic_error("BagWriter::on_map after close");
+  guarded(impl_->active_path, [&] {
+    const nav_msgs::OccupancyGrid msg = rosbag_codec::to_ros_grid(grid, impl_->map_seq++);
+    impl_->bag.write(options_.map_topic, record_time(msg.header.stamp), msg);
   });
   ++messages_;
 }
