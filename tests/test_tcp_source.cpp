@@ -4,6 +4,10 @@
 
 #include <thread>
 
+#include <filesystem>
+
+#include "radar_io/bag_reader.hpp"
+#include "radar_io/bag_writer.hpp"
 #include "radar_io/scene.hpp"
 #include "radar_io/sim_source.hpp"
 #include "radar_io/tcp_socket.hpp"
@@ -126,6 +130,61 @@ TEST(TcpSource, ReceivesExactlyWhatTheStreamerSendsOfASimulatedScene) {
   EXPECT_EQ(n, streamer.stats().frames);
   EXPECT_EQ(source.link_status().sweeps_without_pose, 0);
   EXPECT_EQ(source.link_status().rejected, 0);
+}
+
+
+// --record on a tcp: link: echo packets and poses go into the bag as received; range-profile
+// sweep packets cannot and are counted.
+TEST(TcpSource, RecordsEchoPacketsAndPosesIntoABag) {
+  net::Socket listener = net::listen_tcp(net::parse_endpoint("127.0.0.1:0"));
+  const std::uint16_t port = net::local_port(listener);
+  RadarEcho echo;
+  echo.stamp_s = 1.05;
+  echo.ric_config = "06-FE-00-69-00-00-00-00-00-00-00-00-00-00-00-00-00-00-00";
+  echo.packed_echo.assign(64, 0xA5A5A5A5u);
+  std::thread link([&] {
+    std::uint32_t seq = 0;
+    net::Socket c = net::accept_tcp(listener, 5.0);
+    ASSERT_TRUE(c.valid());
+    PoseSample p;
+    p.stamp_s = 1.0;
+    send(c, wire::encode(p, seq++));
+    send(c, wire::encode(echo, seq++));
+    send(c, wire::encode(wire::SweepPacket{1.07, 0, small_profile(1.0f)}, seq++));
+    p.stamp_s = 1.1;
+    p.p_frame_base = Vec3(0.5, 0.0, 0.0);
+    send(c, wire::encode(p, seq++));
+    send(c, wire::encode(wire::EndOfStream{}, seq++));
+  });
+  const std::string bag = ::testing::TempDir() + "/tcp_record.bag";
+  {
+    BagWriter writer(bag, BagOptions{});
+    TcpSource source(net::parse_endpoint("127.0.0.1:" + std::to_string(port)), TcpSourceOptions{});
+    ASSERT_TRUE(source.attach_recorder(&writer));
+    while (source.next()) {
+    }
+    link.join();
+    EXPECT_EQ(source.link_status().counters.at("sweeps_not_recorded"), 1);
+    writer.close();
+    EXPECT_EQ(writer.messages(), 3);
+  }
+  BagReader reader(bag, BagOptions{});
+  std::vector<BagMessage> messages;
+  for (BagMessage m; reader.next(m);) messages.push_back(m);
+  ASSERT_EQ(messages.size(), 3u);
+  long radar = 0, odometry = 0;
+  for (const BagMessage& m : messages) {
+    if (m.kind == BagTopicKind::Radar) {
+      ++radar;
+      EXPECT_EQ(m.echo.packed_echo, echo.packed_echo);
+      EXPECT_EQ(m.echo.ric_config, echo.ric_config);
+      EXPECT_DOUBLE_EQ(m.echo.stamp_s, echo.stamp_s);
+    }
+    odometry += m.kind == BagTopicKind::Odometry;
+  }
+  EXPECT_EQ(radar, 1);
+  EXPECT_EQ(odometry, 2);
+  std::filesystem::remove(bag);
 }
 
 }  // namespace

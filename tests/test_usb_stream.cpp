@@ -6,6 +6,7 @@
 #include <numeric>
 #include <random>
 
+#include "radar_io/sweep_feed.hpp"
 #include "radar_io/usb_echo.hpp"
 #include "radar_io/usb_protocol.hpp"
 #include "radar_io/usb_stream.hpp"
@@ -199,6 +200,43 @@ TEST(UsbEcho, OddSampleCountsArePlacedBitByBit) {
 TEST(UsbEcho, RejectsSweepsOutOfOrder) {
   std::vector<AssembledSweep> sweeps = {{2, random_bytes(8, 1)}, {1, random_bytes(8, 2)}};
   EXPECT_THROW(echoes_from_sweeps(sweeps, EchoRunInfo{0.0, 1e-3, 16, ""}), std::invalid_argument);
+}
+
+
+// --record with the kit: every message as received (a rejected one too) reaches the recorder,
+// ahead of the decoded sweeps it gives.
+TEST(EchoSweepFeed, HandsEveryMessageToTheRecorder) {
+  struct ScriptedEchoes : EchoFeed {
+    int left = 3;
+    std::optional<RadarEcho> next_echo() override {
+      if (left == 0) return std::nullopt;
+      RadarEcho e;
+      e.stamp_s = static_cast<double>(--left);
+      return e;
+    }
+    void request_stop() override { left = 0; }
+    std::string describe() const override { return "scripted"; }
+  };
+  struct Counting : RecordSink {
+    std::vector<double> stamps;
+    void on_echo(const RadarEcho& echo) override { stamps.push_back(echo.stamp_s); }
+    void on_odometry(double, const Iso3&) override {}
+    void on_map_odom(double, const Iso3&) override {}
+  } sink;
+  EchoSweepFeed feed(std::make_unique<ScriptedEchoes>(), [](const RadarEcho& e, std::vector<StampedSweep>& out, std::string& error) {
+    if (e.stamp_s == 1.0) {
+      error = "scripted rejection";
+      return false;
+    }
+    out.push_back({e.stamp_s, 0, {}});
+    return true;
+  });
+  ASSERT_TRUE(feed.attach_recorder(&sink));
+  std::vector<double> sweeps;
+  while (auto s = feed.next()) sweeps.push_back(s->stamp_s);
+  EXPECT_EQ(sink.stamps, (std::vector<double>{2.0, 1.0, 0.0}));
+  EXPECT_EQ(sweeps, (std::vector<double>{2.0, 0.0}));
+  EXPECT_EQ(feed.link_status().counters.at("echoes_rejected"), 1);
 }
 
 }  // namespace

@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
   std::string record_path;
   app.add_option("--record", record_path,
                  "also record the run as a ROS bag in the thesis layout (radar echoes, /odom, /tf); needs raw "
-                 "radar messages (bag: sources, sim: with sim.level=raw)")
+                 "radar messages (bag:, usb, tcp: echo packets, sim: with sim.level=raw)")
       ->type_name("OUT.bag");
   app.set_version_flag("--version", std::string("octo_server ") + OMNI_VERSION);
   app.footer("Configuration keys (YAML path = --set KEY):\n" + omni::config_keys_help() +

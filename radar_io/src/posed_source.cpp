@@ -27,6 +27,7 @@ std::optional<Frame> PosedSource::next() {
     if (m == PoseMatch::NotYet && !stop_) ++timed_out_;
     if (m != PoseMatch::Found) continue;
     frame.stamp_s = sweep->stamp_s;
+    if (record_) record_->on_odometry(frame.stamp_s, frame.T_world_base);
     frame.sensor_index = sweep->sensor_index;
     frame.profile = std::move(sweep->profile);
     if (!any_) first_stamp_s_ = frame.stamp_s;
@@ -35,6 +36,12 @@ std::optional<Frame> PosedSource::next() {
     return frame;
   }
   return std::nullopt;
+}
+
+bool PosedSource::attach_recorder(RecordSink* sink) {
+  if (!feed_->attach_recorder(sink)) return false;
+  record_ = sink;
+  return true;
 }
 
 double PosedSource::data_seconds() const {

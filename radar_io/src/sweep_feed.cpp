@@ -14,6 +14,7 @@ std::optional<StampedSweep> EchoSweepFeed::next() {
   while (pending_.empty()) {
     std::optional<RadarEcho> echo = echoes_->next_echo();
     if (!echo) return std::nullopt;
+    if (record_) record_->on_echo(*echo);  // as received, rejected ones too
     std::string error;
     if (!to_sweeps_(*echo, pending_, error)) {
       pending_.clear();

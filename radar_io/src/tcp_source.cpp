@@ -98,10 +98,16 @@ void TcpSource::read_some() {
 void TcpSource::take(wire::Packet&& packet) {
   const auto now = Clock::now();
   if (auto* pose = std::get_if<PoseSample>(&packet)) {
+    if (record_) record_->on_odometry(pose->stamp_s, pose->T_frame_base());
     poses_.add(*pose);
   } else if (auto* sweep = std::get_if<wire::SweepPacket>(&packet)) {
+    if (record_) {
+      std::lock_guard lock(mutex_);
+      ++sweeps_not_recorded_;
+    }
     pending_.push_back({StampedSweep{sweep->stamp_s, sweep->sensor_index, std::move(sweep->profile)}, now});
   } else if (auto* echo = std::get_if<RadarEcho>(&packet)) {
+    if (record_) record_->on_echo(*echo);
     std::string error = "echo packets need the raw decoder, which this source was not given";
     echo_sweeps_.clear();
     if (to_sweeps_ && to_sweeps_(*echo, echo_sweeps_, error)) {
@@ -164,6 +170,7 @@ LinkStatus TcpSource::link_status() const {
   for (const auto& [reason, count] : decoder_stats_.reject_reasons) s.counters["reject: " + reason] = count;
   if (echo_rejected_ > 0) s.counters["reject: echo not decoded"] = echo_rejected_;
   s.counters["skipped_bytes"] = decoder_stats_.skipped_bytes;
+  if (record_) s.counters["sweeps_not_recorded"] = sweeps_not_recorded_;
   s.counters["sequence_gaps"] = decoder_stats_.sequence_gaps;
   s.counters["poses"] = p.accepted;
   s.counters["poses_duplicate"] = p.duplicates;

@@ -31,12 +31,16 @@ class PosedSource : public LiveSource {
   // The feed's counters plus the pose input's and the matching's: "sweeps_before_first_pose",
   // "sweeps_in_pose_gap", "sweeps_pose_timeout" (their sum is sweeps_without_pose).
   LinkStatus link_status() const override;
+  // Records the feed's radar messages and, for every sweep mapped, the pose it was given (as
+  // odometry; the pose input's frame is the world, so no map -> odom is written).
+  bool attach_recorder(RecordSink* sink) override;
 
   // The pose input's UDP port (tests bind port 0).
   std::uint16_t pose_udp_port() const { return input_->udp_port(); }
 
  private:
   std::unique_ptr<SweepFeed> feed_;
+  RecordSink* record_ = nullptr;
   PoseStream poses_;
   std::unique_ptr<PoseInput> input_;
   std::atomic<bool> stop_{false};

@@ -12,6 +12,7 @@
 
 #include "radar_io/live_source.hpp"
 #include "radar_io/radar_echo.hpp"
+#include "radar_io/record_sink.hpp"
 #include "radar_io/types.hpp"
 
 namespace omni {
@@ -36,6 +37,12 @@ class SweepFeed {
   virtual std::string describe() const = 0;
   // The feed's counters. Thread-safe.
   virtual LinkStatus link_status() const { return {}; }
+  // Hands every radar message, as received, to `sink` (nullptr: stop; --record). False when the
+  // feed has no raw messages (then nothing is recorded). Call before the first next().
+  virtual bool attach_recorder(RecordSink* sink) {
+    (void)sink;
+    return false;
+  }
 };
 
 // A stream of pose-less RadarEcho messages (the USB kit's UsbEchoSource has this shape).
@@ -66,8 +73,13 @@ class EchoSweepFeed : public SweepFeed {
   void request_stop() override { echoes_->request_stop(); }
   std::string describe() const override { return echoes_->describe(); }
   LinkStatus link_status() const override;
+  bool attach_recorder(RecordSink* sink) override {
+    record_ = sink;
+    return true;
+  }
 
  private:
+  RecordSink* record_ = nullptr;
   std::unique_ptr<EchoFeed> echoes_;
   EchoToSweeps to_sweeps_;
   std::vector<StampedSweep> pending_;  // sweeps of the current message, in reverse order

@@ -15,6 +15,7 @@
 
 #include "radar_io/live_source.hpp"
 #include "radar_io/pose_stream.hpp"
+#include "radar_io/record_sink.hpp"
 #include "radar_io/sweep_feed.hpp"
 #include "radar_io/tcp_decoder.hpp"
 #include "radar_io/tcp_socket.hpp"
@@ -43,6 +44,12 @@ class TcpSource : public LiveSource {
   void interrupt() override { stop_ = true; }
   // Decoder counts ("reject: REASON" per reason, "skipped_bytes", "sequence_gaps"), pose
   // stream counts and the sweeps dropped for want of a pose.
+  // Records the link's echo packets and its odometry poses as received. Range-profile sweep
+  // packets cannot go into a bag: they are counted as "sweeps_not_recorded".
+  bool attach_recorder(RecordSink* sink) override {
+    record_ = sink;
+    return true;
+  }
   LinkStatus link_status() const override;
 
  private:
@@ -64,6 +71,8 @@ class TcpSource : public LiveSource {
   net::Socket socket_;
   wire::StreamDecoder decoder_;
   PoseStream poses_;
+  RecordSink* record_ = nullptr;
+  long sweeps_not_recorded_ = 0;
   std::deque<Pending> pending_;
   std::deque<Frame> ready_;
   std::vector<std::uint8_t> buffer_;
