@@ -9,6 +9,7 @@
 #include "octo_server/config_loader.hpp"
 #include "octo_server/offline_run.hpp"
 #include "octo_server/source_factory.hpp"
+#include "scene_run.hpp"
 
 namespace omni {
 namespace {
@@ -18,33 +19,13 @@ namespace fs = std::filesystem;
 const std::string kRoot = OMNI_SOURCE_DIR;
 const std::string kServer = std::string(OMNI_BINARY_DIR) + "/octo_server/octo_server";
 
-RunResult map_config(const std::string& config_file, const std::vector<std::string>& overrides = {}) {
-  const AppConfig config = load_config(config_file, overrides);
-  auto source = open_source(config.source_uri, config);
-  RadarMap map(config.map);
-  RunControls controls;
-  controls.config_file = config_file;
-  return run_offline(config, *source, map, controls);
-}
+using test::map_config;
 
 TEST(EndToEnd, DefaultSceneMeetsTheQualityFloors) {
   const RunResult r = map_config(kRoot + "/config/default.yaml");
+  test::expect_default_scene_floors(r);
   ASSERT_TRUE(r.quality);
-  const Quality& q = *r.quality;
-  EXPECT_GE(q.precision, 0.8);
-  EXPECT_GE(q.f1, 0.92);  // F1 0.929 before DOA, fit gates and free space (issue 5: no worse)
-  int cans = 0;
-  for (const ObjectQuality& o : q.objects) {
-    if (o.kind == ObjectKind::Cylinder && o.name.rfind("can", 0) == 0) {
-      ++cans;
-      EXPECT_TRUE(o.found) << o.name;
-    }
-    if (o.kind == ObjectKind::Wall) {
-      EXPECT_GE(o.wall_recall, 0.8) << o.name;
-    }
-  }
-  EXPECT_GE(cans, 3);
-  EXPECT_GT(r.report["counts"]["mapped"].get<long>(), 100);
+  EXPECT_GE(r.quality->f1, 0.92);  // F1 0.929 before DOA, fit gates and free space (issue 5: no worse)
 }
 
 TEST(EndToEnd, SameSeedSameMap) {

@@ -12,22 +12,14 @@
 #include "octo_server/offline_run.hpp"
 #include "octo_server/source_factory.hpp"
 #include "radar_io/scene.hpp"
+#include "scene_run.hpp"
 
 namespace omni {
 namespace {
 
 const std::string kRoot = OMNI_SOURCE_DIR;
 
-RunResult map_config(const std::string& config_file, const std::vector<std::string>& overrides = {},
-                     PipelineObserver* observer = nullptr) {
-  const AppConfig config = load_config(config_file, overrides);
-  auto source = open_source(config.source_uri, config);
-  RadarMap map(config.map);
-  RunControls controls;
-  controls.config_file = config_file;
-  controls.observer = observer;
-  return run_offline(config, *source, map, controls);
-}
+using test::map_config;
 
 int found_objects(const Quality& q) {
   int n = 0;

@@ -5,45 +5,18 @@
 #include "octo_server/config_loader.hpp"
 #include "octo_server/offline_run.hpp"
 #include "octo_server/source_factory.hpp"
+#include "scene_run.hpp"
 
 namespace omni {
 namespace {
 
 const std::string kRoot = OMNI_SOURCE_DIR;
 
-RunResult map_default(const std::vector<std::string>& overrides) {
-  const std::string file = kRoot + "/config/default.yaml";
-  const AppConfig config = load_config(file, overrides);
-  auto source = open_source(config.source_uri, config);
-  RadarMap map(config.map);
-  RunControls controls;
-  controls.config_file = file;
-  return run_offline(config, *source, map, controls);
-}
-
-void expect_floors(const RunResult& r) {
-  ASSERT_TRUE(r.quality);
-  const Quality& q = *r.quality;
-  EXPECT_GE(q.precision, 0.8);
-  int cans = 0;
-  for (const ObjectQuality& o : q.objects) {
-    if (o.kind == ObjectKind::Cylinder && o.name.rfind("can", 0) == 0) {
-      ++cans;
-      EXPECT_TRUE(o.found) << o.name;
-    }
-    if (o.kind == ObjectKind::Wall) {
-      EXPECT_GE(o.wall_recall, 0.8) << o.name;
-    }
-  }
-  EXPECT_GE(cans, 3);
-  EXPECT_GT(r.report["counts"]["mapped"].get<long>(), 100);
-}
-
 TEST(RawEndToEnd, DefaultSceneFromPackedEchoesMeetsTheQualityFloors) {
   // The configured 5 ms sweeps (the RIC60A's default), so the default fast transform serves.
-  const RunResult r = map_default({"sim.level=raw"});
+  const RunResult r = test::map_config(kRoot + "/config/default.yaml", {"sim.level=raw"});
   std::printf("raw level: precision %.3f\n", r.quality ? r.quality->precision : -1.0);
-  expect_floors(r);
+  test::expect_default_scene_floors(r);
 }
 
 TEST(RawEndToEnd, RangeTransformAndRawKeysAreConfigurable) {
