@@ -11,6 +11,7 @@
 #include "octo_server/map_resume.hpp"
 #include "octo_server/offline_run.hpp"
 #include "octo_server/source_factory.hpp"
+#include "radar_io/tcp_socket.hpp"
 #include "octree_compare.hpp"
 #include "process_helper.hpp"
 // Last: httplib.h pulls in <resolv.h>, whose _res macro breaks Eigen headers included after it.
@@ -134,6 +135,31 @@ TEST_F(LiveE2e, BadLiveOptionsAreUsageErrors) {
   auto [rc4, log4] = run({"--set", "live.queue_frames=0"}, "r4.log");
   EXPECT_EQ(rc4, 2);
   EXPECT_NE(log4.find("live.queue_frames"), std::string::npos) << log4;
+}
+
+
+// Without --http, a tcp: source whose radar is not there blocks while it reconnects: SIGTERM
+// still ends the run promptly, with the maps written (nothing mapped yet, but nothing lost).
+TEST_F(LiveE2e, SigtermEndsAnOfflineRunOnADeadLink) {
+  std::uint16_t port = 0;
+  {
+    net::Socket probe = net::listen_tcp(net::parse_endpoint("127.0.0.1:0"));
+    port = net::local_port(probe);
+  }  // closed again: nothing listens there
+  const std::string prefix = (dir_ / "dead").string();
+  test::ChildProcess server({kBin + "octo_server", "--config", kConfig, "--source",
+                             "tcp:127.0.0.1:" + std::to_string(port), "--out", prefix},
+                            log("dead.log"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  server.signal(SIGTERM);
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(server.wait(10), 0) << server.log();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  EXPECT_TRUE(fs::exists(prefix + ".bt")) << server.log();
+  EXPECT_TRUE(fs::exists(prefix + ".ot"));
+  std::ifstream report(prefix + "_report.json");
+  const nlohmann::json r = nlohmann::json::parse(report);
+  EXPECT_EQ(r["interrupted"], true);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "octo_server/run_report.hpp"
+#include "radar_io/live_source.hpp"
 #include "octo_server/source_report.hpp"
 
 namespace omni {
@@ -16,6 +17,20 @@ RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, co
   auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - t_start).count(); };
   std::optional<double> first_stamp_s;
   RunResult result;
+  // A live source (tcp:, usb) can block in next() for as long as the link is down: a watcher
+  // turns the stop request (SIGINT / SIGTERM) into interrupt(), so the map is still saved.
+  std::jthread watcher;
+  if (auto* live = dynamic_cast<LiveSource*>(&source); live && controls.stop) {
+    watcher = std::jthread([live, stop = controls.stop](std::stop_token done) {
+      while (!done.stop_requested()) {
+        if (stop->load()) {
+          live->interrupt();
+          return;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    });
+  }
 
   while (true) {
     if (controls.stop && controls.stop->load()) {
@@ -23,7 +38,10 @@ RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, co
       break;
     }
     std::optional<Frame> frame = source.next();
-    if (!frame) break;
+    if (!frame) {
+      result.interrupted = controls.stop && controls.stop->load();
+      break;
+    }
     if (!first_stamp_s) first_stamp_s = frame->stamp_s;
     if (controls.realtime) {
       const auto due = t_start + std::chrono::duration<double>(frame->stamp_s - *first_stamp_s);
@@ -32,6 +50,10 @@ RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, co
     pipeline.process(*frame);
     if (controls.progress)
       controls.progress->update(source.progress(), source.data_seconds(), elapsed_s(), pipeline.stats().mapped);
+  }
+  if (watcher.joinable()) {
+    watcher.request_stop();
+    watcher.join();
   }
   pipeline.finish();
 
