@@ -2,6 +2,8 @@
 // PosedSource that pairs a pose-less sweep feed with it (the USB kit's path).
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
+
+#include <atomic>
 #include <netinet/in.h>
 #include <sys/socket.h>
 
@@ -195,6 +197,54 @@ TEST(PosedSource, PairsSweepsWithInterpolatedPosesAndCountsTheRest) {
   EXPECT_EQ(s.counters.at("sweeps_pose_timeout"), 1);
   EXPECT_EQ(s.sweeps_without_pose, 2);
   EXPECT_EQ(source.describe(), "fake + poses udp:127.0.0.1:0");
+}
+
+
+// A feed that, like the kit, acquires a sweep every 5 ms and stamps it with the host clock.
+class ClockedFeed : public SweepFeed {
+ public:
+  std::optional<StampedSweep> next() override {
+    if (stop_ || n_ >= 200) return std::nullopt;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ++n_;
+    StampedSweep s;
+    s.stamp_s = now_s();
+    s.profile.bin_m = 0.02;
+    s.profile.rx1_up.assign(4, {1.0f, 0.0f});
+    return s;
+  }
+  void request_stop() override { stop_ = true; }
+  std::string describe() const override { return "clocked"; }
+  static double now_s() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  }
+
+ private:
+  std::atomic<int> n_{0};
+  std::atomic<bool> stop_{false};
+};
+
+TEST(PosedSource, WaitingForPosesDoesNotStallTheAcquisitions) {
+  // Poses at 20 Hz, sweeps at 200 Hz: every sweep waits up to 50 ms for the pose after it. Read
+  // on the caller's thread, the feed would only be polled after each wait (about 20 sweeps/s);
+  // on its own thread every sweep is kept and mapped.
+  PosedSource source(std::make_unique<ClockedFeed>(), "udp:127.0.0.1:0", PoseMatchOptions{});
+  std::atomic<bool> done{false};
+  std::thread poses([&] {
+    for (int i = 0; i < 60 && !done; ++i) {
+      send_udp(source.pose_udp_port(), std::to_string(ClockedFeed::now_s()) + " odom " + std::to_string(0.01 * i) +
+                                           " 0 0 0 0 0 1\n");
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  std::vector<Frame> frames;
+  while (auto f = source.next()) frames.push_back(std::move(*f));
+  done = true;
+  poses.join();
+  const LinkStatus s = source.link_status();
+  EXPECT_EQ(static_cast<long>(frames.size()) + s.sweeps_without_pose, 200);
+  EXPECT_GE(frames.size(), 190u);  // the first sweeps may come before the first pose
+  EXPECT_EQ(s.counters.at("sweeps_dropped_queue_full"), 0);
 }
 
 }  // namespace

@@ -1,12 +1,17 @@
 #pragma once
 // A Source from a pose-less sweep feed (the USB kit) and a pose input (`--poses URI`): each sweep,
 // stamped on arrival with the host clock, waits for the poses around its stamp and gets the
-// interpolated one (pose_stream.hpp). Sweeps no pose matches are dropped and counted.
+// interpolated one (pose_stream.hpp). Sweeps no pose matches are dropped and counted. The feed
+// is read on its own thread into a bounded queue, so waiting for a pose never stalls the
+// acquisitions (the oldest queued sweeps are dropped and counted when the queue is full).
 
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 
 #include "radar_io/live_source.hpp"
 #include "radar_io/pose_input.hpp"
@@ -19,7 +24,8 @@ class PosedSource : public LiveSource {
  public:
   // Starts the pose input on `poses_uri` (throws like PoseInput). Throws std::invalid_argument
   // for an empty feed.
-  PosedSource(std::unique_ptr<SweepFeed> feed, const std::string& poses_uri, PoseMatchOptions match);
+  PosedSource(std::unique_ptr<SweepFeed> feed, const std::string& poses_uri, PoseMatchOptions match,
+              std::size_t max_queued_sweeps = 4096);
   ~PosedSource() override;
 
   // The next sweep with its pose T_world_base (the pose stream's frame is the world).
@@ -39,8 +45,25 @@ class PosedSource : public LiveSource {
   std::uint16_t pose_udp_port() const { return input_->udp_port(); }
 
  private:
+  // The recorder is fed from two threads (echoes on acquisition, poses on matching).
+  class LockedSink : public RecordSink {
+   public:
+    RecordSink* target = nullptr;
+    std::mutex mutex;
+    void on_echo(const RadarEcho& echo) override;
+    void on_odometry(double stamp_s, const Iso3& T_odom_base) override;
+    void on_map_odom(double stamp_s, const Iso3& T_map_odom) override;
+  };
+  void acquire();  // the feed's thread
+
   std::unique_ptr<SweepFeed> feed_;
-  RecordSink* record_ = nullptr;
+  LockedSink record_;
+  std::size_t max_queued_;
+  std::thread reader_;
+  std::condition_variable queued_cv_;
+  std::deque<StampedSweep> queue_;  // guarded by mutex_
+  bool feed_ended_ = false;         // guarded by mutex_
+  long queue_dropped_ = 0;          // guarded by mutex_
   PoseStream poses_;
   std::unique_ptr<PoseInput> input_;
   std::atomic<bool> stop_{false};
