@@ -122,6 +122,17 @@ TEST_F(LiveHttp, UnknownPathsAndWrongMethods) {
   expect_error(get("/nothing"), 404, "no such resource");
   expect_error(post("/status", ""), 405, "not allowed");
   expect_error(get("/save"), 405, "not allowed");
+  auto put = client_->Put("/status", "{}", "application/json");
+  ASSERT_TRUE(put);
+  EXPECT_EQ(put->status, 405);
+  EXPECT_EQ(put->get_header_value("Allow"), "GET");
+  auto del = client_->Delete("/save");
+  ASSERT_TRUE(del);
+  EXPECT_EQ(del->status, 405);
+  EXPECT_EQ(del->get_header_value("Allow"), "POST");
+  auto unknown = client_->Put("/nothing", "{}", "application/json");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->status, 404);
 }
 
 TEST_F(LiveHttp, SaveStaysInTheMapFolder) {
@@ -132,6 +143,7 @@ TEST_F(LiveHttp, SaveStaysInTheMapFolder) {
   expect_error(post("/save", "not json"), 400, "not valid JSON");
   expect_error(post("/save", "[1, 2]"), 400, "JSON object");
   expect_error(post("/save", std::string(100 * 1024, ' ')), 413, "request body over");
+  expect_error(post("/save", R"({"prefix": ")" + std::string(300, 'a') + R"("})"), 400, "at most 200");
   EXPECT_FALSE(fs::exists(dir_ / "evil.bt"));
   EXPECT_FALSE(fs::exists("/tmp/evil.bt"));
 

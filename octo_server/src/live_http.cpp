@@ -69,10 +69,21 @@ class LiveHttpServer::Impl {
     svr_.Post("/clear_bbox", handler([this](const HttpRequest& r) { return routes_.clear_bbox(r); }));
     svr_.Get(".*", [](const httplib::Request& req, httplib::Response& res) { unmatched(req, res, kPostPaths, "POST"); });
     svr_.Post(".*", [](const httplib::Request& req, httplib::Response& res) { unmatched(req, res, kGetPaths, "GET"); });
+    // Other methods: 405 naming the one a known path takes, 404 for an unknown path.
+    const auto other = [](const httplib::Request& req, httplib::Response& res) {
+      if (kGetPaths.count(req.path)) unmatched(req, res, kGetPaths, "GET");
+      else unmatched(req, res, kPostPaths, "POST");
+    };
+    svr_.Put(".*", other);
+    svr_.Delete(".*", other);
+    svr_.Patch(".*", other);
     svr_.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
       if (!res.body.empty()) return;
-      const std::string why = res.status == 413 ? "request body over " + std::to_string(kHttpMaxBodyBytes) + " bytes"
-                                                : "request refused (" + std::to_string(res.status) + ") on " + req.path;
+      std::string why = res.status == 413 ? "request body over " + std::to_string(kHttpMaxBodyBytes) + " bytes"
+                                          : "request refused (" + std::to_string(res.status) + ") on " + req.path;
+      if (res.status == 400 && req.method == "POST" && !req.has_header("Content-Length") &&
+          !req.has_header("Transfer-Encoding"))
+        why += ": a POST needs a Content-Length (send an empty body, e.g. curl -d '')";
       res.set_content(nlohmann::json{{"error", why}}.dump(), "application/json");
     });
     svr_.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {

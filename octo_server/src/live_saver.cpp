@@ -53,6 +53,10 @@ SaveResult MapSaver::save(const std::string& prefix) {
 
 std::string MapSaver::confined_prefix(const std::string& name) const {
   if (name.empty()) throw SaveNameError("prefix is empty");
+  constexpr std::size_t kMaxName = 200;  // leaves room for the longest suffix in a 255-byte file name
+  if (name.size() > kMaxName)
+    throw SaveNameError("prefix is " + std::to_string(name.size()) + " characters long; at most " +
+                        std::to_string(kMaxName));
   if (name.front() == '/') throw SaveNameError("prefix '" + name + "' is absolute; give a name inside the map folder");
   std::size_t start = 0;
   while (start <= name.size()) {
