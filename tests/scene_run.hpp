@@ -36,7 +36,9 @@ inline void expect_default_scene_floors(const RunResult& r) {
       ++cans;
       EXPECT_TRUE(o.found) << o.name;
     }
-    if (o.kind == ObjectKind::Wall) EXPECT_GE(o.wall_recall, 0.8) << o.name;
+    if (o.kind == ObjectKind::Wall) {
+      EXPECT_GE(o.wall_recall, 0.8) << o.name;
+    }
   }
   EXPECT_GE(cans, 3);
   EXPECT_GT(r.report["counts"]["mapped"].get<long>(), 100);

@@ -86,7 +86,9 @@ TEST(GeometryScenes, ForwardLookingPutsDetectionsOnTheTrueSide) {
   // Every obstacle on either side is found (the glass wall parallel to the path is never
   // illuminated at normal incidence by a forward-looking radar).
   for (const ObjectQuality& o : r.quality->objects)
-    if (o.kind != ObjectKind::Wall) EXPECT_TRUE(o.found) << o.name;
+    if (o.kind != ObjectKind::Wall) {
+      EXPECT_TRUE(o.found) << o.name;
+    }
   EXPECT_GT(r.report["counts"]["side_left"].get<long>(), 100);
   EXPECT_GT(r.report["counts"]["side_right"].get<long>(), 100);
 }
@@ -137,7 +139,9 @@ TEST_P(FreeSpaceScenes, FreeSpaceDoesNotLowerF1) {
     o.push_back(on ? "geometry.free_space=true" : "geometry.free_space=false");
     const RunResult r = map_config(kRoot + "/config/" + c.config, o);
     EXPECT_TRUE(r.quality);
-    if (on) EXPECT_GT(r.report["counts"]["free_space_updates"].get<long>(), 0);
+    if (on) {
+      EXPECT_GT(r.report["counts"]["free_space_updates"].get<long>(), 0);
+    }
     return r.quality ? r.quality->f1 : 0.0;
   };
   const double off = with(false), on = with(true);

@@ -83,7 +83,10 @@ void LiveMapper::read_loop() {
       std::lock_guard lock(mutex_);
       data_s_ = source_.data_seconds();
     }
-    queue_.push({std::move(*frame), arrival}, live_ != nullptr || realtime_);
+    // Latency counts from when the data reached the host (before decoding and pose matching)
+    // where the source knows it.
+    const auto received = frame->received_at.value_or(arrival);
+    queue_.push({std::move(*frame), received}, live_ != nullptr || realtime_);
   }
   {
     std::lock_guard lock(mutex_);

@@ -34,13 +34,14 @@ PosedSource::~PosedSource() {
 void PosedSource::acquire() {
   while (!stop_) {
     std::optional<StampedSweep> sweep = feed_->next();
+    const auto at = std::chrono::steady_clock::now();
     std::lock_guard lock(mutex_);
     if (!sweep) {
       feed_ended_ = true;
       queued_cv_.notify_all();
       return;
     }
-    queue_.push_back(std::move(*sweep));
+    queue_.push_back({std::move(*sweep), at});
     while (queue_.size() > max_queued_) {
       queue_.pop_front();
       ++queue_dropped_;
@@ -64,11 +65,13 @@ std::optional<Frame> PosedSource::next() {
   if (!reader_.joinable() && !stop_) reader_ = std::thread([this] { acquire(); });
   while (!stop_) {
     StampedSweep sweep;
+    std::chrono::steady_clock::time_point at;
     {
       std::unique_lock lock(mutex_);
       queued_cv_.wait(lock, [&] { return stop_ || !queue_.empty() || feed_ended_; });
       if (queue_.empty()) return std::nullopt;  // stopped, or the feed has ended
-      sweep = std::move(queue_.front());
+      sweep = std::move(queue_.front().sweep);
+      at = queue_.front().at;
       queue_.pop_front();
     }
     Frame frame;
@@ -79,6 +82,7 @@ std::optional<Frame> PosedSource::next() {
     if (m == PoseMatch::NotYet && !stop_) ++timed_out_;
     if (m != PoseMatch::Found) continue;
     frame.stamp_s = sweep.stamp_s;
+    frame.received_at = at;
     record_.on_odometry(frame.stamp_s, frame.T_world_base);
     frame.sensor_index = sweep.sensor_index;
     frame.profile = std::move(sweep.profile);

@@ -140,6 +140,7 @@ void TcpSource::resolve_pending(bool final) {
     const PoseMatch m = poses_.lookup(p.sweep.stamp_s, frame.T_world_base);
     if (m == PoseMatch::Found) {
       frame.stamp_s = p.sweep.stamp_s;
+      frame.received_at = p.arrived;
       frame.sensor_index = p.sweep.sensor_index;
       frame.profile = std::move(p.sweep.profile);
       ready_.push_back(std::move(frame));

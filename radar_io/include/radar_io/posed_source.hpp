@@ -6,6 +6,7 @@
 // acquisitions (the oldest queued sweeps are dropped and counted when the queue is full).
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <memory>
@@ -61,7 +62,11 @@ class PosedSource : public LiveSource {
   std::size_t max_queued_;
   std::thread reader_;
   std::condition_variable queued_cv_;
-  std::deque<StampedSweep> queue_;  // guarded by mutex_
+  struct Acquired {
+    StampedSweep sweep;
+    std::chrono::steady_clock::time_point at;  // when the feed delivered it
+  };
+  std::deque<Acquired> queue_;      // guarded by mutex_
   bool feed_ended_ = false;         // guarded by mutex_
   long queue_dropped_ = 0;          // guarded by mutex_
   PoseStream poses_;

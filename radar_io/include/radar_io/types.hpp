@@ -2,6 +2,8 @@
 // Plain value types shared by every stage (radar_io -> doppler -> cone_projection -> octo_server).
 // Frames follow REP 103/105: x forward, y left, z up; world = map frame.
 
+#include <chrono>
+#include <optional>
 #include <Eigen/Geometry>
 #include <complex>
 #include <vector>
@@ -53,6 +55,9 @@ struct Frame {
   Iso3 T_world_base = Iso3::Identity();
   RangeProfile profile;
   int sensor_index = 0;  // which radar of a multi-sensor body (two_sensor3d); 0 otherwise
+  // Live sources: when the sweep's data reached this host (the live server's latency is
+  // measured from here, so it includes decoding and waiting for a pose). Unset otherwise.
+  std::optional<std::chrono::steady_clock::time_point> received_at;
 };
 
 }  // namespace omni
