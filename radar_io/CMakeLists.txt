@@ -1,4 +1,4 @@
-# radar_io: sources of frames (simulator now; raw decoding, bags, USB, TCP later) and scene truth.
+# radar_io: sources of frames (simulator, packed-echo decoding, ROS bags, USB kit, tcp: link) and scene truth.
 add_library(radar_io
   src/ground_truth.cpp
   src/materials.cpp
