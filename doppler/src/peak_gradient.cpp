@@ -30,9 +30,8 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
   track.missed_lines = 0;
   track.last_mileage_m = point.mileage_m;
   if (static_cast<int>(track.window.size()) < window_points_) return;
-  std::complex<double> cross_sum;
-  double cross_abs = 0.0;
-  Detection d = fit_window(track.window, &cross_sum, &cross_abs);
+  DoaSums doa;
+  Detection d = fit_window(track.window, &doa);
   d.track_id = track.id;
   if (std::abs(d.ratio) > 1.0) {
     ++stats_.rejected_ratio;
@@ -52,16 +51,11 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
     return;
   }
   if (d.snr_db >= options_.doa_min_snr_db) {
-    d.doa_theta_rad = doa_theta(cross_sum, cross_abs, radar_.wavelength_m(), radar_.rx_spacing_m,
+    d.doa_theta_rad = doa_theta(doa.cross, doa.cross_abs, radar_.wavelength_m(), radar_.rx_spacing_m,
                                 options_.doa_min_coherence);
-    d.doa_coherence = cross_abs > 0.0 ? std::abs(cross_sum) / cross_abs : 0.0;
-    std::complex<double> el_sum{0.0, 0.0};
-    double el_abs = 0.0;
-    for (const TrackPoint& tp : track.window) {
-      el_sum += tp.peak.doa_cross_el;
-      el_abs += tp.peak.doa_cross_el_abs;
-    }
-    d.doa_elevation_rad = doa_theta(el_sum, el_abs, radar_.wavelength_m(), radar_.rx_spacing_m, options_.doa_min_coherence);
+    d.doa_coherence = doa.cross_abs > 0.0 ? std::abs(doa.cross) / doa.cross_abs : 0.0;
+    d.doa_elevation_rad = doa_theta(doa.cross_el, doa.cross_el_abs, radar_.wavelength_m(), radar_.rx_spacing_m,
+                                    options_.doa_min_coherence);
   }
   if (d.doa_theta_rad) ++stats_.doa_known;
   out.push_back(d);
@@ -81,7 +75,6 @@ std::vector<Detection> PeakGradientEstimator::push(const RangeLine& line) {
   std::vector<Peak> peaks = find_peaks(line, options_);
   attach_doa(line, peaks);
   stats_.peaks += static_cast<long>(peaks.size());
-  last_peaks_ = peaks;
   last_line_moved_ = true;
 
   std::vector<Candidate> candidates;
@@ -114,6 +107,7 @@ std::vector<Detection> PeakGradientEstimator::push(const RangeLine& line) {
     tracks_.push_back(std::move(track));
   }
   std::sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) { return a.range_m < b.range_m; });
+  last_peaks_ = std::move(peaks);  // kept for free space (last_peaks())
   return out;
 }
 

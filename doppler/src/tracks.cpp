@@ -10,17 +10,19 @@ int window_points(const DopplerOptions& options) {
   return 2 * std::max(1, static_cast<int>(half)) + 1;
 }
 
-Detection fit_window(const std::deque<TrackPoint>& window, std::complex<double>* cross_sum,
-                     double* cross_abs_sum) {
+Detection fit_window(const std::deque<TrackPoint>& window, DoaSums* doa) {
   const std::size_t n = window.size();
   const TrackPoint& centre = window[n / 2];
   // Least squares range = a + b (s - s_c), centred on the middle point's mileage.
   double sw = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
-  if (cross_sum) *cross_sum = {0.0, 0.0};
-  if (cross_abs_sum) *cross_abs_sum = 0.0;
+  if (doa) *doa = DoaSums{};
   for (const TrackPoint& tp : window) {
-    if (cross_sum) *cross_sum += tp.peak.doa_cross;
-    if (cross_abs_sum) *cross_abs_sum += tp.peak.doa_cross_abs;
+    if (doa) {
+      doa->cross += tp.peak.doa_cross;
+      doa->cross_abs += tp.peak.doa_cross_abs;
+      doa->cross_el += tp.peak.doa_cross_el;
+      doa->cross_el_abs += tp.peak.doa_cross_el_abs;
+    }
     const double x = tp.mileage_m - centre.mileage_m;
     const double y = tp.peak.range_m;
     sw += 1.0;

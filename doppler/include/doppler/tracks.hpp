@@ -32,11 +32,16 @@ struct Track {
 // track_window_m / accumulation_distance_m + 1, at least 3 (so the fit is centred on a point).
 int window_points(const DopplerOptions& options);
 
+// The DOA cross terms of a window's peaks, summed (Peak::doa_cross*, Rx2 and Rx3).
+struct DoaSums {
+  std::complex<double> cross{0.0, 0.0}, cross_el{0.0, 0.0};
+  double cross_abs = 0.0, cross_el_abs = 0.0;
+};
+
 // Straight-line fit of range over mileage through the window; the detection is reported at the
 // window's centre point (its pose and stamp; range from the fit). ratio = -slope. The DOA cross
-// terms of the window's peaks are summed into `cross_sum` / `cross_abs_sum` when given.
-Detection fit_window(const std::deque<TrackPoint>& window, std::complex<double>* cross_sum = nullptr,
-                     double* cross_abs_sum = nullptr);
+// terms of the window's peaks are summed into `doa` when given, in the same pass.
+Detection fit_window(const std::deque<TrackPoint>& window, DoaSums* doa = nullptr);
 
 // True if a peak of the current line may continue a track whose head is `head`, after
 // `travel_m` of radar travel (LocSearchArea and ValueSearchArea, thesis eq. 4.7-4.8).
