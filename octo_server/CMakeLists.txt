@@ -1,9 +1,11 @@
 # octo_server: configuration, the OctoMap/PCL edge (map, exports, quality) and the command line.
 add_library(octo_server_lib
   src/atomic_file.cpp
+  src/atomic_file_set.cpp
   src/radar_map.cpp
   src/slice.cpp
   src/exports.cpp
+  src/export_set.cpp
   src/quality.cpp
   src/nearest_points.cpp
   src/observed_region.cpp
@@ -28,6 +30,7 @@ add_library(octo_server_lib
   src/live_mapper.cpp
   src/live_saver.cpp
   src/live_status.cpp
+  src/live_export_cache.cpp
   src/live_http_routes.cpp
   src/live_http.cpp
   src/live_run.cpp

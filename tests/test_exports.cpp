@@ -6,6 +6,7 @@
 #include <pcl/io/pcd_io.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
+#include <zlib.h>
 
 #include <cmath>
 #include <cstring>
@@ -18,6 +19,7 @@
 #include <tuple>
 
 #include "octo_server/atomic_file.hpp"
+#include "octo_server/atomic_file_set.hpp"
 #include "octo_server/exports.hpp"
 #include "octo_server/radar_map.hpp"
 #include "octo_server/slice.hpp"
@@ -212,7 +214,10 @@ TEST_F(Exports, AllFilesReadBack) {
   std::set<int8_t> kinds(grid.cells.begin(), grid.cells.end());
   EXPECT_EQ(kinds, (std::set<int8_t>{-1, 0, 100}));  // all three states were exercised
 
-  EXPECT_EQ(nlohmann::json::parse(read_all(prefix() + "_report.json")), report);
+  nlohmann::json written = nlohmann::json::parse(read_all(prefix() + "_report.json"));
+  ASSERT_TRUE(written.contains("save"));
+  written.erase("save");
+  EXPECT_EQ(written, report);
   EXPECT_EQ(leaf_log_odds(map.tree()), before);  // the live tree was not pruned or thresholded
 }
 
@@ -325,6 +330,154 @@ TEST_F(Exports, FailingWriterKeepsTheOldFileAndRemovesTheTemp) {
   EXPECT_FALSE(has_temp_files(dir_));
   write_file_atomically(target, std::string("new\n"));
   EXPECT_EQ(read_all(target), "new\n");
+}
+
+const std::vector<std::string> kSaveSuffixes = {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"};
+
+TEST_F(Exports, SaveReportListsTheOtherFilesWithSizesAndCrc) {
+  const RadarMap map = make_map();
+  const SaveManifest m = export_all(map, make_slice(map.tree(), 0.0, 0.5), test_options(), prefix(),
+                                    {{"source", "test"}}, 42ul);
+  const nlohmann::json save = nlohmann::json::parse(read_all(prefix() + "_report.json"))["save"];
+  EXPECT_EQ(save, m.to_json());
+  EXPECT_EQ(save["id"], m.id);
+  EXPECT_FALSE(m.id.empty());
+  EXPECT_EQ(save["map_version"], 42);
+  ASSERT_EQ(save["files"].size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const nlohmann::json& f = save["files"][i];
+    EXPECT_EQ(f["name"], "out" + kSaveSuffixes[i]);
+    const std::string bytes = read_all(dir_ / f["name"].get<std::string>());
+    EXPECT_GT(bytes.size(), 0u);
+    EXPECT_EQ(f["bytes"].get<std::uintmax_t>(), bytes.size()) << f["name"];
+    const auto crc = ::crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size()));
+    EXPECT_EQ(f["crc32"].get<unsigned long>(), crc) << f["name"];
+  }
+  // Offline runs have no map version; every save gets its own id.
+  const SaveManifest offline = export_all(map, make_slice(map.tree(), 0.0, 0.5), test_options(), prefix(), nullptr);
+  EXPECT_TRUE(nlohmann::json::parse(read_all(prefix() + "_report.json"))["save"]["map_version"].is_null());
+  EXPECT_NE(offline.id, m.id);
+}
+
+TEST_F(Exports, FailedFourthFileLeavesThePreviousSetByteIdentical) {
+  RadarMap map = make_map();
+  export_all(map, make_slice(map.tree(), 0.0, 0.5), test_options(), prefix(), {{"run", 1}});
+  std::map<std::string, std::string> before;
+  for (const std::string& suffix : kSaveSuffixes) before[suffix] = read_all(prefix() + suffix);
+  // The 4th file's target becomes a non-empty directory: nothing can replace it, not even as root.
+  fs::remove(prefix() + "_slice.pgm");
+  fs::create_directories(prefix() + "_slice.pgm/keep");
+  before.erase("_slice.pgm");
+  map.add_evidence({-1.0, -1.0, 0.2}, 3.0, 1.0f);  // the new save would differ in every file
+  try {
+    export_all(map, make_slice(map.tree(), 0.0, 0.5), test_options(), prefix(), {{"run", 2}});
+    FAIL() << "no ExportError";
+  } catch (const ExportError& e) {
+    EXPECT_NE(std::string(e.what()).find("out_slice.pgm"), std::string::npos) << e.what();
+  }
+  for (const auto& [suffix, bytes] : before) EXPECT_EQ(read_all(prefix() + suffix), bytes) << suffix;
+  EXPECT_TRUE(fs::is_directory(prefix() + "_slice.pgm/keep"));
+  EXPECT_FALSE(has_temp_files(dir_));
+}
+
+// Six files a..f in dir_; `old` holds the ones that exist beforehand with their content.
+class FileSet : public Exports {
+ protected:
+  fs::path file(int i) const { return dir_ / std::string(1, static_cast<char>('a' + i)); }
+  void write_old(std::initializer_list<int> which) {
+    for (int i : which) {
+      old_[i] = "old " + std::to_string(i) + "\n";
+      std::ofstream(file(i), std::ios::binary) << old_[i];
+    }
+  }
+  // Every old file still has its bytes; the others do not exist (except `except`).
+  void expect_untouched(int except = -1) {
+    for (int i = 0; i < 6; ++i) {
+      if (i == except) continue;
+      if (old_.count(i)) EXPECT_EQ(read_all(file(i)), old_[i]) << file(i);
+      else EXPECT_FALSE(fs::exists(file(i))) << file(i);
+    }
+    EXPECT_FALSE(has_temp_files(dir_));
+  }
+  std::map<int, std::string> old_;
+};
+
+TEST_F(FileSet, CommitReplacesEveryFile) {
+  write_old({0, 2});
+  AtomicFileSet set;
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(set.write(file(i), std::string(static_cast<std::size_t>(i + 1), 'n')), i + 1u);
+  EXPECT_EQ(read_all(file(0)), old_[0]);  // nothing replaced before commit()
+  EXPECT_FALSE(fs::exists(file(1)));
+  set.commit();
+  for (int i = 0; i < 6; ++i) EXPECT_EQ(read_all(file(i)), std::string(static_cast<std::size_t>(i + 1), 'n'));
+  EXPECT_FALSE(has_temp_files(dir_));
+}
+
+TEST_F(FileSet, FailingFourthWriterReplacesNothing) {
+  write_old({0, 1, 2, 3, 4, 5});
+  try {
+    AtomicFileSet set;
+    for (int i = 0; i < 6; ++i) {
+      if (i == 3) {
+        set.write(file(i), [](const fs::path& tmp) {
+          std::ofstream(tmp) << "half";
+          throw std::runtime_error("disk full");
+        });
+      } else {
+        set.write(file(i), std::string("new\n"));
+      }
+    }
+    set.commit();
+    FAIL() << "no ExportError";
+  } catch (const ExportError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file(3).string()), std::string::npos) << what;
+    EXPECT_NE(what.find("disk full"), std::string::npos) << what;
+  }
+  expect_untouched();
+}
+
+TEST_F(FileSet, UncommittedSetLeavesNoTemporaryFile) {
+  write_old({0});
+  {
+    AtomicFileSet set;
+    set.write(file(0), std::string("new\n"));
+    set.write(file(1), std::string("new\n"));
+  }
+  expect_untouched();
+}
+
+TEST_F(FileSet, FailedRenameRestoresTheFilesRenamedBeforeIt) {
+  write_old({0, 2, 4, 5});  // b (1) and d (3) are new
+  AtomicFileSet set;
+  for (int i = 0; i < 5; ++i) set.write(file(i), std::string("new\n"));
+  // After d was written, its target turns into a non-empty directory: the rename of d fails
+  // after a, b and c are in place, and they must be undone.
+  set.write(file(5), [&](const fs::path& tmp) {
+    fs::create_directories(file(3) / "keep");
+    std::ofstream(tmp) << "new\n";
+  });
+  try {
+    set.commit();
+    FAIL() << "no ExportError";
+  } catch (const ExportError& e) {
+    EXPECT_NE(std::string(e.what()).find("'" + file(3).string() + "'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no file of the set was replaced"), std::string::npos) << e.what();
+  }
+  expect_untouched(3);
+  EXPECT_TRUE(fs::is_directory(file(3) / "keep"));
+}
+
+TEST_F(FileSet, DirectoryTargetAndRepeatedPathAreRefused) {
+  fs::create_directories(file(2));
+  AtomicFileSet set;
+  set.write(file(0), std::string("x"));
+  EXPECT_THROW(set.write(file(0), std::string("y")), ExportError);
+  EXPECT_FALSE(has_temp_files(dir_));  // a failed write drops the whole set
+  EXPECT_THROW(set.write(file(2), std::string("x")), ExportError);
+  EXPECT_THROW(set.write(dir_ / "missing" / "x", std::string("x")), ExportError);
+  EXPECT_FALSE(has_temp_files(dir_));
+  EXPECT_FALSE(fs::exists(file(0)));
 }
 
 TEST(RadarMapTest, EvidenceMissesAndIntensityMean) {

@@ -1,11 +1,18 @@
-// The live HTTP API in process: every route's answer, and the error cases (4xx with a JSON
-// reason, body size limit, no write outside the map folder).
+// The live HTTP API in process: every route's answer, the error cases (4xx with a JSON reason,
+// body size limit, no write outside the map folder), and map files served from one shared
+// snapshot per map version, also to concurrent readers while the map changes.
 #include <gtest/gtest.h>
 #include <octomap/AbstractOcTree.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <fstream>
 #include <filesystem>
+#include <mutex>
+#include <set>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "octo_server/config_loader.hpp"
 #include "octo_server/live_http.hpp"
@@ -150,6 +157,9 @@ TEST_F(LiveHttp, SaveStaysInTheMapFolder) {
   const auto [code, j] = post("/save", R"({"prefix": "good"})");
   ASSERT_EQ(code, 200) << j.dump();
   EXPECT_EQ(j["prefix"], (dir_ / "maps" / "good").string());
+  EXPECT_EQ(j["map_version"], map_->version());
+  const nlohmann::json report = nlohmann::json::parse(std::ifstream(dir_ / "maps" / "good_report.json"));
+  EXPECT_EQ(report["save"]["id"], j["save_id"]);
   for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"})
     EXPECT_TRUE(fs::exists(dir_ / "maps" / (std::string("good") + suffix))) << suffix;
   EXPECT_EQ(post("/save", "").first, 200);  // the default prefix
@@ -168,6 +178,109 @@ TEST_F(LiveHttp, ClearBoxAndReset) {
   expect_error(post("/reset", R"({"all": true})"), 400, "unknown key");
   EXPECT_EQ(post("/reset", "").first, 200);
   EXPECT_EQ(get("/occupancy?x=1.01&y=2.01&z=0.11").second["state"], "unknown");
+}
+
+// Occupied leaves of a .bt body.
+std::size_t occupied_in_bt(const std::string& body) {
+  octomap::OcTree tree(0.1);
+  std::istringstream in(body);
+  if (!tree.readBinary(in)) return static_cast<std::size_t>(-1);
+  std::size_t n = 0;
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) n += tree.isNodeOccupied(*it) ? 1 : 0;
+  return n;
+}
+
+// The POINTS count of a .pcd body's header.
+std::size_t points_in_pcd(const std::string& body) {
+  const std::size_t at = body.find("\nPOINTS ");
+  return at == std::string::npos ? static_cast<std::size_t>(-1) : std::stoul(body.substr(at + 8));
+}
+
+TEST_F(LiveHttp, RepeatedGetsShareOneSnapshotUntilAWrite) {
+  const auto map_status = [&] { return get("/status").second["map"]; };
+  const nlohmann::json s0 = map_status();
+  auto a = client_->Get("/map.bt");
+  auto b = client_->Get("/map.bt");
+  auto pcd = client_->Get("/map.pcd");
+  ASSERT_TRUE(a && b && pcd);
+  EXPECT_EQ(a->body, b->body);
+  EXPECT_EQ(a->get_header_value("X-Map-Version"), std::to_string(map_->version()));
+  EXPECT_EQ(b->get_header_value("X-Map-Version"), a->get_header_value("X-Map-Version"));
+  const nlohmann::json s1 = map_status();
+  EXPECT_EQ(s1["snapshot_copies"].get<long>() - s0["snapshot_copies"].get<long>(), 1);  // one copy for three GETs
+  EXPECT_EQ(s1["snapshot_reuses"].get<long>() - s0["snapshot_reuses"].get<long>(), 2);
+  EXPECT_EQ(s1["bodies_serialized"].get<long>() - s0["bodies_serialized"].get<long>(), 2);  // .bt and .pcd
+  EXPECT_EQ(s1["bodies_reused"].get<long>() - s0["bodies_reused"].get<long>(), 1);
+  EXPECT_EQ(s1["version"], map_->version());
+  EXPECT_GT(s1["last_snapshot_ms"].get<double>(), 0.0);
+
+  map_->write([](RadarMap& m) { m.add_evidence(Vec3(-2.01, 3.01, 0.11), 1.0, 1.0f); });
+  auto c = client_->Get("/map.bt");
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->get_header_value("X-Map-Version"), std::to_string(map_->version()));
+  EXPECT_NE(c->body, a->body);
+  EXPECT_EQ(occupied_in_bt(a->body), 1u);
+  EXPECT_EQ(occupied_in_bt(c->body), 2u);  // the new voxel is in
+  const nlohmann::json s2 = map_status();
+  EXPECT_EQ(s2["snapshot_copies"].get<long>() - s1["snapshot_copies"].get<long>(), 1);
+}
+
+TEST_F(LiveHttp, ConcurrentReadersGetWholeVersionsWhileTheMapChanges) {
+  // Version 1 (SetUp) holds one occupied voxel; every later write adds kPerWrite more, so the
+  // body of version v holds 1 + (v - 1) * kPerWrite occupied voxels.
+  constexpr int kPerWrite = 25, kWrites = 60, kReaders = 3;
+  ASSERT_EQ(map_->version(), 1u);
+  std::atomic<bool> done{false};
+  std::atomic<int> answers{0};
+  std::mutex failures_mutex;
+  std::vector<std::string> failures;
+  std::set<unsigned long> versions;  // seen by any reader
+  const auto fail = [&](const std::string& what) {
+    std::lock_guard lock(failures_mutex);
+    failures.push_back(what);
+  };
+  const auto reader = [&](int id) {
+    httplib::Client client("127.0.0.1", port_);
+    unsigned long last = 0;
+    for (int i = 0; !done.load() || i < 4; ++i) {
+      const char* path = (i + id) % 2 ? "/map.bt" : "/map.pcd";
+      auto res = client.Get(path);
+      if (!res || res->status != 200) {
+        fail(std::string(path) + ": no answer");
+        continue;
+      }
+      const unsigned long v = std::stoul(res->get_header_value("X-Map-Version"));
+      const std::size_t expected = 1 + (v - 1) * kPerWrite;
+      const std::size_t got = path[5] == 'b' ? occupied_in_bt(res->body) : points_in_pcd(res->body);
+      if (got != expected || v < last)
+        fail(std::string(path) + " version " + std::to_string(v) + ": " + std::to_string(got) + " voxels");
+      last = v;
+      {
+        std::lock_guard lock(failures_mutex);
+        versions.insert(v);
+      }
+      answers.fetch_add(1);
+    }
+  };
+  std::vector<std::thread> readers;
+  for (int i = 0; i < kReaders; ++i) readers.emplace_back(reader, i);
+  while (answers.load() < kReaders) std::this_thread::yield();  // version 1 was read
+  for (int k = 0; k < kWrites; ++k) {
+    map_->write([&](RadarMap& m) {
+      for (int j = 0; j < kPerWrite; ++j) {
+        const int n = k * kPerWrite + j;  // 0.1 m apart, away from SetUp's voxel
+        m.add_evidence(Vec3(-4.0 + 0.1 * (n % 40) + 0.01, -4.0 + 0.1 * (n / 40) + 0.01, 0.11), 1.0, 1.0f);
+      }
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  done = true;
+  for (std::thread& t : readers) t.join();
+  EXPECT_TRUE(failures.empty()) << failures.size() << " bad answers, first: " << failures.front();
+  EXPECT_GE(answers.load(), kReaders * 4);
+  EXPECT_GE(versions.size(), 2u);  // the first and the last at least
+  const nlohmann::json s = get("/status").second["map"];
+  EXPECT_LE(s["snapshot_copies"].get<long>(), kWrites + 1);
 }
 
 }  // namespace

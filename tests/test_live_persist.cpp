@@ -1,14 +1,18 @@
 // Persistence of the live map: resuming a saved .ot, clearing a box, in-memory export bytes equal
-// to the files, saves confined to the map folder, and autosaves.
+// to the files, shared snapshots (one copy per version, whole versions under concurrent
+// writes), saves confined to the map folder, all-or-nothing saves, and autosaves.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <thread>
+#include <vector>
 
+#include "octo_server/atomic_file.hpp"
 #include "octo_server/config_loader.hpp"
 #include "octo_server/exports.hpp"
 #include "octo_server/live_map.hpp"
@@ -126,11 +130,91 @@ TEST_F(Persist, ExportBytesEqualTheFiles) {
 TEST_F(Persist, SnapshotIsADeepCopy) {
   LiveMap live(std::make_unique<RadarMap>(config_.map));
   live.write([&](RadarMap& m) { map_sweeps(m, 1, 600); });
-  const std::unique_ptr<RadarMap> snap = live.snapshot();
-  EXPECT_EQ(bt_bytes(snap->tree()), live.read([](const RadarMap& m) { return bt_bytes(m.tree()); }));
+  const MapSnapshot snap = live.shared_snapshot();
+  EXPECT_EQ(bt_bytes(snap.map->tree()), live.read([](const RadarMap& m) { return bt_bytes(m.tree()); }));
   live.write([](RadarMap& m) { m.clear(); });
-  EXPECT_GT(snap->tree().size(), 50u);
+  EXPECT_GT(snap.map->tree().size(), 50u);
   EXPECT_GE(live.last_snapshot_ms(), 0.0);
+}
+
+TEST_F(Persist, SharedSnapshotIsReusedUntilTheMapChanges) {
+  LiveMap live(std::make_unique<RadarMap>(config_.map));
+  live.write([&](RadarMap& m) { map_sweeps(m, 1, 600); });
+  const MapSnapshot a = live.shared_snapshot();
+  const MapSnapshot b = live.shared_snapshot();
+  EXPECT_EQ(a.map, b.map);  // the same copy
+  EXPECT_EQ(a.version, live.version());
+  EXPECT_GT(a.copy_ms, 0.0);
+  EXPECT_EQ(b.copy_ms, 0.0);
+  EXPECT_EQ(live.snapshot_counts().copies, 1);
+  EXPECT_EQ(live.snapshot_counts().reuses, 1);
+  const double copy_ms = live.last_snapshot_ms();
+  EXPECT_EQ(copy_ms, a.copy_ms);  // a reuse does not change it
+
+  live.write([](RadarMap& m) { m.add_evidence(Vec3(3.01, -2.01, 0.11), 1.0, 1.0f); });
+  const MapSnapshot c = live.shared_snapshot();
+  EXPECT_NE(c.map, a.map);
+  EXPECT_EQ(c.version, a.version + 1);
+  EXPECT_EQ(c.map->n_updates(), a.map->n_updates() + 1);
+  EXPECT_NE(c.map->tree().search(3.01, -2.01, 0.11), nullptr);
+  EXPECT_EQ(a.map->tree().search(3.01, -2.01, 0.11), nullptr);  // the old copy is unchanged
+  EXPECT_EQ(live.snapshot_counts().copies, 2);
+
+  // A save reuses the snapshot an export took.
+  MapSaver saver(config_, live, [](const RadarMap&, const SliceGrid&) { return nlohmann::json::object(); });
+  const SaveResult r = saver.save(saver.default_prefix());
+  EXPECT_EQ(r.snapshot_ms, 0.0);
+  EXPECT_EQ(r.map_version, c.version);
+  EXPECT_EQ(live.snapshot_counts().copies, 2);
+  EXPECT_EQ(live.snapshot_counts().reuses, 2);
+}
+
+TEST_F(Persist, ConcurrentReadersGetWholeVersions) {
+  // Write k adds kPerWrite isolated voxels (0.1 m apart: separate leaves), so a snapshot of
+  // version v holds exactly v * kPerWrite updates and leaves, the last one written by write v.
+  constexpr int kWrites = 300, kPerWrite = 20, kReaders = 4;
+  const auto voxel = [](int i) { return Vec3(0.1 * (i % 60) + 0.01, 0.1 * (i / 60) + 0.01, 0.11); };
+  LiveMap live(std::make_unique<RadarMap>(config_.map));
+  std::atomic<bool> done{false};
+  std::atomic<long> calls{0};
+  std::mutex failures_mutex;
+  std::vector<std::string> failures;
+  const auto reader = [&] {
+    unsigned long last_version = 0;
+    while (!done.load()) {
+      const MapSnapshot s = live.shared_snapshot();
+      calls.fetch_add(1);
+      const std::size_t expected = s.version * kPerWrite;
+      const Vec3 last = voxel(static_cast<int>(expected) - 1);
+      const bool last_ok = s.version == 0 || s.map->tree().search(last.x(), last.y(), last.z()) != nullptr;
+      if (s.map->n_updates() != expected || s.map->tree().getNumLeafNodes() != expected || !last_ok ||
+          s.version < last_version) {
+        std::lock_guard lock(failures_mutex);
+        failures.push_back("version " + std::to_string(s.version) + ": " + std::to_string(s.map->n_updates()) +
+                           " updates, " + std::to_string(s.map->tree().getNumLeafNodes()) + " leaves");
+      }
+      last_version = s.version;
+    }
+  };
+  std::vector<std::thread> readers;
+  for (int i = 0; i < kReaders; ++i) readers.emplace_back(reader);
+  while (calls.load() < kReaders) std::this_thread::yield();  // readers are running
+  for (int k = 0; k < kWrites; ++k) {
+    live.write([&](RadarMap& m) {
+      for (int j = 0; j < kPerWrite; ++j) m.add_evidence(voxel(k * kPerWrite + j), 1.0, 1.0f);
+    });
+    if (k % 10 == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));  // let readers in
+  }
+  while (calls.load() < 50) std::this_thread::yield();
+  done = true;
+  for (std::thread& t : readers) t.join();
+  EXPECT_TRUE(failures.empty()) << failures.size() << " torn snapshots, first: " << failures.front();
+  const SnapshotCounts n = live.snapshot_counts();
+  EXPECT_EQ(n.copies + n.reuses, calls.load());
+  EXPECT_LE(n.copies, kWrites + 1);  // at most one copy per version
+  EXPECT_GT(n.reuses, 0);
+  const MapSnapshot final_snap = live.shared_snapshot();
+  EXPECT_EQ(final_snap.map->n_updates(), static_cast<std::size_t>(kWrites * kPerWrite));
 }
 
 TEST_F(Persist, SaveNamesStayInsideTheMapFolder) {
@@ -161,6 +245,46 @@ TEST_F(Persist, SaveWritesEveryOutputAndAutosaveFollowsChanges) {
   EXPECT_GE(saver.status().autosaves, 1);
   const std::unique_ptr<RadarMap> saved = load_map_ot(config_.out_prefix + ".ot", config_.map);
   EXPECT_EQ(test::octree_difference(saved->tree(), live.unguarded().tree()), "");
+}
+
+bool has_temp_files(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) return true;
+  return false;
+}
+
+TEST_F(Persist, SaveReportNamesTheVersionAndAFailedSaveKeepsThePreviousOne) {
+  LiveMap live(std::make_unique<RadarMap>(config_.map));
+  live.write([&](RadarMap& m) { map_sweeps(m, 1, 300); });
+  MapSaver saver(config_, live, [](const RadarMap& m, const SliceGrid&) {
+    return nlohmann::json{{"updates", m.n_updates()}};
+  });
+  const std::string prefix = saver.default_prefix();
+  const SaveResult first = saver.save(prefix);
+  const nlohmann::json report = nlohmann::json::parse(read_file(prefix + "_report.json"));
+  EXPECT_EQ(report["save"]["id"], first.save_id);
+  EXPECT_EQ(report["save"]["map_version"], live.version());
+  EXPECT_EQ(first.map_version, live.version());
+  for (const nlohmann::json& f : report["save"]["files"])
+    EXPECT_EQ(f["bytes"].get<std::uintmax_t>(), fs::file_size(dir_ / f["name"].get<std::string>())) << f;
+
+  std::map<std::string, std::string> before;
+  for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.yaml", "_report.json"}) before[suffix] = read_file(prefix + suffix);
+  fs::remove(prefix + "_slice.pgm");
+  fs::create_directories(prefix + "_slice.pgm/keep");  // the 4th file cannot be replaced, not even as root
+  live.write([&](RadarMap& m) { map_sweeps(m, 2, 300); });
+  try {
+    saver.save(prefix);
+    FAIL() << "no ExportError";
+  } catch (const ExportError& e) {
+    EXPECT_NE(std::string(e.what()).find("live_slice.pgm"), std::string::npos) << e.what();
+  }
+  for (const auto& [suffix, bytes] : before) EXPECT_EQ(read_file(prefix + suffix), bytes) << suffix;
+  EXPECT_FALSE(has_temp_files(dir_));
+  const SaverStatus st = saver.status();
+  EXPECT_EQ(st.saves, 1);
+  EXPECT_EQ(st.failures, 1);
+  EXPECT_NE(st.last_error.find("live_slice.pgm"), std::string::npos) << st.last_error;
 }
 
 }  // namespace

@@ -54,19 +54,12 @@ fs::path temp_path_for(const fs::path& path) {
   return tmp;
 }
 
-void write_file_atomically(const fs::path& path,
-                           const std::function<void(const fs::path& tmp)>& writer) {
-  try {
-    require_writable_directory(path.parent_path());
-  } catch (const ExportError& e) {
-    throw ExportError("cannot write " + quoted(path) + ": " + e.what());
-  }
+fs::path write_temp_file(const fs::path& path, const std::function<void(const fs::path& tmp)>& writer) {
   const fs::path tmp = temp_path_for(path);
   try {
     writer(tmp);
     if (!fs::is_regular_file(tmp)) throw std::runtime_error("the writer produced no file");
     sync_path(tmp, false);
-    fs::rename(tmp, path);
   } catch (const std::exception& e) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
@@ -76,17 +69,39 @@ void write_file_atomically(const fs::path& path,
     fs::remove(tmp, ignored);
     throw ExportError("cannot write " + quoted(path) + ": unknown error");
   }
-  sync_path(path.parent_path().empty() ? fs::path(".") : path.parent_path(), true);
+  return tmp;
+}
+
+void sync_directory(const fs::path& dir) { sync_path(dir.empty() ? fs::path(".") : dir, true); }
+
+void write_file_atomically(const fs::path& path,
+                           const std::function<void(const fs::path& tmp)>& writer) {
+  try {
+    require_writable_directory(path.parent_path());
+  } catch (const ExportError& e) {
+    throw ExportError("cannot write " + quoted(path) + ": " + e.what());
+  }
+  const fs::path tmp = write_temp_file(path, writer);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw ExportError("cannot write " + quoted(path) + ": " + ec.message());
+  }
+  sync_directory(path.parent_path());
+}
+
+void write_bytes(const fs::path& file, const std::string& content) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot open " + quoted(file) + ": " + std::strerror(errno));
+  out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.close();
+  if (out.fail()) throw std::runtime_error("write to " + quoted(file) + " failed");
 }
 
 void write_file_atomically(const fs::path& path, const std::string& content) {
-  write_file_atomically(path, [&content](const fs::path& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot open " + quoted(tmp) + ": " + std::strerror(errno));
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (out.fail()) throw std::runtime_error("write to " + quoted(tmp) + " failed");
-  });
+  write_file_atomically(path, [&content](const fs::path& tmp) { write_bytes(tmp, content); });
 }
 
 }  // namespace omni

@@ -149,36 +149,24 @@ void export_pcd(const RadarMap& map, const fs::path& path) {
   });
 }
 
-void export_slice(const SliceGrid& grid, const fs::path& pgm_path, const fs::path& yaml_path,
-                  const MapOptions& options) {
-  check_slice_thresholds(options);
+void check_slice_grid(const SliceGrid& grid) {
   if (!(grid.resolution_m > 0.0) ||
       grid.cells.size() != static_cast<std::size_t>(std::max(grid.width, 0)) *
                                static_cast<std::size_t>(std::max(grid.height, 0))) {
     throw std::invalid_argument("slice grid has no resolution or cells do not match its size");
   }
+}
+
+void export_slice(const SliceGrid& grid, const fs::path& pgm_path, const fs::path& yaml_path,
+                  const MapOptions& options) {
+  check_slice_thresholds(options);
+  check_slice_grid(grid);
   write_file_atomically(pgm_path, pgm_bytes(grid));
   write_file_atomically(yaml_path, slice_yaml(grid, pgm_path, options));
 }
 
 void export_report(const nlohmann::json& report, const fs::path& path) {
   write_file_atomically(path, report.dump(2) + "\n");
-}
-
-void export_all(const RadarMap& map, const SliceGrid& grid, const MapOptions& options,
-                const std::string& prefix, const nlohmann::json& report) {
-  check_slice_thresholds(options);
-  const fs::path bt = prefix + ".bt";
-  try {
-    require_writable_directory(bt.parent_path());
-  } catch (const ExportError& e) {
-    throw ExportError("cannot write outputs for prefix '" + prefix + "': " + e.what());
-  }
-  export_bt(map.tree(), bt);
-  export_ot(map.tree(), prefix + ".ot");
-  export_pcd(map, prefix + ".pcd");
-  export_slice(grid, prefix + "_slice.pgm", prefix + "_slice.yaml", options);
-  export_report(report, prefix + "_report.json");
 }
 
 }  // namespace omni

@@ -29,6 +29,7 @@ httplib::Server::Handler handler(std::function<HttpReply(const HttpRequest&)> ro
       reply = json_reply(e.status(), {{"error", e.what()}});
     }
     res.status = reply.status;
+    for (const auto& [name, value] : reply.headers) res.set_header(name, value);
     res.set_content(std::move(reply.body), reply.content_type.c_str());
   };
 }

@@ -60,26 +60,41 @@ LiveRoutes::LiveRoutes(LiveMapper& mapper, LiveMap& map, MapSaver& saver, const 
 
 HttpReply LiveRoutes::status(const HttpRequest&) {
   MapFacts facts = map_.read([](const RadarMap& m) {
-    return MapFacts{m.tree().getResolution(), m.tree().size(), m.n_updates(), m.n_rejected(), 0.0};
+    MapFacts f;
+    f.resolution_m = m.tree().getResolution();
+    f.nodes = m.tree().size();
+    f.updates = m.n_updates();
+    f.rejected = m.n_rejected();
+    return f;
   });
+  facts.version = map_.version();
   facts.last_snapshot_ms = map_.last_snapshot_ms();
+  facts.snapshots = map_.snapshot_counts();
+  facts.bodies_made = exports_.made();
+  facts.bodies_reused = exports_.reused();
   return json_reply(200, live_status_json(mapper_.source().describe(), mapper_.status(), saver_.status(), facts));
 }
 
 HttpReply LiveRoutes::map_file(const HttpRequest&, MapFile file) {
-  const std::unique_ptr<RadarMap> snap = map_.snapshot();
-  switch (file) {
-    case MapFile::Bt: return bytes_reply(bt_bytes(snap->tree()), "application/octet-stream");
-    case MapFile::Ot: return bytes_reply(ot_bytes(snap->tree()), "application/octet-stream");
-    case MapFile::Pcd: return bytes_reply(pcd_bytes(*snap), "application/octet-stream");
-    case MapFile::SlicePgm:
-    case MapFile::SliceYaml: {
-      const SliceGrid grid = make_slice(snap->tree(), options_.slice_z_min_m, options_.slice_z_max_m);
-      if (file == MapFile::SlicePgm) return bytes_reply(slice_pgm_bytes(grid), "image/x-portable-graymap");
-      return bytes_reply(slice_yaml_text(grid, "slice.pgm", options_), "application/yaml");
+  const MapSnapshot snap = map_.shared_snapshot();
+  const auto body = exports_.body(snap, file, [&](const RadarMap& m) {
+    switch (file) {
+      case MapFile::Bt: return bt_bytes(m.tree());
+      case MapFile::Ot: return ot_bytes(m.tree());
+      case MapFile::Pcd: return pcd_bytes(m);
+      case MapFile::SlicePgm:
+      case MapFile::SliceYaml: break;
     }
-  }
-  throw HttpError(404, "unknown map file");
+    const SliceGrid grid = make_slice(m.tree(), options_.slice_z_min_m, options_.slice_z_max_m);
+    if (file == MapFile::SlicePgm) return slice_pgm_bytes(grid);
+    return slice_yaml_text(grid, "slice.pgm", options_);
+  });
+  const char* type = file == MapFile::SlicePgm    ? "image/x-portable-graymap"
+                     : file == MapFile::SliceYaml ? "application/yaml"
+                                                  : "application/octet-stream";
+  HttpReply reply = bytes_reply(*body, type);
+  reply.headers["X-Map-Version"] = std::to_string(snap.version);
+  return reply;
 }
 
 HttpReply LiveRoutes::occupancy(const HttpRequest& r) {
@@ -124,7 +139,9 @@ HttpReply LiveRoutes::save(const HttpRequest& r) {
   }
   nlohmann::json files = nlohmann::json::array();
   for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"}) files.push_back(prefix + suffix);
-  return json_reply(200, {{"prefix", prefix}, {"files", files}, {"snapshot_ms", s.snapshot_ms}, {"total_ms", s.total_ms}});
+  return json_reply(200, {{"prefix", prefix},           {"files", files},
+                          {"save_id", s.save_id},        {"map_version", s.map_version},
+                          {"snapshot_ms", s.snapshot_ms}, {"total_ms", s.total_ms}});
 }
 
 HttpReply LiveRoutes::reset(const HttpRequest& r) {

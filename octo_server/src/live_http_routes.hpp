@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "live_export_cache.hpp"
 #include "octo_server/live_map.hpp"
 #include "octo_server/live_mapper.hpp"
 #include "octo_server/live_saver.hpp"
@@ -23,6 +24,7 @@ struct HttpReply {
   int status = 200;
   std::string content_type = "application/json";
   std::string body;
+  std::map<std::string, std::string> headers;  // besides Content-Type
 };
 
 // A bad request; what() is the reason sent back as {"error": ...}.
@@ -37,14 +39,13 @@ class HttpError : public std::runtime_error {
 
 HttpReply json_reply(int status, const nlohmann::json& body);
 
-enum class MapFile { Bt, Ot, Pcd, SlicePgm, SliceYaml };
-
 class LiveRoutes {
  public:
   LiveRoutes(LiveMapper& mapper, LiveMap& map, MapSaver& saver, const MapOptions& options);
 
   HttpReply status(const HttpRequest& r);
-  // The file of a snapshot of the map.
+  // The file made from the map's shared snapshot (live_map.hpp), serialized once per map version;
+  // header X-Map-Version names the version.
   HttpReply map_file(const HttpRequest& r, MapFile file);
   // ?x=&y=&z= (metres, world frame): the voxel holding that point.
   HttpReply occupancy(const HttpRequest& r);
@@ -59,6 +60,7 @@ class LiveRoutes {
   LiveMap& map_;
   MapSaver& saver_;
   MapOptions options_;
+  ExportCache exports_;
 };
 
 }  // namespace omni

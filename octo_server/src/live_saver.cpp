@@ -31,17 +31,17 @@ SaveResult MapSaver::save(const std::string& prefix) {
   SaveResult r;
   r.prefix = prefix;
   try {
-    const unsigned long version = map_.version();
-    const std::unique_ptr<RadarMap> snapshot = map_.snapshot();
-    r.snapshot_ms = map_.last_snapshot_ms();
-    const SliceGrid slice = make_slice(snapshot->tree(), options_.slice_z_min_m, options_.slice_z_max_m);
-    export_all(*snapshot, slice, options_, prefix, report_(*snapshot, slice));
+    const MapSnapshot snap = map_.shared_snapshot();
+    r.snapshot_ms = snap.copy_ms;
+    r.map_version = snap.version;
+    const SliceGrid slice = make_slice(snap.map->tree(), options_.slice_z_min_m, options_.slice_z_max_m);
+    r.save_id = export_all(*snap.map, slice, options_, prefix, report_(*snap.map, slice), snap.version).id;
     r.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     std::lock_guard lock(mutex_);
     ++status_.saves;
     status_.last_prefix = prefix;
     last_ok_ = Clock::now();
-    if (prefix == default_prefix_) saved_version_ = version;
+    if (prefix == default_prefix_) saved_version_ = snap.version;
   } catch (const std::exception& e) {
     std::lock_guard lock(mutex_);
     ++status_.failures;

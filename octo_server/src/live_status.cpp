@@ -28,8 +28,11 @@ nlohmann::json live_status_json(const std::string& source, const MapperStatus& m
   if (m.link) j["link"] = link_json(*m.link);
   j["pipeline"] = {{"frames", m.pipeline.frames}, {"detections", m.pipeline.detections}, {"mapped", m.pipeline.mapped},
                    {"voxel_updates", m.pipeline.voxel_updates}};
-  j["map"] = {{"resolution_m", map.resolution_m}, {"nodes", map.nodes}, {"updates", map.updates},
-              {"rejected", map.rejected}, {"last_snapshot_ms", map.last_snapshot_ms}};
+  j["map"] = {{"resolution_m", map.resolution_m},        {"nodes", map.nodes},
+              {"updates", map.updates},                  {"rejected", map.rejected},
+              {"version", map.version},                  {"last_snapshot_ms", map.last_snapshot_ms},
+              {"snapshot_copies", map.snapshots.copies}, {"snapshot_reuses", map.snapshots.reuses},
+              {"bodies_serialized", map.bodies_made},    {"bodies_reused", map.bodies_reused}};
   j["saves"] = {{"count", s.saves},           {"autosaves", s.autosaves},     {"failures", s.failures},
                 {"last_prefix", s.last_prefix}, {"last_age_s", s.last_save_age_s}, {"last_error", s.last_error}};
   return j;

@@ -1,7 +1,8 @@
 #pragma once
 // Saving the live map: every output of a prefix (PREFIX.bt .ot .pcd _slice.pgm/.yaml
-// _report.json) from a snapshot, atomically; periodic autosaves while the map changes; and the
-// confinement of names asked for over HTTP to the map folder.
+// _report.json) from the map's shared snapshot, as one all-or-nothing save (export_all);
+// periodic autosaves while the map changes; and the confinement of names asked for over HTTP to
+// the map folder.
 
 #include <atomic>
 #include <condition_variable>
@@ -28,8 +29,10 @@ class SaveNameError : public std::invalid_argument {
 
 struct SaveResult {
   std::string prefix;
-  double snapshot_ms = 0.0;  // shared lock held to copy the map
-  double total_ms = 0.0;     // copy, slice, report and writing every file
+  std::string save_id;          // the report's save.id
+  unsigned long map_version = 0;  // LiveMap version saved
+  double snapshot_ms = 0.0;     // shared lock held to copy the map; 0 when a snapshot was reused
+  double total_ms = 0.0;        // copy, slice, report and writing every file
 };
 
 struct SaverStatus {
@@ -53,8 +56,9 @@ class MapSaver {
   MapSaver(const MapSaver&) = delete;
   MapSaver& operator=(const MapSaver&) = delete;
 
-  // Saves a snapshot under `prefix` (one save at a time). Throws ExportError (files that could
-  // not be written) or std::invalid_argument (bad slice thresholds).
+  // Saves the shared snapshot under `prefix` (one save at a time): all six files or, on a
+  // failure, none (the previous save stays as it was). Throws ExportError naming the file that
+  // could not be written, or std::invalid_argument (bad slice thresholds).
   SaveResult save(const std::string& prefix);
   // The default prefix (output.prefix).
   const std::string& default_prefix() const { return default_prefix_; }
