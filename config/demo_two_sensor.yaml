@@ -50,6 +50,8 @@ geometry:
   mode: two_sensor3d       # intersect the two radars' cone rims
   fov_azimuth_deg: 80.0    # half-angle of the azimuth field of view about the boresight (deg)
   fov_elevation_deg: 15.0  # half-angle in elevation (deg)
+  free_space: true         # empty range bins nearer than the first echo clear their shell (miss updates);
+                           # map.miss_view_cone_deg keeps the passes at other headings from clearing the panel
 
 map:
   resolution_m: 0.025      # voxel edge (m), just above the 2.14 cm range resolution

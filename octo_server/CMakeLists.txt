@@ -6,6 +6,7 @@ add_library(octo_server_lib
   src/slice.cpp
   src/exports.cpp
   src/export_set.cpp
+  src/hit_views_file.cpp
   src/quality.cpp
   src/nearest_points.cpp
   src/observed_region.cpp

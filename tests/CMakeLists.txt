@@ -28,7 +28,7 @@ radar_add_test(test_cone_geometry
   SOURCES test_ring3d.cpp test_two_sensor.cpp test_circle_meeting.cpp test_free_space.cpp test_forward2d.cpp
   LIBS cone_projection)
 radar_add_test(test_octo_server
-  SOURCES test_config.cpp test_exports.cpp test_slice.cpp test_quality.cpp
+  SOURCES test_config.cpp test_exports.cpp test_slice.cpp test_quality.cpp test_hit_views.cpp
   LIBS octo_server_lib ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
 radar_add_test(test_end_to_end
   SOURCES test_end_to_end.cpp

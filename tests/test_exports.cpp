@@ -332,7 +332,7 @@ TEST_F(Exports, FailingWriterKeepsTheOldFileAndRemovesTheTemp) {
   EXPECT_EQ(read_all(target), "new\n");
 }
 
-const std::vector<std::string> kSaveSuffixes = {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"};
+const std::vector<std::string> kSaveSuffixes = {".bt", ".ot", ".pcd", "_views.bin", "_slice.pgm", "_slice.yaml", "_report.json"};
 
 TEST_F(Exports, SaveReportListsTheOtherFilesWithSizesAndCrc) {
   const RadarMap map = make_map();
@@ -343,8 +343,8 @@ TEST_F(Exports, SaveReportListsTheOtherFilesWithSizesAndCrc) {
   EXPECT_EQ(save["id"], m.id);
   EXPECT_FALSE(m.id.empty());
   EXPECT_EQ(save["map_version"], 42);
-  ASSERT_EQ(save["files"].size(), 5u);
-  for (std::size_t i = 0; i < 5; ++i) {
+  ASSERT_EQ(save["files"].size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) {
     const nlohmann::json& f = save["files"][i];
     EXPECT_EQ(f["name"], "out" + kSaveSuffixes[i]);
     const std::string bytes = read_all(dir_ / f["name"].get<std::string>());

@@ -153,7 +153,27 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FreeSpaceScenes,
                                            FreeSpaceCase{"default.yaml", "corridor_glass.yaml"},
                                            FreeSpaceCase{"default.yaml", "office_chair.yaml"},
                                            FreeSpaceCase{"forward.yaml", ""},
-                                           FreeSpaceCase{"demo_drone.yaml", ""}));
+                                           FreeSpaceCase{"demo_drone.yaml", ""},
+                                           FreeSpaceCase{"demo_two_sensor.yaml", ""}));
+
+// The two-sensor drone flies past the drywall panel at three headings: passes that see it
+// edge-on get no echo from it and, judging every miss, would clear what the face-on pass mapped
+// (F1 0.778 against 0.844 without free space). Judging misses only within
+// map.miss_view_cone_deg of a hit direction keeps it (0.848).
+TEST(GeometryScenes, MissViewConeKeepsSurfacesSeenFromOneSide) {
+  const auto f1 = [&](const char* cone) {
+    const RunResult r = map_config(kRoot + "/config/demo_two_sensor.yaml",
+                                   {"geometry.free_space=true", std::string("map.miss_view_cone_deg=") + cone});
+    EXPECT_TRUE(r.quality);
+    if (std::string(cone) != "180") {
+      EXPECT_GT(r.report["counts"]["free_space_out_of_view"].get<long>(), 0);
+    }
+    return r.quality ? r.quality->f1 : 0.0;
+  };
+  const double every_miss = f1("180"), within_cone = f1("60");
+  std::printf("two-sensor F1 with free space: every miss %.3f, misses within 60 deg %.3f\n", every_miss, within_cone);
+  EXPECT_GE(within_cone, every_miss + 0.05);
+}
 
 TEST(GeometryScenes, FrameOfAnUnconfiguredRadarIsRejected) {
   const AppConfig config = load_config(kRoot + "/config/default.yaml", {});

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "octo_server/quality.hpp"
 
@@ -201,6 +202,40 @@ TEST(Quality, RejectsBadArguments) {
   EXPECT_THROW(evaluate_quality(SliceGrid{}, t, kRange, kFov), std::invalid_argument);
   EXPECT_THROW(evaluate_quality(free_grid(), t, 0.0, kFov), std::invalid_argument);
   EXPECT_THROW(evaluate_quality(free_grid(), t, kRange, -1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace omni
+
+namespace omni {
+namespace {
+
+// Cells exactly 1.5 res from a wall that lies on a cell boundary, and truth points on that
+// boundary: the score must not depend on how far the slice extends (its origin's rounding).
+TEST(Quality, TiesAtTheToleranceScoreTheSameForEveryGridOrigin) {
+  const GroundTruth t = scene();
+  std::optional<Quality> first;
+  for (int extra : {0, 1, 7, 33, 118, 141}) {
+    SliceGrid g;
+    g.resolution_m = kRes;
+    g.origin_x_m = -2.0 - extra * kRes;
+    g.origin_y_m = -1.0 - extra * kRes;
+    g.width = 80 + 2 * extra;
+    g.height = 80 + 2 * extra;
+    g.cells.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), SliceGrid::kFree);
+    const int iy = extra + 61;  // centre y = 2.075: 1.5 res behind the wall at y = 2
+    for (int ix = extra + 20; ix < extra + 60; ++ix)
+      g.cells[static_cast<std::size_t>(iy * g.width + ix)] = SliceGrid::kOccupied;
+    const Quality q = evaluate_quality(g, t, kRange, kFov);
+    EXPECT_DOUBLE_EQ(q.precision, 1.0) << "extra " << extra;
+    if (!first) {
+      first = q;
+      continue;
+    }
+    EXPECT_EQ(q.n_mapped_cells, first->n_mapped_cells) << "extra " << extra;
+    EXPECT_EQ(q.n_truth_cells, first->n_truth_cells) << "extra " << extra;
+    EXPECT_DOUBLE_EQ(q.recall, first->recall) << "extra " << extra;
+  }
 }
 
 }  // namespace

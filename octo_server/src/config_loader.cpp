@@ -354,6 +354,7 @@ const std::vector<KeySpec>& keys() {
       number("map.clamp_min", OMNI_FIELD(map.clamp_min), open(0, 1), "lower clamping probability"),
       number("map.clamp_max", OMNI_FIELD(map.clamp_max), open(0, 1), "upper clamping probability"),
       number("map.occupancy_thresh", OMNI_FIELD(map.occupancy_thresh), open(0, 1), "a voxel above this probability is occupied"),
+      number("map.miss_view_cone_deg", OMNI_FIELD(map.miss_view_cone_deg), left_open(0, 180), "a miss lowers a hit voxel only from within this angle of a direction it was hit from (deg; 180 = always)"),
       number("map.slice_z_min_m", OMNI_FIELD(map.slice_z_min_m), any(), "bottom of the 2D slice's z band, world frame (m)"),
       number("map.slice_z_max_m", OMNI_FIELD(map.slice_z_max_m), any(), "top of the 2D slice's z band, world frame (m)"),
       number("map.slice_occupied_thresh", OMNI_FIELD(map.slice_occupied_thresh), open(0, 1), "occupied_thresh written to the slice YAML"),

@@ -1,4 +1,4 @@
-// export_all: the six outputs of a prefix as one all-or-nothing save with a manifest.
+// export_all: the seven outputs of a prefix as one all-or-nothing save with a manifest.
 #include <unistd.h>
 
 #include <atomic>
@@ -10,6 +10,7 @@
 #include "octo_server/atomic_file.hpp"
 #include "octo_server/atomic_file_set.hpp"
 #include "octo_server/exports.hpp"
+#include "octo_server/hit_views_file.hpp"
 #include "radar_io/tcp_wire.hpp"  // crc32_of (zlib's CRC-32)
 
 namespace omni {
@@ -59,6 +60,7 @@ SaveManifest export_all(const RadarMap& map, const SliceGrid& grid, const MapOpt
   stage(".bt", bt_bytes(map.tree()));
   stage(".ot", ot_bytes(map.tree()));
   stage(".pcd", pcd_bytes(map));
+  stage("_views.bin", hit_views_bytes(map));
   const std::string pgm_suffix = "_slice.pgm";
   stage(pgm_suffix, slice_pgm_bytes(grid));
   stage("_slice.yaml", slice_yaml_text(grid, fs::path(prefix + pgm_suffix).filename().string(), options));

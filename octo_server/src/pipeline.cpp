@@ -129,7 +129,8 @@ std::vector<WeightedPoint> MappingPipeline::project_planar_mode(const Detection&
   return std::move(r.points);
 }
 
-void MappingPipeline::add_points(const Detection& d, const std::vector<WeightedPoint>& points) {
+void MappingPipeline::add_points(const Detection& d, const std::vector<WeightedPoint>& points,
+                                 const std::optional<Vec3>& also_seen_from) {
   if (observer_) observer_->on_detection(d, points.empty() ? std::nullopt : std::optional<Vec3>(points.front().p_world));
   if (points.empty()) return;
   ++stats_.mapped;
@@ -138,7 +139,8 @@ void MappingPipeline::add_points(const Detection& d, const std::vector<WeightedP
     const float intensity = static_cast<float>(d.height * angle_factor(d, p.p_world));
     for (const WeightedPoint& wp : split_sample_xy(p.p_world, resolution_m)) {
       if (wp.weight <= 0.0) continue;
-      map_.add_evidence(wp.p_world, p.weight * wp.weight, intensity);
+      map_.add_evidence(wp.p_world, p.weight * wp.weight, intensity, p.p_world - d.p_world_radar);
+      if (also_seen_from) map_.add_hit_view(wp.p_world, p.p_world - *also_seen_from);
       ++stats_.voxel_updates;
     }
   }
@@ -162,7 +164,7 @@ void MappingPipeline::map_ring(const Detection& d) {
   ++stats_.mapped;
   for (const WeightedVoxel& v : r.voxels) {
     const Vec3 c = voxel_centre(v.key, resolution_m);
-    map_.add_evidence(c, v.weight, static_cast<float>(d.height * angle_factor(d, c)));
+    map_.add_evidence(c, v.weight, static_cast<float>(d.height * angle_factor(d, c)), c - d.p_world_radar);
     ++stats_.voxel_updates;
     if (v.weight > best->weight) best = &v;
   }
@@ -202,7 +204,7 @@ void MappingPipeline::map_two_sensor(std::size_t sensor, std::vector<Detection> 
     const Detection& db = b[pair.index_b];
     const TwoSensorResult r = intersect_two_sensors(da, db, config_.geometry, doa_of(da), doa_of(db));
     if (r.points.empty()) ++stats_.two_sensor_rejected;
-    add_points(da, r.points);
+    add_points(da, r.points, db.p_world_radar);
   }
   theirs.reset();
 }
@@ -241,8 +243,11 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
   T_world_radar.linear() = line.q_world_radar.toRotationMatrix();
   T_world_radar.translation() = line.p_world_radar;
   for (const WeightedVoxel& v : free_space_misses(*chain.stencil, T_world_radar, occupied, g.free_space_weight, keep_normal)) {
-    map_.add_miss(voxel_centre(v.key, resolution_m), v.weight);
-    ++stats_.free_space_updates;
+    const Vec3 c = voxel_centre(v.key, resolution_m);
+    if (map_.add_miss(c, v.weight, c - line.p_world_radar))
+      ++stats_.free_space_updates;
+    else
+      ++stats_.free_space_out_of_view;
   }
 }
 

@@ -51,8 +51,10 @@ MappedCells find_mapped(const SliceGrid& g, const ObservedRegion& region) {
   return m;
 }
 
+// A point on a cell boundary (to rounding) goes to the upper cell, whatever the grid's origin:
+// the same map must score the same however far its slice extends.
 long lattice(double v, double origin, double res) {
-  return static_cast<long>(std::floor((v - origin) / res));
+  return static_cast<long>(std::floor((v - origin) / res + 1e-9));
 }
 
 std::size_t nearest_object(const GroundTruth& truth, const Vec2& p) {
@@ -206,7 +208,7 @@ Quality evaluate_quality(const SliceGrid& grid, const GroundTruth& truth, double
   for (const Vec2& c : mapped.centres) {
     const bool near = std::any_of(
         truth.objects.begin(), truth.objects.end(),
-        [&](const TruthObject& o) { return distance_to_surface_xy(o, c) <= 1.5 * res; });
+        [&](const TruthObject& o) { return distance_to_surface_xy(o, c) <= 1.5 * res + kSlack_m; });
     if (near) ++true_positives;
   }
   int recalled = 0;

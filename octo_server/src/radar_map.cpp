@@ -25,6 +25,9 @@ const MapOptions& validated(const MapOptions& o) {
   require_open_range("clamp_min", o.clamp_min, 0.0, 1.0);
   require_open_range("clamp_max", o.clamp_max, o.clamp_min, 1.0);
   require_open_range("occupancy_thresh", o.occupancy_thresh, 0.0, 1.0);
+  if (!(o.miss_view_cone_deg > 0.0 && o.miss_view_cone_deg <= 180.0))
+    throw std::invalid_argument("map.miss_view_cone_deg = " + std::to_string(o.miss_view_cone_deg) +
+                                " must lie in (0, 180]");
   return o;
 }
 
@@ -32,6 +35,8 @@ const MapOptions& validated(const MapOptions& o) {
 
 RadarMap::RadarMap(const MapOptions& options)
     : options_(validated(options)), tree_(options.resolution_m) {
+  view_cos_ = options_.miss_view_cone_deg >= 180.0 ? -2.0 : std::cos(options_.miss_view_cone_deg * M_PI / 180.0);
+  view_merge_cos_ = std::cos(0.5 * options_.miss_view_cone_deg * M_PI / 180.0);
   tree_.setProbHit(options_.prob_hit);
   tree_.setProbMiss(options_.prob_miss);
   tree_.setClampingThresMin(options_.clamp_min);
@@ -62,10 +67,77 @@ void RadarMap::add_evidence(const Vec3& p_world, double weight, float intensity)
   acc.weighted_intensity_sum += weight * static_cast<double>(intensity);
 }
 
+void RadarMap::add_evidence(const Vec3& p_world, double weight, float intensity, const Vec3& view_world) {
+  octomap::OcTreeKey key;
+  if (!std::isfinite(intensity)) {
+    ++n_rejected_;
+    return;
+  }
+  if (!accept(p_world, weight, key)) return;
+  if (view_cos_ > -1.5 && !views_.contains(key)) {
+    // The first hit of a voxel: misses it took before had no hit direction to be judged
+    // against, so they are forgotten (back to the prior) rather than held against the hit.
+    if (const octomap::OcTreeNode* node = tree_.search(key); node && node->getLogOdds() < 0.0f)
+      tree_.setNodeValue(key, 0.0f);
+  }
+  tree_.updateNode(key, static_cast<float>(weight * tree_.getProbHitLog()));
+  IntensityAcc& acc = intensity_[key];
+  acc.weight_sum += weight;
+  acc.weighted_intensity_sum += weight * static_cast<double>(intensity);
+  remember_view(key, view_world);
+}
+
+void RadarMap::add_hit_view(const Vec3& p_world, const Vec3& view_world) {
+  octomap::OcTreeKey key;
+  if (p_world.allFinite() && tree_.coordToKeyChecked(p_world.x(), p_world.y(), p_world.z(), key))
+    remember_view(key, view_world);
+}
+
+void RadarMap::remember_view(const octomap::OcTreeKey& key, const Vec3& view_world) {
+  const double norm = view_world.norm();
+  if (view_cos_ < -1.5 || !(std::isfinite(norm) && norm > 0.0)) return;  // cone 180: not needed
+  const Eigen::Vector3f d = (view_world / norm).cast<float>();
+  HitViews& v = views_[key];
+  int nearest = 0;
+  float best = -2.0f;
+  for (int i = 0; i < v.n; ++i) {
+    const float c = v.dir[i].dot(d);
+    if (c >= view_merge_cos_) return;  // already seen from about here
+    if (c > best) best = c, nearest = i;
+  }
+  // A new direction; when the set is full it replaces the nearest one, keeping the spread.
+  v.dir[v.n < kMaxHitViews ? v.n++ : nearest] = d;
+}
+
 void RadarMap::add_miss(const Vec3& p_world, double weight) {
   octomap::OcTreeKey key;
   if (!accept(p_world, weight, key)) return;
   tree_.updateNode(key, static_cast<float>(weight * tree_.getProbMissLog()));
+}
+
+bool RadarMap::add_miss(const Vec3& p_world, double weight, const Vec3& view_world) {
+  octomap::OcTreeKey key;
+  if (!accept(p_world, weight, key)) return false;
+  const auto it = views_.find(key);
+  if (it != views_.end() && view_cos_ > -1.5) {
+    const double norm = view_world.norm();
+    bool within = !(std::isfinite(norm) && norm > 0.0);  // no direction: the miss counts
+    const Eigen::Vector3f d = within ? Eigen::Vector3f::Zero() : Eigen::Vector3f((view_world / norm).cast<float>());
+    for (int i = 0; !within && i < it->second.n; ++i) within = it->second.dir[i].dot(d) >= view_cos_;
+    if (!within) {
+      --n_updates_;
+      ++n_misses_out_of_view_;
+      return false;
+    }
+  }
+  tree_.updateNode(key, static_cast<float>(weight * tree_.getProbMissLog()));
+  return true;
+}
+
+std::vector<Eigen::Vector3f> RadarMap::hit_views(const octomap::OcTreeKey& key) const {
+  const auto it = views_.find(key);
+  if (it == views_.end()) return {};
+  return {it->second.dir.begin(), it->second.dir.begin() + it->second.n};
 }
 
 double RadarMap::intensity_at(const octomap::OcTreeKey& key) const {
@@ -77,8 +149,10 @@ double RadarMap::intensity_at(const octomap::OcTreeKey& key) const {
 void RadarMap::clear() {
   tree_.clear();
   intensity_.clear();
+  views_.clear();
   n_updates_ = 0;
   n_rejected_ = 0;
+  n_misses_out_of_view_ = 0;
 }
 
 }  // namespace omni
@@ -101,6 +175,8 @@ const MapOptions& matching(const MapOptions& options, const octomap::OcTree& tre
 
 RadarMap::RadarMap(const MapOptions& options, const octomap::OcTree& tree)
     : options_(matching(options, tree)), tree_(tree) {
+  view_cos_ = options_.miss_view_cone_deg >= 180.0 ? -2.0 : std::cos(options_.miss_view_cone_deg * M_PI / 180.0);
+  view_merge_cos_ = std::cos(0.5 * options_.miss_view_cone_deg * M_PI / 180.0);
   tree_.setProbHit(options_.prob_hit);
   tree_.setProbMiss(options_.prob_miss);
   tree_.setClampingThresMin(options_.clamp_min);
@@ -134,6 +210,7 @@ std::size_t RadarMap::clear_box(const Vec3& min_world, const Vec3& max_world) {
   for (const octomap::OcTreeKey& k : keys) {
     tree_.setNodeValue(k, free_log);
     intensity_.erase(k);
+    views_.erase(k);
   }
   return keys.size();
 }

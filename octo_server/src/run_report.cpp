@@ -64,6 +64,7 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"side_right", stats.side_right},
                       {"side_unknown", stats.side_unknown},
                       {"free_space_updates", stats.free_space_updates},
+                      {"free_space_out_of_view", stats.free_space_out_of_view},
                       {"two_sensor_pairs", stats.two_sensor_pairs},
                       {"two_sensor_unpaired", stats.two_sensor_unpaired},
                       {"two_sensor_rejected", stats.two_sensor_rejected}};

@@ -1,6 +1,6 @@
 #pragma once
 // Output files of a run (contract section 8): each written atomically (atomic_file.hpp), and the
-// six of a prefix as one all-or-nothing save (atomic_file_set.hpp).
+// seven of a prefix as one all-or-nothing save (atomic_file_set.hpp).
 
 #include <octomap/OcTree.h>
 
@@ -83,10 +83,10 @@ struct SaveManifest {
 // e.g. "20250611T101500.123Z-4242-3".
 std::string new_save_id();
 
-// Writes PREFIX.bt, PREFIX.ot, PREFIX.pcd, PREFIX_slice.pgm, PREFIX_slice.yaml and
-// PREFIX_report.json as one save: all six to temporary files first, then renamed into place,
-// the report last. The report written is `report` (an object, or null for {}) plus "save": the
-// manifest of the other five files, so a reader can check that the files it sees are one save.
+// Writes PREFIX.bt, PREFIX.ot, PREFIX.pcd, PREFIX_views.bin (hit_views_file.hpp),
+// PREFIX_slice.pgm, PREFIX_slice.yaml and PREFIX_report.json as one save: all seven to temporary
+// files first, then renamed into place, the report last. The report written is `report` (an
+// object, or null for {}) plus "save": the manifest of the other six files, so a reader can check that the files it sees are one save.
 // Checks the thresholds and the grid (std::invalid_argument) and the directory (ExportError)
 // before the first file. On any failure no file of the set is replaced and no temporary file
 // remains; the ExportError names the file that failed. Returns the manifest.

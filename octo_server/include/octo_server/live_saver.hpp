@@ -56,7 +56,7 @@ class MapSaver {
   MapSaver(const MapSaver&) = delete;
   MapSaver& operator=(const MapSaver&) = delete;
 
-  // Saves the shared snapshot under `prefix` (one save at a time): all six files or, on a
+  // Saves the shared snapshot under `prefix` (one save at a time): all seven files or, on a
   // failure, none (the previous save stays as it was). Throws ExportError naming the file that
   // could not be written, or std::invalid_argument (bad slice thresholds).
   SaveResult save(const std::string& prefix);

@@ -14,6 +14,13 @@ struct MapOptions {
   // at OctoMap's 0.5 a sliver of one hit would mark a voxel occupied. 0.6 needs about half a
   // full hit (log-odds 0.41 of 0.85).
   double occupancy_thresh = 0.6;
+  // A miss lowers a voxel that was hit only when it looks at the voxel from within this angle of
+  // a direction a hit came from (180: every miss counts). A flat surface (wall, glass, panel)
+  // echoes only near normal incidence: seen from the side it returns nothing, and without this
+  // the free space of a later, oblique pass would erase it. A point or a pole echoes from every
+  // side, so a miss near one of its hit directions still clears a ghost. Misses a voxel took
+  // before its first hit have no direction to be judged by: that hit starts it from the prior.
+  double miss_view_cone_deg = 60.0;
   // z band of the 2D navigation slice, in the world frame. Occupied if any occupied voxel in the
   // band, free if observed free, unknown otherwise.
   double slice_z_min_m = 0.0;

@@ -18,7 +18,9 @@ class MapLoadError : public std::runtime_error {
 
 // The map saved in `ot_path` (written by export_ot) with options' sensor model. Throws
 // MapLoadError when the file is missing or unreadable, is not an OctoMap .ot file, holds another
-// tree type than OcTree, or was saved with another resolution than options.resolution_m.
+// tree type than OcTree, or was saved with another resolution than options.resolution_m. The hit
+// directions saved beside it (PREFIX_views.bin, hit_views_file.hpp) are loaded when present; a
+// damaged views file is a MapLoadError naming it and the byte offset.
 std::unique_ptr<RadarMap> load_map_ot(const std::filesystem::path& ot_path, const MapOptions& options);
 
 }  // namespace omni

@@ -31,6 +31,7 @@ struct PipelineStats {
   long voxel_updates = 0;    // hit updates
   long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides from the DOA
   long free_space_updates = 0;  // miss updates (geometry.free_space)
+  long free_space_out_of_view = 0;  // misses not applied: outside a hit voxel's view cones (map.miss_view_cone_deg)
   long two_sensor_pairs = 0;      // two_sensor3d: associated detection pairs
   long two_sensor_unpaired = 0;   // two_sensor3d: detections without a partner (not mapped)
   long two_sensor_rejected = 0;   // two_sensor3d: pairs whose intersection was rejected
@@ -85,7 +86,9 @@ class MappingPipeline {
   void map_free_space(SensorChain& chain, const RangeLine& line);
   void map_detections(const std::vector<Detection>& detections);
   void map_two_sensor(std::size_t sensor, std::vector<Detection> detections, double stamp_s);
-  void add_points(const Detection& d, const std::vector<WeightedPoint>& points);
+  // Hits at points seen by d's radar (and, for two_sensor3d, also from also_seen_from).
+  void add_points(const Detection& d, const std::vector<WeightedPoint>& points,
+                  const std::optional<Vec3>& also_seen_from = std::nullopt);
   // World points (with evidence weights) of one planar detection (side2d / forward2d).
   std::vector<WeightedPoint> project_planar_mode(const Detection& detection);
   void map_ring(const Detection& detection);

@@ -4,8 +4,10 @@
 
 #include <octomap/OcTree.h>
 
+#include <array>
 #include <cstddef>
 #include <unordered_map>
+#include <vector>
 
 #include "octo_server/map_options.hpp"
 #include "radar_io/types.hpp"
@@ -34,9 +36,21 @@ class RadarMap {
   // weight * intensity to its intensity mean. Ignored (counted in n_rejected) if weight is not
   // positive and finite, intensity is not finite or p_world lies outside the tree's range.
   void add_evidence(const Vec3& p_world, double weight, float intensity);
+  // The same, and remembers view_world (the direction from the sensor to the reflector; any
+  // length, zero or non-finite: nothing remembered) among the voxel's hit directions: up to
+  // kMaxHitViews, a new one only when it is further than map.miss_view_cone_deg / 2 from all.
+  void add_evidence(const Vec3& p_world, double weight, float intensity, const Vec3& view_world);
+
+  // Remembers view_world as a hit direction of the voxel holding p_world without adding
+  // evidence (a second sensor that saw the same reflector).
+  void add_hit_view(const Vec3& p_world, const Vec3& view_world);
 
   // Adds weight * logodds(prob_miss) to the voxel holding p_world; same rejection rules.
   void add_miss(const Vec3& p_world, double weight);
+  // The same for a miss looking along view_world (sensor -> voxel), unless the voxel holds hit
+  // directions and none lies within map.miss_view_cone_deg of view_world: then the miss is not
+  // applied (counted in n_misses_out_of_view). Returns true when applied.
+  bool add_miss(const Vec3& p_world, double weight, const Vec3& view_world);
 
   // The live tree. Only leaves with 8 identical children are ever merged (OctoMap's own lossless
   // pruning inside updateNode); prune() is never called.
@@ -50,6 +64,22 @@ class RadarMap {
   std::size_t n_updates() const { return n_updates_; }
   // Rejected calls (bad weight or point out of the tree's range).
   std::size_t n_rejected() const { return n_rejected_; }
+  // Misses not applied because they looked at a hit voxel from outside its view cones.
+  std::size_t n_misses_out_of_view() const { return n_misses_out_of_view_; }
+  // Hit directions remembered for the max-depth voxel key (unit vectors, world frame).
+  std::vector<Eigen::Vector3f> hit_views(const octomap::OcTreeKey& key) const;
+
+  static constexpr int kMaxHitViews = 4;
+  // Directions a voxel was hit from (see add_evidence with view_world).
+  struct HitViews {
+    std::array<Eigen::Vector3f, kMaxHitViews> dir;
+    int n = 0;
+  };
+  using HitViewMap = std::unordered_map<octomap::OcTreeKey, HitViews, octomap::OcTreeKey::KeyHash>;
+  // Every voxel's hit directions (for saving them, hit_views_file.hpp).
+  const HitViewMap& all_hit_views() const { return views_; }
+  // Replaces the hit directions of `key` (loading a saved map).
+  void set_hit_views(const octomap::OcTreeKey& key, const HitViews& views) { views_[key] = views; }
 
   // Forgets all evidence, intensities and counters; options stay.
   void clear();
@@ -67,8 +97,14 @@ class RadarMap {
   MapOptions options_;
   octomap::OcTree tree_;
   std::unordered_map<octomap::OcTreeKey, IntensityAcc, octomap::OcTreeKey::KeyHash> intensity_;
+  void remember_view(const octomap::OcTreeKey& key, const Vec3& view_world);
+
+  HitViewMap views_;
+  double view_cos_ = -1.0;       // cos(miss_view_cone_deg)
+  double view_merge_cos_ = 1.0;  // cos(miss_view_cone_deg / 2)
   std::size_t n_updates_ = 0;
   std::size_t n_rejected_ = 0;
+  std::size_t n_misses_out_of_view_ = 0;
 };
 
 }  // namespace omni
