@@ -67,14 +67,36 @@ TEST(RangeFft, RangeAxisOfTheDefaultSweep) {
 }
 
 TEST(RangeFft, FastFallsBackToFullWhenTheBandIsTooWide) {
-  // 2 ms sweeps: 4 m lies at 187 kHz, beyond fs / 256; at 4 ms 94 kHz is within.
-  EXPECT_FALSE(FastRangeFft::applicable(25000, 188));
-  EXPECT_TRUE(FastRangeFft::applicable(50000, 188));
+  // 4 m is 187 bins at every sweep length. 0.5 ms sweeps (6250 samples per half, 4 m at 744 kHz)
+  // are the shortest the stage-1 designs serve; 0.4 ms (5000 samples, 930 kHz) and 0.5 ms
+  // beyond ~4.3 m fold in too much modulator noise even with the (8, 5) stage 1.
+  EXPECT_TRUE(FastRangeFft::applicable(6250, 187));
+  EXPECT_FALSE(FastRangeFft::applicable(5000, 187));
+  EXPECT_FALSE(FastRangeFft::applicable(6250, 281));  // 6 m
   RadarParams params;
   RangeProcessor processor(params, RangeFftOptions{RangeFftMode::Fast});
-  EXPECT_EQ(processor.mode_for(25000, 188), RangeFftMode::Full);
-  EXPECT_EQ(processor.mode_for(62500, 188), RangeFftMode::Fast);
-  EXPECT_THROW(FastRangeFft(25000, 188), std::invalid_argument);
+  EXPECT_EQ(processor.mode_for(5000, 187), RangeFftMode::Full);
+  EXPECT_EQ(processor.mode_for(6250, 187), RangeFftMode::Fast);
+  EXPECT_EQ(processor.mode_for(25000, 187), RangeFftMode::Fast);
+  EXPECT_EQ(processor.mode_for(62500, 187), RangeFftMode::Fast);
+  EXPECT_THROW(FastRangeFft(5000, 187), std::invalid_argument);
+}
+
+TEST(RangeFft, FastPicksTheLargestStageOneDecimationTheBandAllows) {
+  // (D1, p) per sweep length at 4 m (range_fft_fast.hpp), each within both alias limits.
+  const struct {
+    long samples_per_half;
+    int factor, order;
+  } cases[] = {{62500, 32, 2}, {25000, 32, 3}, {18750, 16, 3}, {12500, 8, 3}, {9375, 8, 4}, {6250, 8, 5}};
+  for (const auto& c : cases) {
+    const FastRangeFft fast(c.samples_per_half, 187);
+    const FastRangeDesign& d = fast.design();
+    EXPECT_EQ(d.stage1_factor, c.factor) << c.samples_per_half;
+    EXPECT_EQ(d.stage1_order, c.order) << c.samples_per_half;
+    EXPECT_LE(d.alias_db, kMaxStage1AliasDb) << c.samples_per_half;
+    EXPECT_LE(d.folded_noise_v, kMaxFoldedNoiseV) << c.samples_per_half;
+    EXPECT_GE(d.decimation, 2.0 * d.stage1_factor) << c.samples_per_half;
+  }
 }
 
 TEST(RangeFft, SingleToneLandsWithinAQuarterBinInBothHalves) {
@@ -145,19 +167,22 @@ TEST(RangeFft, DoaPhaseSignAndValueForKnownAngles) {
   }
 }
 
-TEST(RangeFft, FastAgreesWithTheReferenceOverRangesAndSnrs) {
-  // Item 3 of the issue: within 0.1 bin, 0.5 dB and 0.02 rad (Rx1-Rx2 phase) for targets above
-  // 20 dB SNR (peak over noise_v per bin) up to max_range, on the same packed words.
-  const RadarParams params;
-  const double bin = params.range_resolution_m();
+// Worst fast-vs-reference differences of the fitted peaks (both halves).
+struct Agreement {
+  double bin = 0.0, db = 0.0, rad = 0.0;
+  int sweeps = 0;
+};
+
+// Item 3 of the issue: one echo per sweep at 20, 30 and 45 dB SNR (peak over noise_v per bin)
+// from 0.37 m up to max_range, fast and full transforms of the same packed words.
+Agreement fast_vs_full(const RadarParams& params, std::uint64_t seed) {
+  const double bin = range_bin_m(params, std::lround(params.sample_rate_hz * params.t_sweep_s) / 2, params.t_sweep_s);
   const SimOptions sim = quiet_sim(0.002);
-  double worst_bin = 0.0, worst_db = 0.0, worst_rad = 0.0;
-  int cases = 0;
-  std::uint64_t seed = 10;
+  Agreement worst;
   for (double snr_db : {20.0, 30.0, 45.0}) {
     for (double range = 0.37; range < params.max_range_m; range += 0.29) {
       const double amplitude = sim.noise_v * std::pow(10.0, snr_db / 20.0);
-      const double az = -50.0 + 9.0 * cases;
+      const double az = -50.0 + 9.0 * worst.sweeps;
       const RadarEcho echo = render({echo_at(range, amplitude, std::fmod(az, 70.0), 0.2)}, params, sim, ++seed);
       const RangeProfile fast = transform(echo, params, RangeFftMode::Fast);
       const RangeProfile full = transform(echo, params, RangeFftMode::Full);
@@ -167,25 +192,33 @@ TEST(RangeFft, FastAgreesWithTheReferenceOverRangesAndSnrs) {
         const auto& r1 = falling ? full.rx1_down : full.rx1_up;
         const auto& r2 = falling ? full.rx2_down : full.rx2_up;
         const auto pf = peak_near(f1, f2, range / bin), pr = peak_near(r1, r2, range / bin);
-        ASSERT_TRUE(pf && pr) << range;
-        worst_bin = std::max(worst_bin, std::abs(pf->bin - pr->bin));
-        worst_db = std::max(worst_db, std::abs(20.0 * std::log10(pf->height / pr->height)));
+        EXPECT_TRUE(pf && pr) << range;
+        if (!pf || !pr) continue;
+        worst.bin = std::max(worst.bin, std::abs(pf->bin - pr->bin));
+        worst.db = std::max(worst.db, std::abs(20.0 * std::log10(pf->height / pr->height)));
         // Phase difference at the reference's maximum bin in both.
         const auto k = static_cast<std::size_t>(std::lround(pr->bin));
         const double dphi_fast = std::arg(f1[k] * std::conj(f2[k])), dphi_full = std::arg(r1[k] * std::conj(r2[k]));
-        worst_rad = std::max(worst_rad, std::abs(wrap_rad(dphi_fast - dphi_full)));
+        worst.rad = std::max(worst.rad, std::abs(wrap_rad(dphi_fast - dphi_full)));
       }
-      ++cases;
+      ++worst.sweeps;
     }
   }
+  return worst;
+}
+
+TEST(RangeFft, FastAgreesWithTheReferenceOverRangesAndSnrs) {
+  // Within 0.1 bin, 0.5 dB and 0.02 rad (Rx1-Rx2 phase) for targets above 20 dB SNR up to
+  // max_range, on the same packed words (default 5 ms sweeps).
+  const Agreement worst = fast_vs_full(RadarParams{}, 10);
   std::printf("fast vs full over %d sweeps: max |d bin| %.4f, max |d height| %.3f dB, max |d dphi| %.4f rad\n",
-              cases, worst_bin, worst_db, worst_rad);
-  RecordProperty("max_bin_difference", std::to_string(worst_bin));
-  RecordProperty("max_height_difference_db", std::to_string(worst_db));
-  RecordProperty("max_phase_difference_rad", std::to_string(worst_rad));
-  EXPECT_LT(worst_bin, 0.1);
-  EXPECT_LT(worst_db, 0.5);
-  EXPECT_LT(worst_rad, 0.02);
+              worst.sweeps, worst.bin, worst.db, worst.rad);
+  RecordProperty("max_bin_difference", std::to_string(worst.bin));
+  RecordProperty("max_height_difference_db", std::to_string(worst.db));
+  RecordProperty("max_phase_difference_rad", std::to_string(worst.rad));
+  EXPECT_LT(worst.bin, 0.1);
+  EXPECT_LT(worst.db, 0.5);
+  EXPECT_LT(worst.rad, 0.02);
 }
 
 TEST(RangeFft, FastMatchesTheReferenceBinByBinOnACleanSweep) {
@@ -202,6 +235,78 @@ TEST(RangeFft, FastMatchesTheReferenceBinByBinOnACleanSweep) {
       worst = std::max(worst, static_cast<double>(std::abs((fast.*member)[static_cast<std::size_t>(k)] - (full.*member)[static_cast<std::size_t>(k)])));
   EXPECT_LT(worst, 0.002) << "largest bin difference " << worst << " V";
 }
+
+TEST(RangeFft, FastServesEverySweepOfAMultiSweepMessage) {
+  // Three 0.5 ms sweeps back to back (N_s = 12500, a whole number of words): sweep 1 starts 4
+  // samples into the 8-sample stage-1 grid, and its neighbours' samples replace the padding.
+  RadarParams params;
+  params.t_sweep_s = 0.5e-3;
+  RadarEcho message = render({echo_at(1.3, 0.1, 25.0)}, params, quiet_sim(0.0), 1);
+  for (std::uint64_t seed : {2, 3}) {
+    const RadarEcho next = render({echo_at(1.3 + 0.1 * static_cast<double>(seed), 0.1, -10.0)}, params, quiet_sim(0.0), seed);
+    message.packed_echo.insert(message.packed_echo.end(), next.packed_echo.begin(), next.packed_echo.end());
+  }
+  message.n_sweeps = 3;
+  std::vector<SweepProfile> fast, full;
+  RangeProcessor(params, RangeFftOptions{RangeFftMode::Fast}).process(message, fast);
+  RangeProcessor(params, RangeFftOptions{RangeFftMode::Full}).process(message, full);
+  ASSERT_EQ(fast.size(), 3u);
+  ASSERT_EQ(full.size(), 3u);
+  for (std::size_t j = 0; j < 3; ++j) {
+    double worst = 0.0;
+    for (int k = 8; k < full[j].profile.size(); ++k)
+      for (auto member : {&RangeProfile::rx1_up, &RangeProfile::rx2_up, &RangeProfile::rx1_down, &RangeProfile::rx2_down})
+        worst = std::max(worst, static_cast<double>(std::abs((fast[j].profile.*member)[static_cast<std::size_t>(k)] -
+                                                             (full[j].profile.*member)[static_cast<std::size_t>(k)])));
+    EXPECT_LT(worst, 0.002) << "sweep " << j << ": largest bin difference " << worst << " V";
+  }
+}
+
+// The same agreement at the RDK's shorter sweeps (4 m: 744 kHz at 0.5 ms), at least one per
+// stage-1 design, each through the fast path (not the fallback).
+class FastAtSweepLength : public ::testing::TestWithParam<double> {
+ protected:
+  RadarParams params() const {
+    RadarParams p;
+    p.t_sweep_s = GetParam() * 1e-3;
+    return p;
+  }
+};
+
+TEST_P(FastAtSweepLength, AgreesWithTheReferenceOverRangesAndSnrs) {
+  const RadarParams p = params();
+  const long n_half = std::lround(p.sample_rate_hz * p.t_sweep_s) / 2;
+  ASSERT_TRUE(FastRangeFft::applicable(n_half, p.n_range_bins()));
+  const FastRangeDesign d = FastRangeFft(n_half, p.n_range_bins()).design();
+  const Agreement worst = fast_vs_full(p, 100);
+  std::printf("%.5g ms, stage 1 (%d, %d), L %d, P %d: fast vs full over %d sweeps: max |d bin| %.4f, max |d height| %.3f dB, "
+              "max |d dphi| %.4f rad\n",
+              GetParam(), d.stage1_factor, d.stage1_order, d.fft_size, d.time_steps, worst.sweeps, worst.bin, worst.db, worst.rad);
+  EXPECT_LT(worst.bin, 0.1);
+  EXPECT_LT(worst.db, 0.5);
+  EXPECT_LT(worst.rad, 0.02);
+}
+
+TEST_P(FastAtSweepLength, MatchesTheReferenceBinByBinOnACleanSweep) {
+  const RadarParams p = params();
+  const RadarEcho echo = render({echo_at(0.8, 0.2, 20.0), echo_at(2.2, 0.05, -30.0, 0.1), echo_at(3.7, 0.03)}, p,
+                                quiet_sim(0.0));
+  const RangeProfile fast = transform(echo, p, RangeFftMode::Fast);
+  const RangeProfile full = transform(echo, p, RangeFftMode::Full);
+  ASSERT_EQ(fast.size(), full.size());
+  double worst = 0.0;
+  for (int k = 8; k < full.size(); ++k)
+    for (auto member : {&RangeProfile::rx1_up, &RangeProfile::rx2_up, &RangeProfile::rx1_down, &RangeProfile::rx2_down})
+      worst = std::max(worst, static_cast<double>(std::abs((fast.*member)[static_cast<std::size_t>(k)] - (full.*member)[static_cast<std::size_t>(k)])));
+  EXPECT_LT(worst, 0.002) << "largest bin difference " << worst << " V";
+}
+
+// 0.50008 ms: 6251 = 7 * 19 * 47 samples per half share no factor with any FFT size, so the FFT
+// inputs' times lie on the capped grid of 1/204 sample (design().time_steps), not exactly.
+INSTANTIATE_TEST_SUITE_P(RangeFft, FastAtSweepLength, ::testing::Values(0.5, 0.50008, 0.75, 1.0, 1.5, 2.0, 5.0),
+                         [](const ::testing::TestParamInfo<double>& info) {
+                           return std::to_string(std::lround(info.param * 1e6)) + "ns";
+                         });
 
 }  // namespace
 }  // namespace omni
