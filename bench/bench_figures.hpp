@@ -25,6 +25,8 @@ double min_seconds();
 double raw_decode_sweeps_per_s();
 double range_fast_sweeps_per_s();
 double range_full_sweeps_per_s();
+double range_fast_short_sweeps_per_s();
+double range_full_short_sweeps_per_s();
 double fast_vs_full_ratio();
 double realtime_factor();
 double memcpy_ratio();
@@ -40,5 +42,7 @@ double bag_realtime_factor();
 double live_latency_p50_ms();
 double live_latency_p99_ms();
 double live_max_sweeps_per_s();
+double live_one_core_sweeps_per_s_at_10x();
+double live_mapping_only_sweeps_per_s();
 
 }  // namespace omni::bench

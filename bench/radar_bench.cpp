@@ -53,6 +53,8 @@ const std::vector<Figure>& figures() {
       {"raw_decode_sweeps_per_s", raw_decode_sweeps_per_s},
       {"range_fast_sweeps_per_s", range_fast_sweeps_per_s},
       {"range_full_sweeps_per_s", range_full_sweeps_per_s},
+      {"range_fast_short_sweeps_per_s", range_fast_short_sweeps_per_s},
+      {"range_full_short_sweeps_per_s", range_full_short_sweeps_per_s},
       {"fast_vs_full_ratio", fast_vs_full_ratio},
       {"realtime_factor", realtime_factor},
       {"memcpy_ratio", memcpy_ratio},
@@ -62,6 +64,8 @@ const std::vector<Figure>& figures() {
       {"live_latency_p50_ms", live_latency_p50_ms},
       {"live_latency_p99_ms", live_latency_p99_ms},
       {"live_max_sweeps_per_s", live_max_sweeps_per_s},
+      {"live_one_core_sweeps_per_s_at_10x", live_one_core_sweeps_per_s_at_10x},
+      {"live_mapping_only_sweeps_per_s", live_mapping_only_sweeps_per_s},
   };
   return list;
 }

@@ -1,5 +1,6 @@
-// Figures of the raw signal chain on default RIC60A sweeps (5 ms, 25 MHz, bins to 4 m): a
-// rendered scene of five echoes plus crosstalk, body echo and noise, as packed words.
+// Figures of the raw signal chain on default RIC60A sweeps (5 ms, 25 MHz, bins to 4 m), and on
+// the RDK's fastest, 0.5 ms (the *_short_* figures): a rendered scene of five echoes plus
+// crosstalk, body echo and noise, as packed words.
 #include <cstring>
 #include <random>
 #include <vector>
@@ -20,9 +21,11 @@ struct Sweeps {
   EchoLayout layout;
 };
 
-const Sweeps& sweeps() {
-  static const Sweeps s = [] {
+constexpr double kDefaultSweepS = 0.005, kShortSweepS = 0.0005;
+
+Sweeps render_sweeps(double t_sweep_s) {
     Sweeps out;
+    out.params.t_sweep_s = t_sweep_s;
     RawEchoRenderer renderer(out.params, SimOptions{});
     std::mt19937_64 rng(1);
     std::vector<Echo> scene;
@@ -41,30 +44,34 @@ const Sweeps& sweeps() {
     }
     out.layout = *check_echo(out.echoes.front(), out.params.sample_rate_hz).layout;
     return out;
-  }();
-  return s;
 }
 
-int n_bins() { return sweeps().params.n_range_bins(); }
+const Sweeps& sweeps(double t_sweep_s = kDefaultSweepS) {
+  static const Sweeps normal = render_sweeps(kDefaultSweepS), fast = render_sweeps(kShortSweepS);
+  return t_sweep_s == kShortSweepS ? fast : normal;
+}
 
-double fast_seconds() {
-  static const double t = [] {
-    const Sweeps& s = sweeps();
-    FastRangeFft fast(s.layout.samples_per_half, n_bins());
+int n_bins(const Sweeps& s) { return s.params.n_range_bins(); }
+
+double measure_fast(double t_sweep_s) {
+    const Sweeps& s = sweeps(t_sweep_s);
+    FastRangeFft fast(s.layout.samples_per_half, n_bins(s));
     RangeProfile out;
     std::size_t i = 0;
     return seconds_per_call([&] {
       const RadarEcho& e = s.echoes[i++ % s.echoes.size()];
       fast.transform(e.packed_echo, s.layout.total_samples(), 0, out);
     });
-  }();
+}
+
+double fast_seconds() {
+  static const double t = measure_fast(kDefaultSweepS);
   return t;
 }
 
-double full_seconds() {
-  static const double t = [] {
-    const Sweeps& s = sweeps();
-    FullRangeFft full(s.layout.samples_per_half, n_bins());
+double measure_full(double t_sweep_s) {
+    const Sweeps& s = sweeps(t_sweep_s);
+    FullRangeFft full(s.layout.samples_per_half, n_bins(s));
     SweepSamples samples;
     RangeProfile out;
     std::size_t i = 0;
@@ -73,7 +80,10 @@ double full_seconds() {
       decode_sweep(e, s.layout, 0, samples);
       full.transform(samples, out);
     }, 1);
-  }();
+}
+
+double full_seconds() {
+  static const double t = measure_full(kDefaultSweepS);
   return t;
 }
 
@@ -92,6 +102,10 @@ double range_fast_sweeps_per_s() { return 1.0 / fast_seconds(); }
 
 // Sweeps per second through the reference path: unpack, four full 62,500-point FFTs.
 double range_full_sweeps_per_s() { return 1.0 / full_seconds(); }
+
+// The same two at 0.5 ms sweeps (6,250 samples per half).
+double range_fast_short_sweeps_per_s() { return 1.0 / measure_fast(kShortSweepS); }
+double range_full_short_sweeps_per_s() { return 1.0 / measure_full(kShortSweepS); }
 
 double fast_vs_full_ratio() { return full_seconds() / fast_seconds(); }
 

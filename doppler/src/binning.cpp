@@ -10,9 +10,13 @@ constexpr float kTinyMagnitude = 1e-12f;
 
 // Per-sweep magnitude of a bin: the mean of both receivers and both halves. The halves carry
 // the Doppler shift with opposite signs, so their sum is centred on the true range.
+// |z| as sqrt(re^2 + im^2): range-profile values are volts, far from overflow, and this is
+// several times cheaper than std::abs's hypot.
+inline float magnitude(const cfloat& z) { return std::sqrt(z.real() * z.real() + z.imag() * z.imag()); }
+
 float sweep_magnitude(const RangeProfile& p, int k) {
-  return 0.25f * (std::abs(p.rx1_up[k]) + std::abs(p.rx2_up[k]) + std::abs(p.rx1_down[k]) +
-                  std::abs(p.rx2_down[k]));
+  return 0.25f * (magnitude(p.rx1_up[k]) + magnitude(p.rx2_up[k]) + magnitude(p.rx1_down[k]) +
+                  magnitude(p.rx2_down[k]));
 }
 
 }  // namespace

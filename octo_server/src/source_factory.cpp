@@ -41,7 +41,7 @@ std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& con
     try {
       // Raw echo packets go through the same raw chain as bags and the kit.
       return std::make_unique<TcpSource>(net::parse_endpoint(rest), options,
-                                         range_profile_decoder(config.radar, RangeFftOptions{}));
+                                         range_profile_decoder(config.radar, config.range_fft));
     } catch (const std::invalid_argument& e) {
       throw SourceError("source '" + uri + "': " + e.what());
     }
@@ -61,7 +61,7 @@ std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& con
     UsbKitOptions usb = config.usb;
     usb.serial = rest;
     try {
-      return std::make_unique<PosedSource>(open_usb_sweep_feed(usb, config.radar, RangeFftOptions{}, log),
+      return std::make_unique<PosedSource>(open_usb_sweep_feed(usb, config.radar, config.range_fft, log),
                                            config.poses_uri, config.live.pose_match);
     } catch (const usb::UsbError& e) {
       throw SourceError(e.what());

@@ -1,9 +1,11 @@
 #pragma once
 // Little-endian byte writing and bounds-checked reading for the wire format (tcp_wire.cpp).
 
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <span>
 #include <string>
@@ -26,6 +28,14 @@ class Writer {
     const auto* p = static_cast<const std::uint8_t*>(data);
     out_.insert(out_.end(), p, p + n);
   }
+  // Little-endian words in one copy where the host is little-endian (a packed echo is ~6 KB).
+  void u32s(std::span<const std::uint32_t> words) {
+    if constexpr (std::endian::native == std::endian::little) {
+      bytes(words.data(), words.size_bytes());
+    } else {
+      for (const std::uint32_t w : words) u32(w);
+    }
+  }
 
  private:
   void le(std::uint64_t v, int n) {
@@ -46,6 +56,18 @@ class Reader {
   std::string text(std::size_t n) {
     if (!take(n)) return {};
     return {reinterpret_cast<const char*>(in_.data() + pos_ - n), n};
+  }
+  // Fills `words` with little-endian words (one copy on a little-endian host).
+  void u32s(std::span<std::uint32_t> words) {
+    if constexpr (std::endian::native == std::endian::little) {
+      if (!take(words.size_bytes())) {
+        std::fill(words.begin(), words.end(), 0u);
+        return;
+      }
+      std::memcpy(words.data(), in_.data() + pos_ - words.size_bytes(), words.size_bytes());
+    } else {
+      for (std::uint32_t& w : words) w = u32();
+    }
   }
   std::size_t remaining() const { return in_.size() - pos_; }
   bool ok() const { return ok_; }

@@ -47,7 +47,7 @@ void encode_payload(const RadarEcho& e, Writer& w) {
   w.u16(static_cast<std::uint16_t>(e.ric_config.size()));
   w.u32(static_cast<std::uint32_t>(e.packed_echo.size()));
   w.bytes(e.ric_config.data(), e.ric_config.size());
-  for (const std::uint32_t word : e.packed_echo) w.u32(word);
+  w.u32s(e.packed_echo);
 }
 
 void encode_payload(const PoseSample& p, Writer& w) {
@@ -119,7 +119,7 @@ Result parse_echo(Reader& r) {
   e.n_sweeps = static_cast<std::uint8_t>(n_sweeps);
   e.ric_config = r.text(ric_bytes);
   e.packed_echo.resize(n_words);
-  for (std::uint32_t& word : e.packed_echo) word = r.u32();
+  r.u32s(e.packed_echo);
   return {std::move(e), ""};
 }
 

@@ -3,6 +3,7 @@
 // running median of recent sweeps (e.g. a 60 GHz WiGig burst) is flagged and kept out of the map.
 
 #include <deque>
+#include <vector>
 
 #include "radar_io/types.hpp"
 
@@ -26,10 +27,12 @@ class InterferenceGuard {
  private:
   InterferenceOptions options_;
   std::deque<double> history_;
+  std::vector<double> scratch_;  // the median's working copy, kept to avoid an allocation per sweep
   long flagged_ = 0;
 };
 
-// Median magnitude over the four spectra of a sweep, from first_bin on.
+// The sweep's noise floor: the median over bins (from first_bin on) of the RMS magnitude of
+// the four spectra in that bin.
 double sweep_noise_floor(const RangeProfile& profile, int first_bin);
 
 }  // namespace omni
