@@ -55,6 +55,54 @@ TEST(FrameQueue, BlockingPushWaitsForRoom) {
   EXPECT_THROW(FrameQueue(0), std::invalid_argument);
 }
 
+QueuedFrame arriving_now(double t) {
+  QueuedFrame q = frame_at(t);
+  q.arrival = std::chrono::steady_clock::now();
+  return q;
+}
+
+// An idle consumer waits for the batch or the hold, then drains the queue frame by frame.
+TEST(FrameQueue, IdleConsumerWakesForABatchOrAfterTheHold) {
+  using namespace std::chrono;
+  FrameQueue q(64, 4, milliseconds(200));
+  std::atomic<int> taken{0};
+  std::thread consumer([&] {
+    while (q.pop()) ++taken;
+  });
+  q.push(arriving_now(0), true);
+  q.push(arriving_now(1), true);
+  std::this_thread::sleep_for(milliseconds(50));
+  EXPECT_EQ(taken.load(), 0);  // 2 of 4, 50 of 200 ms: still held
+  q.push(arriving_now(2), true);
+  q.push(arriving_now(3), true);  // the batch is complete
+  const auto t0 = steady_clock::now();
+  while (taken.load() < 4 && steady_clock::now() - t0 < seconds(5)) std::this_thread::sleep_for(milliseconds(1));
+  EXPECT_EQ(taken.load(), 4);
+  EXPECT_LT(steady_clock::now() - t0, milliseconds(150));
+  // A lone frame goes after the hold.
+  const auto t1 = steady_clock::now();
+  q.push(arriving_now(4), true);
+  while (taken.load() < 5 && steady_clock::now() - t1 < seconds(5)) std::this_thread::sleep_for(milliseconds(1));
+  EXPECT_EQ(taken.load(), 5);
+  EXPECT_GE(steady_clock::now() - t1, milliseconds(190));
+  q.close();
+  consumer.join();
+  EXPECT_THROW(FrameQueue(4, 0), std::invalid_argument);
+}
+
+TEST(FrameQueue, CloseReleasesAHeldFrame) {
+  FrameQueue q(8, 8, std::chrono::seconds(60));
+  q.push(arriving_now(0), true);
+  std::optional<QueuedFrame> got;
+  std::thread consumer([&] { got = q.pop(); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  q.close();
+  consumer.join();
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->frame.stamp_s, 0.0);
+  EXPECT_FALSE(q.pop());
+}
+
 TEST(LatencyWindow, NearestRankPercentilesOverTheRecentSamples) {
   LatencyWindow w(100);
   for (int i = 1; i <= 200; ++i) w.add(i * 1e-3);  // the window keeps 101..200 ms

@@ -17,6 +17,7 @@
 #include "octo_server/exports.hpp"
 #include "octo_server/live_map.hpp"
 #include "octo_server/live_saver.hpp"
+#include "octo_server/hit_views_file.hpp"
 #include "octo_server/map_resume.hpp"
 #include "octo_server/pipeline.hpp"
 #include "octo_server/source_factory.hpp"
@@ -66,6 +67,10 @@ TEST_F(Persist, ResumedMapEqualsTheSavedOneAndContinuesTheSame) {
   map_sweeps(original, 1, 1000);
   ASSERT_GT(original.tree().size(), 50u);
   export_ot(original.tree(), dir_ / "first.ot");
+  {  // the hit directions a save writes beside the .ot (export_all)
+    std::ofstream views(dir_ / "first_views.bin", std::ios::binary);
+    views << hit_views_bytes(original);
+  }
   std::unique_ptr<RadarMap> resumed = load_map_ot(dir_ / "first.ot", config_.map);
   EXPECT_EQ(test::octree_difference(original.tree(), resumed->tree()), "");
   // Mapping more on top of the resumed map gives what mapping on the original gives.

@@ -364,6 +364,8 @@ const std::vector<KeySpec>& keys() {
       number("output.progress_interval_s", OMNI_FIELD(progress_interval_s), above(0), "period of the progress line (s)"),
       text("source.poses", OMNI_FIELD(poses_uri), "pose input of a pose-less radar (usb): tcp:HOST:PORT (connect) | udp:HOST:PORT (bind); lines 'stamp frame x y z qx qy qz qw [vx vy vz wx wy wz]'"),
       integer("live.queue_frames", OMNI_FIELD(live.queue_frames), 1, 1000000, "live: whole frames queued between source and mapping; when full the oldest are dropped"),
+      integer("live.wake_batch_frames", OMNI_FIELD(live.wake_batch_frames), 1, 4096, "live: the idle mapping thread wakes for this many queued frames (or after live.wake_hold_ms)"),
+      number("live.wake_hold_ms", OMNI_FIELD(live.wake_hold_ms), closed(0, 100), "live: longest a frame waits for its batch before the mapping thread wakes (ms)"),
       number("live.autosave_s", OMNI_FIELD(live.autosave_s), at_least(0), "live: save the map every this many seconds while it changes (s), 0 = never"),
       number("live.pose_max_gap_s", OMNI_FIELD(live.pose_match.max_gap_s), above(0), "live: poses further apart are not interpolated between; such sweeps are dropped (s)"),
       number("live.pose_wait_s", OMNI_FIELD(live.pose_match.wait_s), at_least(0), "live: how long a sweep waits for a pose at or after its stamp (s)"),

@@ -26,7 +26,9 @@ LiveMapper::LiveMapper(const AppConfig& config, Source& source, LiveMap& map, bo
       map_(map),
       realtime_(realtime),
       pipeline_(config, map.unguarded()),
-      queue_(static_cast<std::size_t>(config.live.queue_frames)),
+      queue_(static_cast<std::size_t>(config.live.queue_frames), static_cast<std::size_t>(config.live.wake_batch_frames),
+             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                 std::chrono::duration<double, std::milli>(config.live.wake_hold_ms))),
       created_(Clock::now()) {}
 
 LiveMapper::~LiveMapper() { stop(); }

@@ -5,8 +5,10 @@
 
 namespace omni {
 
-FrameQueue::FrameQueue(std::size_t capacity) : capacity_(capacity) {
+FrameQueue::FrameQueue(std::size_t capacity, std::size_t wake_batch, std::chrono::steady_clock::duration hold)
+    : capacity_(capacity), wake_batch_(wake_batch), hold_(hold) {
   if (capacity < 1) throw std::invalid_argument("live.queue_frames must be at least 1");
+  if (wake_batch < 1) throw std::invalid_argument("live.wake_batch_frames must be at least 1");
 }
 
 bool FrameQueue::push(QueuedFrame item, bool drop_oldest) {
@@ -20,6 +22,9 @@ bool FrameQueue::push(QueuedFrame item, bool drop_oldest) {
     }
     items_.push_back(std::move(item));
     high_water_ = std::max(high_water_, items_.size());
+    // The consumer sleeps untimed only on an empty queue, and timed (until the hold ends) on a
+    // short one: wake it for the first frame and when a batch is complete, not per frame.
+    if (draining_ || (items_.size() != 1 && items_.size() != wake_batch_)) return true;
   }
   not_empty_.notify_one();
   return true;
@@ -29,8 +34,18 @@ std::optional<QueuedFrame> FrameQueue::pop() {
   std::optional<QueuedFrame> out;
   {
     std::unique_lock lock(mutex_);
-    not_empty_.wait(lock, [&] { return closed_ || !items_.empty(); });
-    if (items_.empty()) return std::nullopt;
+    for (;;) {
+      if (items_.empty()) {
+        draining_ = false;
+        if (closed_) return std::nullopt;
+        not_empty_.wait(lock);
+        continue;
+      }
+      const auto release = items_.front().arrival + hold_;
+      if (draining_ || closed_ || items_.size() >= wake_batch_ || std::chrono::steady_clock::now() >= release) break;
+      not_empty_.wait_until(lock, release);
+    }
+    draining_ = true;  // take frames as they come until the queue runs dry
     out = std::move(items_.front());
     items_.pop_front();
   }

@@ -8,6 +8,11 @@ namespace omni {
 
 struct LiveOptions {
   int queue_frames = 1024;      // whole frames buffered between source and mapping; the oldest go
+  // The idle mapping thread wakes for this many queued frames or when the oldest has waited
+  // wake_hold_ms (live_queue.hpp): at 20k sweeps/s one wake serves 8 frames (radar_bench
+  // live_max_sweeps_per_s 15k -> 19k), for at most 1 ms more latency.
+  int wake_batch_frames = 8;
+  double wake_hold_ms = 1.0;
   double autosave_s = 30.0;     // save the map every this many seconds while it changes; 0 = never
   PoseMatchOptions pose_match;  // live.pose_max_gap_s, live.pose_wait_s (tcp: and --poses)
 };

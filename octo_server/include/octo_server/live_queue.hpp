@@ -21,15 +21,21 @@ struct QueuedFrame {
 
 class FrameQueue {
  public:
-  // Throws std::invalid_argument for capacity < 1.
-  explicit FrameQueue(std::size_t capacity);
+  // Throws std::invalid_argument for capacity < 1 or wake_batch < 1. An idle consumer is woken
+  // once `wake_batch` frames are queued or the oldest has waited `hold` since its arrival, then
+  // takes frames until the queue is empty: at high rates a wake-up serves a batch instead of
+  // one frame (two context switches per frame on one core), for at most `hold` more latency.
+  // wake_batch 1 (or hold 0) wakes it for every frame.
+  explicit FrameQueue(std::size_t capacity, std::size_t wake_batch = 1,
+                      std::chrono::steady_clock::duration hold = std::chrono::steady_clock::duration::zero());
 
   // Appends a frame. When full: drop_oldest = true removes the oldest frame (counted in
   // dropped()); false waits until there is room or the queue is closed. Returns false (frame not
   // queued) once closed.
   bool push(QueuedFrame item, bool drop_oldest);
 
-  // The oldest frame; waits until there is one. std::nullopt once closed and empty.
+  // The oldest frame; waits until there is one (and, when idle, for the batch or the hold as
+  // above). std::nullopt once closed and empty.
   std::optional<QueuedFrame> pop();
 
   // No more pushes; pop() drains what is left, then returns std::nullopt. Wakes every waiter.
@@ -47,6 +53,9 @@ class FrameQueue {
   std::condition_variable not_empty_, not_full_;
   std::deque<QueuedFrame> items_;
   bool closed_ = false;
+  bool draining_ = false;  // the consumer was released and takes frames until the queue is empty
+  const std::size_t wake_batch_;
+  const std::chrono::steady_clock::duration hold_;
   long dropped_ = 0;
   std::size_t high_water_ = 0;
 };
