@@ -11,11 +11,11 @@
 //     sweeps/s, the goal) and nothing is dropped: the rate one core sustains.
 //     Paced, not flooded: a flood parks thousands of frames in the queue, and the allocator's
 //     page faults for them (about half the CPU here) are not what a server keeping up pays.
-//   live_one_core_sweeps_per_s_at_10x: the same 10x stream with the server's threads pinned to
-//     one CPU (the sender to another when there is one: the radar link is outside the server)
-//     and the default queue: sweeps mapped per second of wall time, from the first packet to
-//     the last sweep mapped. 20000 means one core keeps up with 10x the RDK; less means TCP
-//     held the sender back (a USB kit would overflow instead).
+//   live_one_core_sweeps_per_s: the stream offered at 20x real time (40000 sweeps/s) with the
+//     server's threads pinned to one CPU (the sender to another when there is one: the radar
+//     link is outside the server) and the default queue: sweeps mapped per second of wall
+//     time, from the first packet to the last sweep mapped. TCP holds the sender back to what
+//     the server takes, so this is the most one core sustains (goal: 20000, 10x the RDK).
 //   live_mapping_only_sweeps_per_s: the same from pre-rendered range profiles in memory at
 //     the same pace (no link, no raw chain): what mapping alone costs, for comparison.
 #include <sched.h>
@@ -39,7 +39,8 @@ namespace omni::bench {
 namespace {
 
 constexpr std::size_t kFrames = 4000;  // 2 s of sweeps at 2000/s
-constexpr double kMaxRateSpeed = 10.0;  // live_max_sweeps_per_s streams at 10x real time
+constexpr double kMaxRateSpeed = 10.0;    // live_max_sweeps_per_s streams at 10x real time
+constexpr double kOneCoreOffer = 20.0;    // live_one_core_sweeps_per_s offers 20x
 const std::vector<std::string> kFastSweeps = {"radar.t_sweep_s=0.0005", "sim.sweep_period_s=0.0005",
                                               "live.queue_frames=4096"};
 
@@ -219,8 +220,8 @@ double live_max_sweeps_per_s() {
   return best;
 }
 
-double live_one_core_sweeps_per_s_at_10x() {
-  const auto [status, wall_s] = run_raw_link(kMaxRateSpeed, true);
+double live_one_core_sweeps_per_s() {
+  const auto [status, wall_s] = run_raw_link(kOneCoreOffer, true);
   return static_cast<double>(status.processed) / wall_s;
 }
 
