@@ -22,9 +22,9 @@ bool FrameQueue::push(QueuedFrame item, bool drop_oldest) {
     }
     items_.push_back(std::move(item));
     high_water_ = std::max(high_water_, items_.size());
-    // The consumer sleeps untimed only on an empty queue, and timed (until the hold ends) on a
-    // short one: wake it for the first frame and when a batch is complete, not per frame.
-    if (draining_ || (items_.size() != 1 && items_.size() != wake_batch_)) return true;
+    // The consumer sleeps timed (its hold) unless the queue stayed empty for a whole hold: wake
+    // it only from that untimed sleep or when a batch is complete, not per frame.
+    if (draining_ || !(waiting_untimed_ || items_.size() == wake_batch_)) return true;
   }
   not_empty_.notify_one();
   return true;
@@ -34,11 +34,21 @@ std::optional<QueuedFrame> FrameQueue::pop() {
   std::optional<QueuedFrame> out;
   {
     std::unique_lock lock(mutex_);
+    bool rested = false;  // waited one hold on an empty queue already
     for (;;) {
       if (items_.empty()) {
         draining_ = false;
         if (closed_) return std::nullopt;
+        if (hold_ > std::chrono::steady_clock::duration::zero() && !rested) {
+          // Frames come back to back while a stream runs: wait a hold for them before
+          // sleeping until a push wakes us.
+          not_empty_.wait_for(lock, hold_);
+          rested = true;
+          continue;
+        }
+        waiting_untimed_ = true;
         not_empty_.wait(lock);
+        waiting_untimed_ = false;
         continue;
       }
       const auto release = items_.front().arrival + hold_;

@@ -24,8 +24,9 @@ class FrameQueue {
   // Throws std::invalid_argument for capacity < 1 or wake_batch < 1. An idle consumer is woken
   // once `wake_batch` frames are queued or the oldest has waited `hold` since its arrival, then
   // takes frames until the queue is empty: at high rates a wake-up serves a batch instead of
-  // one frame (two context switches per frame on one core), for at most `hold` more latency.
-  // wake_batch 1 (or hold 0) wakes it for every frame.
+  // one frame (two context switches per frame on one core). A consumer that finds the queue
+  // empty first waits one hold for more (no wake-up needed) and only then sleeps until a push
+  // wakes it: at most 2 holds more latency. wake_batch 1 (or hold 0) wakes it for every frame.
   explicit FrameQueue(std::size_t capacity, std::size_t wake_batch = 1,
                       std::chrono::steady_clock::duration hold = std::chrono::steady_clock::duration::zero());
 
@@ -54,6 +55,7 @@ class FrameQueue {
   std::deque<QueuedFrame> items_;
   bool closed_ = false;
   bool draining_ = false;  // the consumer was released and takes frames until the queue is empty
+  bool waiting_untimed_ = false;  // the consumer sleeps until a push wakes it
   const std::size_t wake_batch_;
   const std::chrono::steady_clock::duration hold_;
   long dropped_ = 0;
