@@ -42,7 +42,7 @@ double bag_realtime_factor();
 double live_latency_p50_ms();
 double live_latency_p99_ms();
 double live_max_sweeps_per_s();
-double live_one_core_sweeps_per_s();
+double live_cpu_sweeps_per_s_at_10x();
 double live_mapping_only_sweeps_per_s();
 
 }  // namespace omni::bench

@@ -6,16 +6,17 @@
 // queue, mapping thread, the map's write lock, the meters).
 //   live_latency_p50_ms / _p99_ms: packets sent at 2000 sweeps/s in real time; latency from a
 //     sweep's bytes reaching the host to the map updated with it (the server's own measurement).
-//   live_max_sweeps_per_s: sweeps mapped per second of the server's CPU time (the process's
-//     minus the sending thread's) while the link delivers at 10x the RDK's rate (20000
-//     sweeps/s, the goal) and nothing is dropped: the rate one core sustains.
-//     Paced, not flooded: a flood parks thousands of frames in the queue, and the allocator's
-//     page faults for them (about half the CPU here) are not what a server keeping up pays.
-//   live_one_core_sweeps_per_s: the stream offered at 20x real time (40000 sweeps/s) with the
+//   live_cpu_sweeps_per_s_at_10x: sweeps mapped per second of the server's CPU time (the
+//     process's minus the sending thread's) while the link delivers at 10x the RDK's rate
+//     (20000 sweeps/s) on unpinned cores and nothing is dropped. Paced, not flooded: a flood
+//     parks thousands of frames in the queue, and the allocator's page faults for them (about
+//     half the CPU here) are not what a server keeping up pays.
+//   live_max_sweeps_per_s: the stream offered at 20x real time (40000 sweeps/s) with the
 //     server's threads pinned to one CPU (the sender to another when there is one: the radar
 //     link is outside the server) and the default queue: sweeps mapped per second of wall
 //     time, from the first packet to the last sweep mapped. TCP holds the sender back to what
 //     the server takes, so this is the most one core sustains (goal: 20000, 10x the RDK).
+//     Best of three runs, as the CPU-time figures.
 //   live_mapping_only_sweeps_per_s: the same from pre-rendered range profiles in memory at
 //     the same pace (no link, no raw chain): what mapping alone costs, for comparison.
 #include <sched.h>
@@ -39,8 +40,8 @@ namespace omni::bench {
 namespace {
 
 constexpr std::size_t kFrames = 4000;  // 2 s of sweeps at 2000/s
-constexpr double kMaxRateSpeed = 10.0;    // live_max_sweeps_per_s streams at 10x real time
-constexpr double kOneCoreOffer = 20.0;    // live_one_core_sweeps_per_s offers 20x
+constexpr double kMaxRateSpeed = 10.0;    // live_cpu_sweeps_per_s_at_10x streams at 10x real time
+constexpr double kOneCoreOffer = 20.0;    // live_max_sweeps_per_s offers 20x
 const std::vector<std::string> kFastSweeps = {"radar.t_sweep_s=0.0005", "sim.sweep_period_s=0.0005",
                                               "live.queue_frames=4096"};
 
@@ -211,7 +212,7 @@ double live_latency_p50_ms() { return realtime_latency().p50_ms; }
 
 double live_latency_p99_ms() { return realtime_latency().p99_ms; }
 
-double live_max_sweeps_per_s() {
+double live_cpu_sweeps_per_s_at_10x() {
   double best = 0.0;
   for (int run = 0; run < 3; ++run) {
     const auto [status, cpu_s] = run_raw_link(kMaxRateSpeed);
@@ -220,9 +221,13 @@ double live_max_sweeps_per_s() {
   return best;
 }
 
-double live_one_core_sweeps_per_s() {
-  const auto [status, wall_s] = run_raw_link(kOneCoreOffer, true);
-  return static_cast<double>(status.processed) / wall_s;
+double live_max_sweeps_per_s() {
+  double best = 0.0;
+  for (int run = 0; run < 3; ++run) {  // the best of three: the first also pays the warm-up
+    const auto [status, wall_s] = run_raw_link(kOneCoreOffer, true);
+    best = std::max(best, static_cast<double>(status.processed) / wall_s);
+  }
+  return best;
 }
 
 double live_mapping_only_sweeps_per_s() {

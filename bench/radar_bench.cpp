@@ -64,7 +64,7 @@ const std::vector<Figure>& figures() {
       {"live_latency_p50_ms", live_latency_p50_ms},
       {"live_latency_p99_ms", live_latency_p99_ms},
       {"live_max_sweeps_per_s", live_max_sweeps_per_s},
-      {"live_one_core_sweeps_per_s", live_one_core_sweeps_per_s},
+      {"live_cpu_sweeps_per_s_at_10x", live_cpu_sweeps_per_s_at_10x},
       {"live_mapping_only_sweeps_per_s", live_mapping_only_sweeps_per_s},
   };
   return list;

@@ -10,7 +10,7 @@ struct LiveOptions {
   int queue_frames = 1024;      // whole frames buffered between source and mapping; the oldest go
   // The idle mapping thread wakes for this many queued frames or when the oldest has waited
   // wake_hold_ms (live_queue.hpp): at 20k sweeps/s one wake serves 8 frames (radar_bench
-  // live_one_core_sweeps_per_s 15-16k with a wake per frame, 23-24k with these), for at most
+  // live_max_sweeps_per_s 15-16k with a wake per frame, 23-24k with these), for at most
   // 2 ms more latency (p50 0.04 -> 0.6 ms at 2000 sweeps/s).
   int wake_batch_frames = 8;
   double wake_hold_ms = 1.0;
