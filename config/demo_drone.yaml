@@ -41,6 +41,7 @@ geometry:
   mode: ring3d             # a detection lies on a circle about the radar's velocity (cone rim)
   fov_azimuth_deg: 80.0    # half-angle of the azimuth field of view about the boresight (deg)
   fov_elevation_deg: 15.0  # half-angle in elevation (deg): clips the rim to the fan beam
+  free_space: false        # measured: F1 0.530 -> 0.532 with it (unchanged at seeds 2, 3) for 17x the time
 
 map:
   resolution_m: 0.025      # voxel edge (m), just above the 2.14 cm range resolution
