@@ -54,36 +54,36 @@ bool RadarMap::accept(const Vec3& p, double weight, octomap::OcTreeKey& key) {
   return true;
 }
 
-void RadarMap::add_evidence(const Vec3& p_world, double weight, float intensity) {
-  octomap::OcTreeKey key;
+bool RadarMap::accept_hit(const Vec3& p_world, double weight, float intensity, octomap::OcTreeKey& key) {
   if (!std::isfinite(intensity)) {
     ++n_rejected_;
-    return;
+    return false;
   }
-  if (!accept(p_world, weight, key)) return;
+  return accept(p_world, weight, key);
+}
+
+void RadarMap::apply_hit(const octomap::OcTreeKey& key, double weight, float intensity) {
   tree_.updateNode(key, static_cast<float>(weight * tree_.getProbHitLog()));
   IntensityAcc& acc = intensity_[key];
   acc.weight_sum += weight;
   acc.weighted_intensity_sum += weight * static_cast<double>(intensity);
 }
 
+void RadarMap::add_evidence(const Vec3& p_world, double weight, float intensity) {
+  octomap::OcTreeKey key;
+  if (accept_hit(p_world, weight, intensity, key)) apply_hit(key, weight, intensity);
+}
+
 void RadarMap::add_evidence(const Vec3& p_world, double weight, float intensity, const Vec3& view_world) {
   octomap::OcTreeKey key;
-  if (!std::isfinite(intensity)) {
-    ++n_rejected_;
-    return;
-  }
-  if (!accept(p_world, weight, key)) return;
+  if (!accept_hit(p_world, weight, intensity, key)) return;
   if (view_cos_ > -1.5 && !views_.contains(key)) {
     // The first hit of a voxel: misses it took before had no hit direction to be judged
     // against, so they are forgotten (back to the prior) rather than held against the hit.
     if (const octomap::OcTreeNode* node = tree_.search(key); node && node->getLogOdds() < 0.0f)
       tree_.setNodeValue(key, 0.0f);
   }
-  tree_.updateNode(key, static_cast<float>(weight * tree_.getProbHitLog()));
-  IntensityAcc& acc = intensity_[key];
-  acc.weight_sum += weight;
-  acc.weighted_intensity_sum += weight * static_cast<double>(intensity);
+  apply_hit(key, weight, intensity);
   remember_view(key, view_world);
 }
 

@@ -93,6 +93,10 @@ class RadarMap {
  private:
   // Key of p for an update of the given weight, or false (counted) if the update is rejected.
   bool accept(const Vec3& p, double weight, octomap::OcTreeKey& key);
+  // accept() plus a finite intensity (counted as rejected otherwise).
+  bool accept_hit(const Vec3& p, double weight, float intensity, octomap::OcTreeKey& key);
+  // The hit's log-odds and its share of the voxel's intensity mean.
+  void apply_hit(const octomap::OcTreeKey& key, double weight, float intensity);
 
   MapOptions options_;
   octomap::OcTree tree_;
