@@ -24,6 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 
 add_subdirectory(radar_io)
+add_subdirectory(sim)
 add_subdirectory(doppler)
 add_subdirectory(cone_projection)
 add_subdirectory(octo_server)

@@ -8,11 +8,11 @@
 #include <stdexcept>
 
 #include "bench_figures.hpp"
-#include "octo_server/config_loader.hpp"
-#include "octo_server/pipeline.hpp"
-#include "radar_io/bag_source.hpp"
-#include "radar_io/bag_writer.hpp"
-#include "radar_io/sim_source.hpp"
+#include "octo_server/config/loader.hpp"
+#include "octo_server/pipeline/pipeline.hpp"
+#include "radar_io/bag/source.hpp"
+#include "radar_io/bag/writer.hpp"
+#include "sim/source.hpp"
 
 namespace omni::bench {
 namespace {
@@ -50,7 +50,7 @@ double bag_realtime_factor() {
       [&] {
         BagSource source(bag.path, bag.config.bag, bag.config.radar, bag.config.range_fft, bag.config.mount);
         RadarMap map(bag.config.map);
-        MappingPipeline pipeline(bag.config, map);
+        MappingPipeline pipeline(pipeline_options(bag.config), map);
         while (const std::optional<Frame> frame = source.next()) pipeline.process(*frame);
         pipeline.finish();
         data_s = source.data_seconds();

@@ -6,7 +6,7 @@
 #include "bench_figures.hpp"
 #include "cone_projection/free_space.hpp"
 #include "cone_projection/ring3d.hpp"
-#include "radar_io/types.hpp"
+#include "radar_io/core/types.hpp"
 
 namespace omni::bench {
 namespace {

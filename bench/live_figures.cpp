@@ -1,7 +1,7 @@
 // The live-server figures: the demo scene (config/default.yaml) at the RDK's fastest setting,
 // 0.5 ms sweeps back to back (2000 sweeps/s), as the server meets them on a robot: raw packed
 // RadarEcho messages (one sweep each) and odometry poses arrive over a loopback TCP link in the
-// wire format of tcp_wire.hpp and go through the whole live path (TcpSource: packet decoding,
+// wire format of radar_io/link/wire.hpp and go through the whole live path (TcpSource: packet decoding,
 // echo decoding, the range transform, pose matching; then LiveMapper: source thread, bounded
 // queue, mapping thread, the map's write lock, the meters).
 //   live_latency_p50_ms / _p99_ms: packets sent at 2000 sweeps/s in real time; latency from a
@@ -29,12 +29,12 @@
 #include <vector>
 
 #include "bench_figures.hpp"
-#include "octo_server/config_loader.hpp"
-#include "octo_server/live_mapper.hpp"
-#include "octo_server/source_factory.hpp"
-#include "radar_io/record_sink.hpp"
-#include "radar_io/tcp_socket.hpp"
-#include "radar_io/tcp_wire.hpp"
+#include "octo_server/config/loader.hpp"
+#include "octo_server/live/mapper.hpp"
+#include "octo_server/run/source_factory.hpp"
+#include "radar_io/core/record_sink.hpp"
+#include "radar_io/link/socket.hpp"
+#include "radar_io/link/wire.hpp"
 
 namespace omni::bench {
 namespace {

@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "bench_figures.hpp"
-#include "radar_io/echo_decoder.hpp"
-#include "radar_io/range_fft_fast.hpp"
-#include "radar_io/range_fft_full.hpp"
-#include "radar_io/range_processor.hpp"
-#include "radar_io/raw_sim.hpp"
+#include "radar_io/signal/echo_decoder.hpp"
+#include "radar_io/signal/range_fft_fast.hpp"
+#include "radar_io/signal/range_fft_full.hpp"
+#include "radar_io/signal/range_processor.hpp"
+#include "sim/raw_sim.hpp"
 
 namespace omni::bench {
 namespace {
@@ -110,7 +110,7 @@ double range_full_short_sweeps_per_s() { return 1.0 / measure_full(kShortSweepS)
 double fast_vs_full_ratio() { return full_seconds() / fast_seconds(); }
 
 // Seconds of 1 x 5 ms sweeps a single core turns into range profiles per second: RadarEcho
-// in (contract check, layout), profile out, through RangeProcessor's default (fast) path.
+// in (layout check, docs/data-formats.md), profile out, through RangeProcessor's default (fast) path.
 double realtime_factor() {
   const Sweeps& s = sweeps();
   RangeProcessor processor(s.params, RangeFftOptions{});

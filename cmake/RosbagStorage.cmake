@@ -5,19 +5,22 @@
 #                 and libraries (rosbag_storage, roscpp_serialization, rostime, cpp_common)
 #
 # find_package(rosbag_storage) pulls in pluginlib, whose CMake code needs Debian's own Python
-# (radar-contract.md section 9): configure with -DPython3_EXECUTABLE=/usr/bin/python3 (scripts/build
-# does). The ROS headers only compile as C++17 (gencpp uses std::allocator<void>::rebind, gone in
+# (another python3 first on PATH lacks ament_package): it is chosen here, so a plain
+# `cmake -S . -B build` works; -DPython3_EXECUTABLE=... still overrides it. The ROS headers only compile as C++17 (gencpp uses std::allocator<void>::rebind, gone in
 # C++20), so the translation units that include them live in their own C++17 library
-# (radar_io/src/ros/); everything else sees plain C++ headers.
+# (radar_io/bag/src/ros/); everything else sees plain C++ headers.
 if(TARGET omni_rosbag)
   return()
 endif()
 
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian's Python, for the ROS CMake modules")
+endif()
 find_package(rosbag_storage QUIET)
 if(NOT rosbag_storage_FOUND)
   message(FATAL_ERROR
-    "rosbag_storage not found: install librosbag-storage-dev (scripts/setup) and configure with "
-    "-DPython3_EXECUTABLE=/usr/bin/python3 (Debian's Python; another python3 on PATH lacks ament_package)")
+    "rosbag_storage not found: install librosbag-storage-dev (scripts/setup); Python3_EXECUTABLE "
+    "(${Python3_EXECUTABLE}) must be Debian's /usr/bin/python3, which has ament_package")
 endif()
 # Plain library packages: their catkin configs work without catkin.
 find_package(roscpp_serialization REQUIRED)

@@ -8,7 +8,7 @@ source:
   uri: sim:scenes/drone_poles.yaml  # built-in simulator; the path is relative to this file
 
 radar:
-  # Omniradar RIC60A constants (radar contract, section 1)
+  # Omniradar RIC60A constants (docs/frames-and-signs.md#sensor-constants)
   sample_rate_hz: 25.0e6   # ADC sample rate per channel (Hz)
   bandwidth_hz: 7.0e9      # bandwidth of one half sweep (Hz): range resolution c / 2B = 2.14 cm
   carrier_hz: 60.0e9       # carrier (Hz): wavelength 5.0 mm
@@ -30,7 +30,7 @@ sim:
   receivers: 2             # 3 adds Rx3 along the sensor's +z (elevation DOA, thesis fig. 3.3b)
 
 doppler:
-  # the thesis's defaults (radar contract, section 7)
+  # the thesis's defaults (docs/command-line.md)
   accumulation_distance_m: 0.02  # radar travel binned into one range line (m)
   mean: harmonic                 # how the sweeps of a bin are averaged
   d_mute_m: 0.30                 # mute crosstalk and body echo below this range (m)

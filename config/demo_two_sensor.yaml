@@ -9,7 +9,7 @@ source:
   uri: sim:scenes/drone_two_sensor.yaml  # built-in simulator; the path is relative to this file
 
 radar:
-  # Omniradar RIC60A constants (radar contract, section 1)
+  # Omniradar RIC60A constants (docs/frames-and-signs.md#sensor-constants)
   sample_rate_hz: 25.0e6   # ADC sample rate per channel (Hz)
   bandwidth_hz: 7.0e9      # bandwidth of one half sweep (Hz): range resolution c / 2B = 2.14 cm
   carrier_hz: 60.0e9       # carrier (Hz): wavelength 5.0 mm
@@ -39,7 +39,7 @@ sim:
   sweep_period_s: 0.01     # each radar sweeps once per period; sensor 1 half a period after 0
 
 doppler:
-  # the thesis's defaults (radar contract, section 7)
+  # the thesis's defaults (docs/command-line.md)
   accumulation_distance_m: 0.02  # radar travel binned into one range line (m)
   mean: harmonic                 # how the sweeps of a bin are averaged
   d_mute_m: 0.30                 # mute crosstalk and body echo below this range (m)

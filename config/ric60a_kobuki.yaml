@@ -4,7 +4,7 @@
 # Keys not given here keep their built-in defaults; `octo_server --help` lists every key.
 
 radar:
-  # Omniradar RIC60A constants (radar contract, section 1)
+  # Omniradar RIC60A constants (docs/frames-and-signs.md#sensor-constants)
   sample_rate_hz: 25.0e6   # ADC sample rate per channel (Hz)
   bandwidth_hz: 7.0e9      # bandwidth of one half sweep (Hz): range resolution 2.14 cm
   carrier_hz: 60.0e9       # carrier (Hz): wavelength 5.0 mm
@@ -25,7 +25,7 @@ radar:
   inverted: false          # horizontal fan, right side up ("H" scans); true for "Horizontal Inverted"
 
 doppler:
-  # the thesis's defaults (radar contract, section 7)
+  # the thesis's defaults (docs/command-line.md)
   accumulation_distance_m: 0.02  # radar travel binned into one range line (m)
   mean: harmonic                 # harmonic mean: lowest troughs of the compared means
   d_mute_m: 0.30                 # mute crosstalk and body echo below this range (m)
@@ -44,7 +44,7 @@ map:
 
 bag:
   # Topics and frames of the thesis recordings (`rosbag record /omniradar_node/radar_raw /odom
-  # /tf /map`, radar contract section 2); --record writes the same layout.
+  # /tf /map`, docs/data-formats.md#bag-layout); --record writes the same layout.
   radar_topic: /omniradar_node/radar_raw  # omniradar/RadarEcho, MD5 f452cab5a434d664e23178fbbb3e03ad
   odom_topic: /odom          # nav_msgs/Odometry from the Kobuki driver (odom -> base_footprint)
   tf_topic: /tf              # tf2_msgs/TFMessage: Cartographer's map -> odom correction

@@ -10,9 +10,10 @@ add_library(doppler
   src/interference.cpp
   src/compensation.cpp
   src/fmcw_doppler.cpp
+  src/reflector_fit.cpp
 )
 target_include_directories(doppler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(doppler PUBLIC radar_io)
+target_link_libraries(doppler PUBLIC radar_core)
 radar_set_target_options(doppler)
 # Its AddressSanitizer copy doppler_asan, linked only by the soak test (cmake/RadarAsan.cmake); keep last.
 radar_asan_clone(doppler)

@@ -1,113 +1,138 @@
+# Tests mirror the libraries: tests/<library folder>/ holds the tests of that library, built into
+# one binary test_<library> that links only that library (plus GoogleTest and header-only helpers),
+# so building the tests checks the layering. A library test that needs input from another source
+# (signals the simulator renders, a recorded bag) sits in a second binary named
+# test_<library>_with_sources, which links just those sources besides. tests/e2e/ runs the
+# programs as processes; tests/support/ holds the shared helpers; tests/data/ the fixtures.
 include(GoogleTest)
 
-# radar_add_test(NAME SOURCES... LIBS libs... [LAUNCHER prog]): one GoogleTest binary registered
-# with CTest; LAUNCHER runs it (listing and every test) through a wrapper such as umockdev-wrapper.
+# radar_add_test(NAME SOURCES... LIBS libs... [LAUNCHER prog] [PROGRAMS targets...]): one GoogleTest
+# binary registered with CTest; LAUNCHER runs it (listing and every test) through a wrapper such as
+# umockdev-wrapper; PROGRAMS are built first because the tests run them.
 function(radar_add_test name)
-  cmake_parse_arguments(T "" "LAUNCHER" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LAUNCHER" "SOURCES;LIBS;PROGRAMS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     OMNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OMNI_BINARY_DIR="${PROJECT_BINARY_DIR}")
   radar_set_target_options(${name})
   if(T_LAUNCHER)
     set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${T_LAUNCHER}")
   endif()
+  if(T_PROGRAMS)
+    add_dependencies(${name} ${T_PROGRAMS})
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-radar_add_test(test_radar_io
-  SOURCES test_scene.cpp test_trajectory.cpp test_simulator.cpp
-  LIBS radar_io)
-radar_add_test(test_doppler
-  SOURCES test_peaks.cpp test_binning.cpp test_peak_gradient.cpp test_doa.cpp test_cfar.cpp test_compensation.cpp
-  LIBS doppler)
-radar_add_test(test_cone_projection
-  SOURCES test_side2d.cpp test_sample_split.cpp test_side_choice.cpp
-  LIBS cone_projection)
-radar_add_test(test_cone_geometry
-  SOURCES test_ring3d.cpp test_two_sensor.cpp test_circle_meeting.cpp test_free_space.cpp test_forward2d.cpp
-  LIBS cone_projection)
-radar_add_test(test_octo_server
-  SOURCES test_config.cpp test_exports.cpp test_slice.cpp test_quality.cpp test_hit_views.cpp
-  LIBS octo_server_lib ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
-radar_add_test(test_end_to_end
-  SOURCES test_end_to_end.cpp
-  LIBS octo_server_lib)
-# Run figures and progress line; libpng decodes the figures the tests check pixel by pixel.
-find_package(PNG REQUIRED)
-radar_add_test(test_figures
-  SOURCES test_figures.cpp test_figure_data.cpp test_progress.cpp
-  LIBS octo_server_lib PNG::PNG)
-add_dependencies(test_figures octo_server radar_plot)  # the command-line tests run both
-# The usb source: pure protocol tests, then the kit emulated on a umockdev USB bus (tests/usb/),
-# which needs umockdev's preload library: CTest starts that binary through umockdev-wrapper.
-radar_add_test(test_usb_protocol
-  SOURCES test_usb_protocol.cpp test_usb_stream.cpp
-  LIBS radar_io)
 find_package(PkgConfig REQUIRED)
+find_package(PNG REQUIRED)  # the figure and overlay tests decode the PNGs they check
 pkg_check_modules(UMOCKDEV REQUIRED IMPORTED_TARGET umockdev-1.0)
 find_program(UMOCKDEV_WRAPPER umockdev-wrapper REQUIRED)
-radar_add_test(test_usb_umockdev
-  SOURCES test_usb_umockdev.cpp test_usb_hotplug.cpp test_usb_server.cpp test_usb_command.cpp
-          usb/kit_model.cpp usb/synth_sweep.cpp usb/umockdev_kit.cpp usb/umockdev_usbdevfs.cpp
-  LIBS octo_server_lib PkgConfig::UMOCKDEV nlohmann_json::nlohmann_json
+# The RIC60A kit emulated on a umockdev USB bus (tests/support/usb_kit/); the binaries that use it
+# run under umockdev-wrapper (its preload library), which CTest starts.
+set(USB_KIT support/usb_kit/kit_model.cpp support/usb_kit/synth_sweep.cpp support/usb_kit/umockdev_kit.cpp
+            support/usb_kit/umockdev_usbdevfs.cpp)
+
+# radar_io
+radar_add_test(test_radar_signal SOURCES radar_io/signal/test_echo_decoder.cpp LIBS radar_signal)
+radar_add_test(test_radar_signal_with_sources  # both range transforms on simulated echoes, peaks by doppler's fit
+  SOURCES radar_io/signal/test_range_fft.cpp
+  LIBS radar_signal radar_sim doppler)
+radar_add_test(test_radar_link
+  SOURCES radar_io/link/test_tcp_wire.cpp radar_io/link/test_pose_input.cpp
+  LIBS radar_link)
+radar_add_test(test_radar_link_with_sources  # a simulated scene and a bag streamed over the link
+  SOURCES radar_io/link/test_tcp_source.cpp
+  LIBS radar_link radar_sim radar_bag)
+radar_add_test(test_radar_usb
+  SOURCES radar_io/usb/test_usb_protocol.cpp radar_io/usb/test_usb_stream.cpp
+  LIBS radar_usb)
+radar_add_test(test_radar_usb_kit  # the usb source against the emulated kit
+  SOURCES radar_io/usb/test_usb_umockdev.cpp radar_io/usb/test_usb_hotplug.cpp ${USB_KIT}
+  LIBS radar_usb PkgConfig::UMOCKDEV
   LAUNCHER ${UMOCKDEV_WRAPPER})
-target_include_directories(test_usb_umockdev PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-add_dependencies(test_usb_umockdev octo_server)  # UsbCommand runs the command on the emulated kit
-# The raw signal chain: packed echoes -> range profiles (fast and reference), the raw-level
-# simulator, direct FMCW Doppler.
-radar_add_test(test_raw_chain
-  SOURCES test_echo_decoder.cpp test_range_fft.cpp test_raw_sim.cpp test_fmcw_doppler.cpp
+# Test bags come from tests/support/make_test_bag.py on Debian's python3-rosbag.
+radar_add_test(test_radar_bag
+  SOURCES radar_io/bag/test_bag_io.cpp support/bag_test_support.cpp
+  LIBS radar_bag nlohmann_json::nlohmann_json)
+radar_add_test(test_radar_bag_with_sources  # the poses of a recording as the Doppler binner sees them
+  SOURCES radar_io/bag/test_bag_poses.cpp
+  LIBS radar_bag doppler)
+
+# the simulator: scenes, trajectories, profile and raw rendering (with both range transforms
+# checked against each other on its echoes), 3D scenes, several radars on one body
+radar_add_test(test_radar_sim
+  SOURCES sim/test_scene.cpp sim/test_trajectory.cpp sim/test_simulator.cpp sim/test_sim3d.cpp
+          sim/test_sim3d_echo.cpp sim/test_sim3d_rig.cpp
+  LIBS radar_sim)
+radar_add_test(test_radar_sim_with_sources  # the raw-level simulator read back through peaks fitted by doppler
+  SOURCES sim/test_raw_sim.cpp
+  LIBS radar_sim doppler)
+
+# the algorithm stages
+radar_add_test(test_doppler
+  SOURCES doppler/test_binning.cpp doppler/test_peak_gradient.cpp doppler/test_doa.cpp doppler/test_cfar.cpp
+          doppler/test_compensation.cpp doppler/test_reflector_fit.cpp
   LIBS doppler)
-# ROS bags: reading (indexed, scanned, cut short), writing, the poses of a recording, the bag
-# source. Test bags come from tests/make_test_bag.py on Debian's python3-rosbag.
-radar_add_test(test_bag
-  SOURCES test_bag_poses.cpp test_bag_io.cpp bag_test_support.cpp
-  LIBS doppler nlohmann_json::nlohmann_json)
-radar_add_test(test_doppler_scenes
-  SOURCES test_dynamic_interference.cpp test_calibrate.cpp
-  LIBS octo_server_lib yaml-cpp)
-add_dependencies(test_doppler_scenes radar_calibrate)  # RadarCalibrate runs it
-# The 3D simulator: climbing trajectories, elevation, three receivers, several radars on one
-# body, 3D ground truth, backward compatibility, and the drone demo scenes and configs.
-radar_add_test(test_sim3d
-  SOURCES test_sim3d.cpp test_sim3d_echo.cpp test_sim3d_rig.cpp test_sim3d_scenes.cpp
-  LIBS radar_io octo_server_lib)
-find_package(PNG REQUIRED)  # the overlay test reads the PNG back
-radar_add_test(test_bag_mapping
-  SOURCES test_bag_mapping.cpp test_lidar_compare.cpp bag_test_support.cpp
-  LIBS octo_server_lib nlohmann_json::nlohmann_json PNG::PNG)
-add_dependencies(test_bag_mapping octo_server)  # the command-line cases run it
-# The live server: tcp: wire format, sockets, pose input and matching (radar_io); the queue,
-# mapper, saves and HTTP API in process; the emulator and octo_server --http as processes.
-radar_add_test(test_tcp
-  SOURCES test_tcp_wire.cpp test_tcp_source.cpp test_pose_input.cpp
-  LIBS radar_io)
-radar_add_test(test_live
-  SOURCES test_live.cpp test_live_persist.cpp test_live_http.cpp
-  LIBS octo_server_lib PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
-radar_add_test(test_live_e2e
-  SOURCES test_live_e2e.cpp
-  LIBS octo_server_lib PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
-add_dependencies(test_live_e2e octo_server radar_emulator)  # it runs both
+radar_add_test(test_doppler_with_sources  # peaks, direct FMCW Doppler and calibration on simulated echoes
+  SOURCES doppler/test_peaks.cpp doppler/test_fmcw_doppler.cpp doppler/test_calibrate.cpp
+  LIBS doppler radar_sim yaml-cpp
+  PROGRAMS radar_calibrate)
+radar_add_test(test_cone_projection
+  SOURCES cone_projection/test_side2d.cpp cone_projection/test_sample_split.cpp cone_projection/test_side_choice.cpp
+          cone_projection/test_ring3d.cpp cone_projection/test_two_sensor.cpp cone_projection/test_circle_meeting.cpp
+          cone_projection/test_free_space.cpp cone_projection/test_forward2d.cpp
+  LIBS cone_projection)
+
+# octo_server
+radar_add_test(test_octo_map SOURCES octo_server/map/test_slice.cpp LIBS octo_map)
+radar_add_test(test_octo_export
+  SOURCES octo_server/export/test_exports.cpp octo_server/export/test_hit_views.cpp
+  LIBS octo_export ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} yaml-cpp)
+radar_add_test(test_octo_eval SOURCES octo_server/eval/test_quality.cpp LIBS octo_eval)
+radar_add_test(test_octo_eval_with_sources  # the lidar comparison on the /map of recorded bags
+  SOURCES octo_server/eval/test_lidar_compare.cpp support/bag_test_support.cpp
+  LIBS octo_eval radar_bag nlohmann_json::nlohmann_json)
+radar_add_test(test_octo_config SOURCES octo_server/config/test_config.cpp LIBS octo_config)
+# the run library maps whole simulated scenes in process: every geometry, raw and profile level
+radar_add_test(test_octo_run
+  SOURCES octo_server/run/test_progress.cpp octo_server/run/test_dynamic_interference.cpp
+          octo_server/run/test_sim3d_scenes.cpp octo_server/run/test_end_to_end.cpp
+          octo_server/run/test_raw_end_to_end.cpp octo_server/run/test_geometry_scenes.cpp
+          octo_server/run/test_kissfft_binding.cpp
+  LIBS octo_run yaml-cpp ${CMAKE_DL_LIBS}
+  PROGRAMS octo_server)
+radar_add_test(test_octo_figures SOURCES octo_server/figures/test_figure_data.cpp LIBS octo_figures PNG::PNG
+  PROGRAMS octo_server radar_plot)
+radar_add_test(test_octo_live
+  SOURCES octo_server/live/test_live.cpp octo_server/live/test_live_persist.cpp octo_server/live/test_live_http.cpp
+  LIBS octo_live PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+
+# e2e: the programs as processes
+radar_add_test(test_e2e
+  SOURCES e2e/test_figures.cpp e2e/test_bag_mapping.cpp e2e/test_live_e2e.cpp support/bag_test_support.cpp
+  LIBS octo_run octo_figures PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG
+  PROGRAMS octo_server radar_plot radar_emulator)
+radar_add_test(test_e2e_usb  # octo_server on the emulated kit, in process and as a command
+  SOURCES e2e/test_usb_server.cpp e2e/test_usb_command.cpp ${USB_KIT}
+  LIBS octo_run PkgConfig::UMOCKDEV nlohmann_json::nlohmann_json
+  LAUNCHER ${UMOCKDEV_WRAPPER}
+  PROGRAMS octo_server)
+
 # The soak: the same sources built with AddressSanitizer (the *_asan library copies), about a
 # minute of faults over loopback; label "soak" (ctest -L soak runs it alone, -LE soak skips it).
 # Off by default: the ASan copies double the build on a 2-core machine (-DRADAR_SOAK=ON).
 option(RADAR_SOAK "Build the AddressSanitizer soak test of the live server" OFF)
 if(RADAR_SOAK)
-  add_executable(test_live_soak test_live_soak.cpp)
-  target_link_libraries(test_live_soak PRIVATE octo_server_lib_asan PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
+  add_executable(test_live_soak e2e/test_live_soak.cpp)
+  target_link_libraries(test_live_soak PRIVATE octo_live_asan PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
                                                GTest::gtest_main)
+  target_include_directories(test_live_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_live_soak PRIVATE OMNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_compile_options(test_live_soak PRIVATE -fsanitize=address -fno-omit-frame-pointer)
   radar_set_target_options(test_live_soak)
   gtest_discover_tests(test_live_soak WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS soak TIMEOUT 900 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
 endif()
-radar_add_test(test_raw_end_to_end
-  SOURCES test_raw_end_to_end.cpp
-  LIBS octo_server_lib)
-# Every geometry on its shipped scene: forward2d sides, ring3d, two-sensor, free space on/off.
-radar_add_test(test_geometry_scenes
-  SOURCES test_geometry_scenes.cpp
-  LIBS octo_server_lib)

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "doppler/peaks.hpp"
-#include "radar_io/profile_render.hpp"
+#include "radar_io/core/range_axis.hpp"
 
 namespace omni {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <utility>
 
-#include "radar_io/types.hpp"
+#include "radar_io/core/types.hpp"
 
 namespace omni {
 

@@ -1,5 +1,5 @@
 #pragma once
-// 3D reprojection (thesis 3.4, contract section 6): a detection at range R with
+// 3D reprojection (thesis 3.4, docs/frames-and-signs.md#circle-geometry): a detection at range R with
 // v_D / v_R = cos(alpha) lies on the circle of radius R sin(alpha) centred R cos(alpha) along the
 // radar's velocity. Only the arc inside the sensor's angular window is kept; its evidence is
 // spread over the voxels the arc crosses.

@@ -1,5 +1,5 @@
 #pragma once
-// Two radars on one body (thesis 3.5, contract section 6): a static target seen by both lies on
+// Two radars on one body (thesis 3.5, docs/frames-and-signs.md#circle-geometry): a static target seen by both lies on
 // both detections' reprojection circles; associated detections are intersected into points.
 
 #include <cstddef>

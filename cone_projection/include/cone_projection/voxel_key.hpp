@@ -7,7 +7,7 @@
 #include <compare>
 #include <cstdint>
 
-#include "radar_io/types.hpp"
+#include "radar_io/core/types.hpp"
 
 namespace omni {
 

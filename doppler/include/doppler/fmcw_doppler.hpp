@@ -11,7 +11,7 @@
 
 #include "doppler/options.hpp"
 #include "doppler/range_line.hpp"
-#include "radar_io/types.hpp"
+#include "radar_io/core/types.hpp"
 
 namespace omni {
 

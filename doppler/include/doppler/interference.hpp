@@ -5,7 +5,7 @@
 #include <deque>
 #include <vector>
 
-#include "radar_io/types.hpp"
+#include "radar_io/core/types.hpp"
 
 namespace omni {
 

@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "radar_io/types.hpp"
+#include "radar_io/core/types.hpp"
 
 namespace omni {
 
@@ -52,8 +52,8 @@ struct Detection {
   Vec3 p_world_radar = Vec3::Zero();
   Eigen::Quaterniond q_world_radar = Eigen::Quaterniond::Identity();
   Vec3 v_dir_world = Vec3::UnitX();      // unit direction of the radar's own travel
-  // Direction of arrival in the sensor's own frame (+ towards the sensor's +y, contract
-  // section 5), averaged over the peak's FWHM and along the track; unset when the SNR or the
+  // Direction of arrival in the sensor's own frame (+ towards the sensor's +y, docs/frames-and-signs.md
+  // #direction-of-arrival), averaged over the peak's FWHM and along the track; unset when the SNR or the
   // phase coherence is too low to tell. q_world_radar already holds an inverted mount's 180 deg
   // roll, so q_world_radar * (cos theta, sin theta, 0) is the world bearing for either mount
   // (equivalently: theta is negated for an inverted mount in the mount's un-rolled frame).

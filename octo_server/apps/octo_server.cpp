@@ -1,0 +1,113 @@
+// octo_server: maps a moving FMCW radar's range profiles into OctoMap (docs/command-line.md).
+//   octo_server --config FILE [--source URI] [--out PREFIX] [--set KEY=VALUE ...] [--realtime]
+//               [--figures] [--http HOST:PORT] [--resume PREFIX.ot] [--poses URI] [--record OUT.bag]
+// Exit status: 0 done, 2 bad usage or configuration, 1 failure at run time.
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include "command.hpp"
+#include "octo_server/config/loader.hpp"
+#include "octo_server/export/map_resume.hpp"
+#include "octo_server/figures/gnuplot.hpp"
+#include "octo_server/run/output_prefix.hpp"
+#include "octo_server/run/recording.hpp"
+#include "octo_server/run/source_factory.hpp"
+#include "program.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void on_signal(int) { g_stop.store(true); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  omni::app::start_logging("octo_server");
+  CLI::App app{"octo_server: reprojection mapping with an unsteered FMCW radar (OctoMap 3D + 2D slice)"};
+  std::string config_file, source_uri, out_prefix, http, resume, poses_uri, record_path;
+  std::vector<std::string> overrides;
+  bool realtime = false, figures = false;
+  app.add_option("--config", config_file, "YAML configuration (e.g. config/default.yaml)")->required();
+  app.add_option("--source", source_uri,
+                 "sim:SCENE.yaml | bag:FILE.bag | tcp:HOST:PORT | usb[:SERIAL] (overrides source.uri)");
+  app.add_option("--out", out_prefix, "output prefix: PREFIX.bt .ot .pcd _slice.pgm/.yaml _views.bin _report.json");
+  omni::app::add_set_option(app, overrides);
+  app.add_flag("--realtime", realtime, "pace the source at its own time stamps");
+  app.add_flag("--figures", figures,
+               "also write PREFIX_energy/_doppler/_doa/_map.png and PREFIX_figdata.cbor (radar_plot redraws "
+               "from it); needs gnuplot");
+  app.add_option("--http", http,
+                 "live mode: serve the map over HTTP on HOST:PORT (or PORT, bound to 127.0.0.1) while mapping; "
+                 "SIGINT/SIGTERM save and exit")
+      ->type_name("HOST:PORT");
+  app.add_option("--resume", resume, "continue the map saved in PREFIX.ot (same map.resolution_m)")
+      ->type_name("PREFIX.ot");
+  app.add_option("--poses", poses_uri, "pose input of a pose-less radar (usb): tcp:HOST:PORT or udp:HOST:PORT "
+                                       "(overrides source.poses)")
+      ->type_name("URI");
+  app.add_option("--record", record_path,
+                 "also record the run as a ROS bag in the thesis layout (radar echoes, /odom, /tf); needs raw "
+                 "radar messages (bag:, usb, tcp: echo packets, sim: with sim.level=raw)")
+      ->type_name("OUT.bag");
+  omni::app::add_version_flag(app, "octo_server");
+  app.footer("Configuration keys (YAML path = --set KEY):\n" + omni::config_keys_help() +
+             "\nExit status: 0 done, 2 bad usage or configuration, 1 failure at run time.");
+  if (const auto rc = omni::app::parse(app, argc, argv)) return *rc;
+
+  // --source, --out and --poses are validated like any other override.
+  if (!source_uri.empty()) overrides.push_back("source.uri=" + source_uri);
+  if (!out_prefix.empty()) overrides.push_back("output.prefix=" + out_prefix);
+  if (!poses_uri.empty()) overrides.push_back("source.poses=" + poses_uri);
+  omni::app::Invocation run;
+  run.config_file = config_file;
+  run.realtime = realtime;
+  run.http = http;
+  try {
+    run.config = omni::load_config(config_file, overrides);
+  } catch (const omni::ConfigError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  if (run.config.source_uri.empty()) {
+    spdlog::error("no source: give --source URI or source.uri in {}", config_file);
+    return 2;
+  }
+  if (const std::string err = omni::check_output_prefix(run.config.out_prefix); !err.empty()) {
+    spdlog::error("{}", err);
+    return 2;
+  }
+  if (figures && !http.empty()) {
+    spdlog::error("--figures works with offline runs, not with --http");
+    return 2;
+  }
+  if (figures) {
+    try {
+      run.gnuplot = omni::find_gnuplot();
+    } catch (const omni::GnuplotError& e) {
+      spdlog::error("--figures: {}", e.what());
+      return 2;
+    }
+  }
+  try {
+    run.source = omni::open_source(run.config.source_uri, run.config,
+                                   [](const std::string& line) { spdlog::info("{}", line); });
+    if (!record_path.empty()) run.record = omni::start_recording(record_path, run.config, *run.source);
+    run.map = resume.empty() ? std::make_unique<omni::RadarMap>(run.config.map)
+                             : omni::load_map_ot(resume, run.config.map);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  omni::ProgressLine progress(stderr, run.config.progress_interval_s);
+  run.stop = &g_stop;
+  run.progress = &progress;
+  return http.empty() ? omni::app::run_offline_command(run) : omni::app::run_live_command(run);
+}

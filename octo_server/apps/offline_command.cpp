@@ -1,0 +1,104 @@
+// The offline command: map the whole source, then write the prefix's files, the lidar comparison
+// and the run figures. A failure while mapping keeps what was mapped and still writes it (exit 1).
+
+#include <spdlog/spdlog.h>
+
+#include "command.hpp"
+#include "octo_server/export/exports.hpp"
+#include "octo_server/figures/plots.hpp"
+#include "octo_server/figures/recorder.hpp"
+#include "octo_server/run/offline_run.hpp"
+
+namespace omni::app {
+namespace {
+
+// Writes the prefix's files, the lidar comparison and the figures; returns the exit status.
+int write_outputs(const Invocation& run, RunResult& result, FigureRecorder* recorder) {
+  const AppConfig& config = run.config;
+  const RadarMap& map = *run.map;
+  int status = 0;
+  try {
+    export_all(map, result.slice, config.map, config.out_prefix, result.report);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  spdlog::info("wrote {}.bt .ot .pcd _slice.pgm _slice.yaml _views.bin _report.json", config.out_prefix);
+  if (result.lidar) {
+    try {
+      export_lidar_comparison(*result.lidar, result.slice, config.map, config.out_prefix);
+      spdlog::info("wrote {}_lidar.pgm _lidar.yaml _overlay.png (radar occupied cells on lidar occupied {}, free {}, "
+                   "unknown {})", config.out_prefix, result.lidar->on_lidar_occupied, result.lidar->on_lidar_free,
+                   result.lidar->on_lidar_unknown);
+    } catch (const std::exception& e) {
+      spdlog::error("{}", e.what());
+      status = 1;
+    }
+  }
+  if (recorder) {
+    try {
+      FigureData figure_data = recorder->finish(result.slice, map, run.source->truth());
+      // With a lidar map the overlay is drawn again with axes, title and key (replacing the plain
+      // palette image export_lidar_comparison wrote).
+      if (result.lidar) figure_data.lidar = result.lidar->lidar;
+      save_run_figures(figure_data, config.out_prefix, run.gnuplot);
+      spdlog::info("wrote {}_figdata.cbor _energy.png _doppler.png _doa.png _map.png{}", config.out_prefix,
+                   result.lidar ? " _overlay.png" : "");
+    } catch (const std::exception& e) {
+      spdlog::error("--figures: {}", e.what());
+      status = 1;
+    }
+  }
+  if (result.quality) {
+    const auto& q = *result.quality;
+    spdlog::info("quality: precision {:.3f} recall {:.3f} f1 {:.3f} chamfer {:.3f} m", q.precision, q.recall,
+                 q.f1, q.chamfer_m);
+  }
+  return status;
+}
+
+}  // namespace
+
+bool close_recording(Invocation& run) {
+  if (!run.record) return true;
+  try {
+    run.record->close();
+    spdlog::info("recorded {} ({} messages)", run.record->path(), run.record->messages());
+    return true;
+  } catch (const std::exception& e) {
+    spdlog::error("--record: {}", e.what());
+    return false;
+  }
+}
+
+int run_offline_command(Invocation& run) {
+  const AppConfig& config = run.config;
+  RunControls controls{run.realtime, run.stop, run.progress, run.config_file};
+  std::unique_ptr<FigureRecorder> recorder;
+  if (!run.gnuplot.empty()) {
+    recorder = std::make_unique<FigureRecorder>(
+        config, std::filesystem::path(config.out_prefix).filename().string(), run.source->describe());
+    controls.observer = recorder.get();
+  }
+  RunResult result;
+  int status = 0;
+  try {
+    result = run_offline(config, *run.source, *run.map, controls);
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}: {}", run.config_file, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    // Keep what was mapped: export it, then report the failure.
+    spdlog::error("{}: {} (exporting what was mapped so far)", run.source->describe(), e.what());
+    result.slice = make_slice(run.map->tree(), config.map.slice_z_min_m, config.map.slice_z_max_m);
+    result.report = {{"source", run.source->describe()}, {"error", e.what()}};
+    status = 1;
+  }
+  if (result.interrupted) spdlog::warn("interrupted: saving the map built so far");
+  for (const std::string& warning : run.source->warnings()) spdlog::warn("{}", warning);
+  if (!close_recording(run)) status = 1;
+  const int written = write_outputs(run, result, recorder.get());
+  return written != 0 ? written : status;
+}
+
+}  // namespace omni::app

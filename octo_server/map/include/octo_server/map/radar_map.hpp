@@ -1,0 +1,114 @@
+#pragma once
+// The occupancy map: an OctoMap OcTree fed with weighted log-odds evidence, plus the weighted
+// mean echo intensity of every voxel that received a hit.
+
+#include <octomap/OcTree.h>
+
+#include <array>
+#include <cstddef>
+#include <unordered_map>
+#include <vector>
+
+#include "octo_server/map/options.hpp"
+#include "radar_io/core/types.hpp"
+
+namespace omni {
+
+// Running weighted sum of the intensities that hit one voxel.
+struct IntensityAcc {
+  double weight_sum = 0.0;
+  double weighted_intensity_sum = 0.0;
+};
+
+class RadarMap {
+ public:
+  // Empty map with options' resolution, hit/miss probabilities, clamping and occupancy threshold.
+  // Throws std::invalid_argument (naming the map.* key) for values OctoMap cannot use.
+  explicit RadarMap(const MapOptions& options);
+
+  // A map continuing `tree` (a saved .ot, see load_map_ot in octo_server/export/map_resume.hpp): its nodes and
+  // log-odds as they are, the sensor model and thresholds from options. Intensities start empty
+  // (.ot files do not hold them). Throws std::invalid_argument (naming map.resolution_m) when the
+  // tree's resolution differs from options.resolution_m, or as the constructor above.
+  RadarMap(const MapOptions& options, const octomap::OcTree& tree);
+
+  // Adds weight * logodds(prob_hit) to the voxel holding p_world (OctoMap clamps) and
+  // weight * intensity to its intensity mean. Ignored (counted in n_rejected) if weight is not
+  // positive and finite, intensity is not finite or p_world lies outside the tree's range.
+  void add_evidence(const Vec3& p_world, double weight, float intensity);
+  // The same, and remembers view_world (the direction from the sensor to the reflector; any
+  // length, zero or non-finite: nothing remembered) among the voxel's hit directions: up to
+  // kMaxHitViews, a new one only when it is further than map.miss_view_cone_deg / 2 from all.
+  void add_evidence(const Vec3& p_world, double weight, float intensity, const Vec3& view_world);
+
+  // Remembers view_world as a hit direction of the voxel holding p_world without adding
+  // evidence (a second sensor that saw the same reflector).
+  void add_hit_view(const Vec3& p_world, const Vec3& view_world);
+
+  // Adds weight * logodds(prob_miss) to the voxel holding p_world; same rejection rules.
+  void add_miss(const Vec3& p_world, double weight);
+  // The same for a miss looking along view_world (sensor -> voxel), unless the voxel holds hit
+  // directions and none lies within map.miss_view_cone_deg of view_world: then the miss is not
+  // applied (counted in n_misses_out_of_view). Returns true when applied.
+  bool add_miss(const Vec3& p_world, double weight, const Vec3& view_world);
+
+  // The live tree. Only leaves with 8 identical children are ever merged (OctoMap's own lossless
+  // pruning inside updateNode); prune() is never called.
+  const octomap::OcTree& tree() const { return tree_; }
+  const MapOptions& options() const { return options_; }
+
+  // Weighted mean intensity of the max-depth voxel key; 0 when it never received a hit.
+  double intensity_at(const octomap::OcTreeKey& key) const;
+
+  // Accepted add_evidence + add_miss calls.
+  std::size_t n_updates() const { return n_updates_; }
+  // Rejected calls (bad weight or point out of the tree's range).
+  std::size_t n_rejected() const { return n_rejected_; }
+  // Misses not applied because they looked at a hit voxel from outside its view cones.
+  std::size_t n_misses_out_of_view() const { return n_misses_out_of_view_; }
+  // Hit directions remembered for the max-depth voxel key (unit vectors, world frame).
+  std::vector<Eigen::Vector3f> hit_views(const octomap::OcTreeKey& key) const;
+
+  static constexpr int kMaxHitViews = 4;
+  // Directions a voxel was hit from (see add_evidence with view_world).
+  struct HitViews {
+    std::array<Eigen::Vector3f, kMaxHitViews> dir;
+    int n = 0;
+  };
+  using HitViewMap = std::unordered_map<octomap::OcTreeKey, HitViews, octomap::OcTreeKey::KeyHash>;
+  // Every voxel's hit directions (for saving them, octo_server/export/hit_views_file.hpp).
+  const HitViewMap& all_hit_views() const { return views_; }
+  // Replaces the hit directions of `key` (loading a saved map).
+  void set_hit_views(const octomap::OcTreeKey& key, const HitViews& views) { views_[key] = views; }
+
+  // Forgets all evidence, intensities and counters; options stay.
+  void clear();
+
+  // octomap_server's clear_bbx: every known max-depth voxel whose centre lies in the box
+  // [min_world, max_world] becomes free at the clamping minimum and loses its intensity (pruned
+  // leaves straddling the box are split first). Returns the number of voxels cleared. Throws
+  // std::invalid_argument unless min_world <= max_world component-wise and both are finite.
+  std::size_t clear_box(const Vec3& min_world, const Vec3& max_world);
+
+ private:
+  // Key of p for an update of the given weight, or false (counted) if the update is rejected.
+  bool accept(const Vec3& p, double weight, octomap::OcTreeKey& key);
+  // accept() plus a finite intensity (counted as rejected otherwise).
+  bool accept_hit(const Vec3& p, double weight, float intensity, octomap::OcTreeKey& key);
+  // The hit's log-odds and its share of the voxel's intensity mean.
+  void apply_hit(const octomap::OcTreeKey& key, double weight, float intensity);
+
+  MapOptions options_;
+  octomap::OcTree tree_;
+  std::unordered_map<octomap::OcTreeKey, IntensityAcc, octomap::OcTreeKey::KeyHash> intensity_;
+  void remember_view(const octomap::OcTreeKey& key, const Vec3& view_world);
+
+  HitViewMap views_;
+  double view_cos_ = -1.0;       // cos(miss_view_cone_deg)
+  double view_merge_cos_ = 1.0;  // cos(miss_view_cone_deg / 2)
+  std::size_t n_updates_ = 0;
+  std::size_t n_rejected_ = 0;
+  std::size_t n_misses_out_of_view_ = 0;
+};
+
+}  // namespace omni

@@ -1,0 +1,121 @@
+#pragma once
+// The mapping pipeline: frames -> binned range lines -> peak-gradient detections -> reprojected
+// points, arcs or intersections -> log-odds evidence in the map. One Doppler chain per radar
+// (Frame::sensor_index); incremental: only past and present sweeps are used.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "cone_projection/free_space.hpp"
+#include "cone_projection/sample_split.hpp"
+#include "cone_projection/side2d.hpp"
+#include "doppler/binning.hpp"
+#include "doppler/interference.hpp"
+#include "doppler/peak_gradient.hpp"
+#include "cone_projection/options.hpp"
+#include "doppler/options.hpp"
+#include "octo_server/map/options.hpp"
+#include "radar_io/core/mount.hpp"
+#include "radar_io/core/types.hpp"
+#include "octo_server/map/radar_map.hpp"
+
+namespace omni {
+
+// What the pipeline is configured with: the radar, the mount of every radar on the body
+// (Frame::sensor_index order), and the options of the Doppler, projection and map stages.
+struct PipelineOptions {
+  RadarParams radar;
+  std::vector<RadarMount> mounts;
+  DopplerOptions doppler;
+  ProjectionOptions geometry;
+  MapOptions map;
+};
+
+struct PipelineStats {
+  long frames = 0;
+  long interfered_sweeps = 0;  // skipped: noise floor jumped (interference burst)
+  long detections = 0;       // matched peaks with |v_D / v_R| <= 1
+  long mapped = 0;           // detections projected into the map
+  long rejected_fov = 0;     // projected outside the azimuth field of view
+  long rejected_side = 0;    // side could not be decided (boresight along the velocity)
+  long rejected_motion = 0;  // no horizontal radar motion
+  long rejected_doa = 0;        // forward2d: Doppler angle and DOA bearing disagree (geometry.doa_tolerance_deg)
+  long rejected_uncertain = 0;  // cross-range error too large (geometry.max_cross_range_sigma_m)
+  long voxel_updates = 0;    // hit updates
+  long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides from the DOA
+  long free_space_updates = 0;  // miss updates (geometry.free_space)
+  long free_space_out_of_view = 0;  // misses not applied: outside a hit voxel's view cones (map.miss_view_cone_deg)
+  long two_sensor_pairs = 0;      // two_sensor3d: associated detection pairs
+  long two_sensor_unpaired = 0;   // two_sensor3d: detections without a partner (not mapped)
+  long two_sensor_rejected = 0;   // two_sensor3d: pairs whose intersection was rejected
+  PeakGradientStats doppler;     // summed over the radars
+};
+
+// Optional listener for intermediate results (figures, debugging). Called synchronously from
+// process()/finish(); must not throw.
+class PipelineObserver {
+ public:
+  virtual ~PipelineObserver() = default;
+  // A finished range line (binned sweeps), before peak detection.
+  virtual void on_line(const RangeLine& line) = 0;
+  // A detection and where it was mapped (nullopt when the projection rejected it; for arcs the
+  // arc's heaviest voxel).
+  virtual void on_detection(const Detection& detection, const std::optional<Vec3>& p_world) = 0;
+};
+
+class MappingPipeline {
+ public:
+  // One chain per radar of options.mounts. Throws std::invalid_argument naming the key for an
+  // inconsistent angle-compensation table.
+  MappingPipeline(const PipelineOptions& options, RadarMap& map);
+
+  // Feeds one sweep with its robot pose. Throws std::invalid_argument when the frame's
+  // sensor_index has no configured radar.
+  void process(const Frame& frame);
+  // Flushes the partially filled last bins into the map.
+  void finish();
+
+  PipelineStats stats() const;
+
+  // Registers a listener (not owned; nullptr to remove).
+  void set_observer(PipelineObserver* observer) { observer_ = observer; }
+
+ private:
+  struct SensorChain {
+    Iso3 T_base_radar;
+    SweepBinner binner;
+    PeakGradientEstimator estimator;
+    InterferenceGuard interference;
+    std::optional<FreeSpaceStencil> stencil;
+    std::optional<Vec3> last_line_p_world;  // for the travel direction of free space
+  };
+  // two_sensor3d: the latest detections of one radar still waiting for the other's.
+  struct PendingBatch {
+    double stamp_s = 0.0;
+    std::vector<Detection> detections;
+  };
+
+  void map_line(std::size_t sensor, RangeLine line);
+  void map_free_space(SensorChain& chain, const RangeLine& line);
+  void map_detections(const std::vector<Detection>& detections);
+  void map_two_sensor(std::size_t sensor, std::vector<Detection> detections, double stamp_s);
+  // Hits at points seen by d's radar (and, for two_sensor3d, also from also_seen_from).
+  void add_points(const Detection& d, const std::vector<WeightedPoint>& points,
+                  const std::optional<Vec3>& also_seen_from = std::nullopt);
+  // World points (with evidence weights) of one planar detection (side2d / forward2d).
+  std::vector<WeightedPoint> project_planar_mode(const Detection& detection);
+  void map_ring(const Detection& detection);
+  void count_reject(ProjectionReject reject);
+  // Angle-sensitivity factor f_a for a detection mapped at p_world (1 without a table).
+  double angle_factor(const Detection& detection, const Vec3& p_world) const;
+
+  PipelineOptions options_;
+  RadarMap& map_;
+  std::vector<SensorChain> chains_;
+  std::array<std::optional<PendingBatch>, 2> pending_;
+  PipelineStats stats_;
+  PipelineObserver* observer_ = nullptr;
+};
+
+}  // namespace omni

@@ -1,0 +1,275 @@
+#include "octo_server/pipeline/pipeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "cone_projection/forward2d.hpp"
+#include "cone_projection/ring3d.hpp"
+#include "cone_projection/sample_split.hpp"
+#include "cone_projection/side2d.hpp"
+#include "cone_projection/side_choice.hpp"
+#include "cone_projection/two_sensor3d.hpp"
+
+namespace omni {
+namespace {
+
+// A pending batch of the other radar older than this is not paired (it is counted unpaired).
+constexpr double kMaxPairAgeS = 1.0;
+
+void add_stats(PeakGradientStats& sum, const PeakGradientStats& s) {
+  sum.lines += s.lines;
+  sum.peaks += s.peaks;
+  sum.matched += s.matched;
+  sum.tracks += s.tracks;
+  sum.rejected_ratio += s.rejected_ratio;
+  sum.rejected_fit += s.rejected_fit;
+  sum.dynamic_tracks += s.dynamic_tracks;
+  sum.suppressed_dynamic += s.suppressed_dynamic;
+  sum.doa_known += s.doa_known;
+  sum.skipped_still += s.skipped_still;
+}
+
+// The DOA angles of a detection in its sensor frame. Rx2 measures the direction cosine towards
+// +y, sin(az) cos(el); with Rx3's elevation the azimuth follows exactly, without it the cosine
+// stands in for the azimuth (the fan beam keeps the elevation small).
+DoaObservation doa_of(const Detection& d) {
+  DoaObservation o;
+  o.elevation_rad = d.doa_elevation_rad;
+  if (d.doa_theta_rad) {
+    const double c = o.elevation_rad ? std::cos(*o.elevation_rad) : 1.0;
+    o.azimuth_rad = c > 1e-6 ? std::asin(std::clamp(std::sin(*d.doa_theta_rad) / c, -1.0, 1.0)) : 0.0;
+  }
+  return o;
+}
+
+bool is_3d(GeometryMode mode) { return mode == GeometryMode::Ring3d || mode == GeometryMode::TwoSensor3d; }
+
+}  // namespace
+
+MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map) : options_(options), map_(map) {
+  const AngleCompensation& table = options.doppler.angle_compensation;
+  if (table.azimuth_deg.size() != table.factor.size() ||
+      !std::is_sorted(table.azimuth_deg.begin(), table.azimuth_deg.end()))
+    throw std::invalid_argument(
+        "doppler.angle_compensation: azimuth_deg must ascend and have as many entries as factor");
+  for (const RadarMount& mount : options.mounts) {
+    chains_.push_back(SensorChain{mount.T_base_radar(), SweepBinner(options.doppler),
+                                  PeakGradientEstimator(options.doppler, options.radar),
+                                  InterferenceGuard(options.doppler.interference), std::nullopt, std::nullopt});
+  }
+}
+
+void MappingPipeline::process(const Frame& frame) {
+  if (frame.sensor_index < 0 || static_cast<std::size_t>(frame.sensor_index) >= chains_.size())
+    throw std::invalid_argument("frame of radar " + std::to_string(frame.sensor_index) + " but geometry.mode " +
+                                "configures " + std::to_string(chains_.size()) + " radar(s)");
+  ++stats_.frames;
+  const std::size_t sensor = static_cast<std::size_t>(frame.sensor_index);
+  SensorChain& chain = chains_[sensor];
+  const int first_bin = frame.profile.bin_m > 0.0
+                            ? static_cast<int>(std::ceil(options_.doppler.d_mute_m / frame.profile.bin_m))
+                            : 0;
+  if (chain.interference.flag(frame.profile, first_bin)) {
+    ++stats_.interfered_sweeps;
+    return;
+  }
+  const Iso3 T_world_radar = frame.T_world_base * chain.T_base_radar;
+  if (auto line = chain.binner.push(frame.stamp_s, T_world_radar, frame.profile)) map_line(sensor, std::move(*line));
+}
+
+void MappingPipeline::finish() {
+  for (std::size_t s = 0; s < chains_.size(); ++s)
+    if (auto line = chains_[s].binner.flush()) map_line(s, std::move(*line));
+  for (auto& pending : pending_) {
+    if (pending) stats_.two_sensor_unpaired += static_cast<long>(pending->detections.size());
+    pending.reset();
+  }
+}
+
+double MappingPipeline::angle_factor(const Detection& d, const Vec3& p_world) const {
+  const AngleCompensation& table = options_.doppler.angle_compensation;
+  if (table.azimuth_deg.empty()) return 1.0;
+  const Vec3 p_radar = d.q_world_radar.conjugate() * (p_world - d.p_world_radar);
+  const double azimuth_deg = std::atan2(p_radar.y(), p_radar.x()) * 180.0 / M_PI;
+  // The map takes the peak's centre, where the window w(x, f_a) of eq. 4.12 equals f_a.
+  return angle_window(d.range_m, d.range_m, d.fwhm_m, table.factor_at(azimuth_deg));
+}
+
+void MappingPipeline::count_reject(ProjectionReject reject) {
+  switch (reject) {
+    case ProjectionReject::OutsideFov: ++stats_.rejected_fov; break;
+    case ProjectionReject::AmbiguousSide: ++stats_.rejected_side; break;
+    case ProjectionReject::NoMotion: ++stats_.rejected_motion; break;
+    case ProjectionReject::Uncertain: ++stats_.rejected_uncertain; break;
+    case ProjectionReject::None: break;
+  }
+}
+
+std::vector<WeightedPoint> MappingPipeline::project_planar_mode(const Detection& d) {
+  if (options_.geometry.mode == GeometryMode::Side2d) {
+    const Side2dResult r = project_side2d(d, options_.geometry);
+    count_reject(r.reject);
+    if (!r.p_world) return {};
+    return {{*r.p_world, 1.0}};
+  }
+  // forward2d: the side of the path from the DOA.
+  const PathSide side = choose_side(d, options_.geometry.side_min_separation_deg);
+  if (side == PathSide::Left) ++stats_.side_left;
+  if (side == PathSide::Right) ++stats_.side_right;
+  if (side == PathSide::Unknown) ++stats_.side_unknown;
+  const std::optional<double> mismatch = doa_mismatch_rad(d, side);
+  if (mismatch && *mismatch > options_.geometry.doa_tolerance_deg * M_PI / 180.0) {
+    ++stats_.rejected_doa;
+    return {};
+  }
+  Forward2dResult r = project_forward2d(d, side, options_.geometry);
+  count_reject(r.reject);
+  return std::move(r.points);
+}
+
+void MappingPipeline::add_points(const Detection& d, const std::vector<WeightedPoint>& points,
+                                 const std::optional<Vec3>& also_seen_from) {
+  if (observer_) observer_->on_detection(d, points.empty() ? std::nullopt : std::optional<Vec3>(points.front().p_world));
+  if (points.empty()) return;
+  ++stats_.mapped;
+  const double resolution_m = options_.map.resolution_m;
+  for (const WeightedPoint& p : points) {
+    const float intensity = static_cast<float>(d.height * angle_factor(d, p.p_world));
+    for (const WeightedPoint& wp : split_sample_xy(p.p_world, resolution_m)) {
+      if (wp.weight <= 0.0) continue;
+      map_.add_evidence(wp.p_world, p.weight * wp.weight, intensity, p.p_world - d.p_world_radar);
+      if (also_seen_from) map_.add_hit_view(wp.p_world, p.p_world - *also_seen_from);
+      ++stats_.voxel_updates;
+    }
+  }
+}
+
+void MappingPipeline::map_ring(const Detection& d) {
+  const double resolution_m = options_.map.resolution_m;
+  const DoaObservation doa = doa_of(d);
+  const Ring3dResult r = project_ring3d(d, options_.geometry, resolution_m, doa.azimuth_rad, doa.elevation_rad);
+  count_reject(r.reject);
+  if (r.voxels.empty()) {
+    if (observer_) observer_->on_detection(d, std::nullopt);
+    return;
+  }
+  // The reflector sits somewhere on the visible arc: one detection's hit is spread over the
+  // voxels the arc crosses in proportion to the arc length inside each (weights sum to 1), so a
+  // long, uninformative arc adds little anywhere. Rings from different radar positions meet at
+  // the reflector and add up there; map.occupancy_thresh sets how many rings make a voxel
+  // occupied, free space clears the rest.
+  const WeightedVoxel* best = &r.voxels.front();
+  ++stats_.mapped;
+  for (const WeightedVoxel& v : r.voxels) {
+    const Vec3 c = voxel_centre(v.key, resolution_m);
+    map_.add_evidence(c, v.weight, static_cast<float>(d.height * angle_factor(d, c)), c - d.p_world_radar);
+    ++stats_.voxel_updates;
+    if (v.weight > best->weight) best = &v;
+  }
+  if (observer_) observer_->on_detection(d, voxel_centre(best->key, resolution_m));
+}
+
+void MappingPipeline::map_detections(const std::vector<Detection>& detections) {
+  for (const Detection& d : detections) {
+    if (options_.geometry.mode == GeometryMode::Ring3d)
+      map_ring(d);
+    else
+      add_points(d, project_planar_mode(d));
+  }
+}
+
+void MappingPipeline::map_two_sensor(std::size_t sensor, std::vector<Detection> detections, double stamp_s) {
+  const std::size_t other = 1 - sensor;
+  std::optional<PendingBatch>& mine = pending_[sensor];
+  std::optional<PendingBatch>& theirs = pending_[other];
+  if (theirs && stamp_s - theirs->stamp_s > kMaxPairAgeS) {
+    stats_.two_sensor_unpaired += static_cast<long>(theirs->detections.size());
+    theirs.reset();
+  }
+  if (!theirs) {
+    // Wait for the other radar's next line; an older batch of ours is superseded.
+    if (mine) stats_.two_sensor_unpaired += static_cast<long>(mine->detections.size());
+    mine = PendingBatch{stamp_s, std::move(detections)};
+    return;
+  }
+  const std::vector<Detection>& a = sensor == 0 ? detections : theirs->detections;
+  const std::vector<Detection>& b = sensor == 0 ? theirs->detections : detections;
+  const std::vector<SensorPairing> pairs = associate_two_sensors(a, b, options_.geometry.two_sensor_gap_m);
+  stats_.two_sensor_pairs += static_cast<long>(pairs.size());
+  stats_.two_sensor_unpaired += static_cast<long>(a.size() + b.size() - 2 * pairs.size());
+  for (const SensorPairing& pair : pairs) {
+    const Detection& da = a[pair.index_a];
+    const Detection& db = b[pair.index_b];
+    const TwoSensorResult r = intersect_two_sensors(da, db, options_.geometry, doa_of(da), doa_of(db));
+    if (r.points.empty()) ++stats_.two_sensor_rejected;
+    add_points(da, r.points, db.p_world_radar);
+  }
+  theirs.reset();
+}
+
+void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) {
+  const ProjectionOptions& g = options_.geometry;
+  const std::optional<Vec3> previous = chain.last_line_p_world;
+  chain.last_line_p_world = line.p_world_radar;
+  if (!g.free_space || !chain.estimator.last_line_moved() || line.bin_m <= 0.0) return;
+  const int n_bins = static_cast<int>(line.magnitude.size());
+  const double resolution_m = options_.map.resolution_m;
+  if (!chain.stencil || chain.stencil->bin_m != line.bin_m || chain.stencil->n_bins != n_bins) {
+    const bool shell = is_3d(g.mode);
+    chain.stencil = build_free_space_stencil(shell ? FreeSpaceShape::Shell3d : FreeSpaceShape::Arc2d, resolution_m,
+                                             line.bin_m, n_bins, options_.doppler.d_mute_m,
+                                             g.free_space_fov_scale * g.fov_azimuth_deg,
+                                             g.free_space_fov_scale * g.fov_elevation_deg,
+                                             shell ? g.free_space_shell_step_voxels : g.free_space_arc_step_voxels);
+  }
+  std::optional<Vec3> keep_normal;
+  if (g.mode == GeometryMode::Side2d) {
+    // side2d maps one side of the path only; the other half of the arc stays unknown.
+    if (!previous || (line.p_world_radar - *previous).norm() < 1e-9) return;
+    const Vec3 v_dir = (line.p_world_radar - *previous).normalized();
+    const int side = looking_side(v_dir, line.q_world_radar, 10.0);
+    keep_normal = side_half_plane_normal(v_dir, side);
+    if (!keep_normal) return;
+  }
+  std::vector<bool> occupied =
+      occupied_bins(chain.estimator.last_peaks(), n_bins, line.bin_m, g.free_space_peak_margin_m);
+  if (g.free_space_extent == FreeSpaceExtent::FirstPeak) {
+    const auto first = std::find(occupied.begin(), occupied.end(), true);
+    std::fill(first, occupied.end(), true);
+  }
+  Iso3 T_world_radar = Iso3::Identity();
+  T_world_radar.linear() = line.q_world_radar.toRotationMatrix();
+  T_world_radar.translation() = line.p_world_radar;
+  for (const WeightedVoxel& v : free_space_misses(*chain.stencil, T_world_radar, occupied, g.free_space_weight, keep_normal)) {
+    const Vec3 c = voxel_centre(v.key, resolution_m);
+    if (map_.add_miss(c, v.weight, c - line.p_world_radar))
+      ++stats_.free_space_updates;
+    else
+      ++stats_.free_space_out_of_view;
+  }
+}
+
+void MappingPipeline::map_line(std::size_t sensor, RangeLine line) {
+  if (observer_) observer_->on_line(line);
+  SensorChain& chain = chains_[sensor];
+  std::vector<Detection> detections = chain.estimator.push(line);
+  stats_.detections += static_cast<long>(detections.size());
+  // Misses first: a voxel that this line both frees and hits (voxel edges) keeps the hit.
+  map_free_space(chain, line);
+  if (options_.geometry.mode == GeometryMode::TwoSensor3d) {
+    map_two_sensor(sensor, std::move(detections), line.stamp_s);
+    return;
+  }
+  map_detections(detections);
+}
+
+PipelineStats MappingPipeline::stats() const {
+  PipelineStats s = stats_;
+  s.doppler = PeakGradientStats{};
+  for (const SensorChain& c : chains_) add_stats(s.doppler, c.estimator.stats());
+  return s;
+}
+
+}  // namespace omni

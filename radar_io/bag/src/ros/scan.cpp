@@ -1,0 +1,203 @@
+#include "scan.hpp"
+
+#include <ros/header.h>
+#include <rosbag/chunked_file.h>
+#include <rosbag/constants.h>
+#include <rosbag/exceptions.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "radar_io/bag/reader.hpp"
+
+namespace omni {
+
+namespace {
+
+using Fields = std::map<std::string, std::string>;
+constexpr char kVersionLine[] = "#ROSBAG V2.0\n";
+constexpr std::uint32_t kMaxHeaderBytes = 1u << 26;
+
+// Header bytes (repeated u32 length + "name=value") into fields, via cpp_common's parser.
+bool parse_fields(const std::uint8_t* data, std::uint32_t size, Fields& out) {
+  ros::Header header;
+  std::string error;
+  if (!header.parse(const_cast<std::uint8_t*>(data), size, error)) return false;
+  out = *header.getValues();
+  return true;
+}
+
+template <class T>
+bool field(const Fields& fields, const std::string& name, T& value) {
+  const auto it = fields.find(name);
+  if (it == fields.end() || it->second.size() != sizeof(T)) return false;
+  std::memcpy(&value, it->second.data(), sizeof(T));
+  return true;
+}
+
+std::uint32_t u32_at(const std::uint8_t* p) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+}  // namespace
+
+BagScanner::BagScanner(const std::string& path) : path_(path) {
+  file_.open(path, std::ios::binary);
+  if (!file_) throw BagError(path + ": cannot open: " + std::strerror(errno));
+  file_.seekg(0, std::ios::end);
+  file_size_ = static_cast<std::uint64_t>(file_.tellg());
+  file_.seekg(0);
+  char version[sizeof kVersionLine - 1] = {};
+  file_.read(version, sizeof version);
+  if (!file_ || std::memcmp(version, kVersionLine, sizeof version) != 0)
+    throw BagError(path + ": not a ROS bag v2.0 (the file does not start with '#ROSBAG V2.0')");
+  pos_ = sizeof version;
+  Fields fields;
+  std::uint32_t data_len = 0;
+  std::uint8_t op = 0;
+  if (!read_top_record(fields, data_len) || !field(fields, rosbag::OP_FIELD_NAME, op) ||
+      op != rosbag::OP_FILE_HEADER)
+    throw BagError(path + ": no bag file header record after the version line");
+  pos_ += data_len;  // padding
+}
+
+void BagScanner::stop(std::uint64_t at, const std::string& why) {
+  done_ = true;
+  stop_reason_ = "byte " + std::to_string(at) + " of " + std::to_string(file_size_) + ": " + why;
+}
+
+bool BagScanner::read_top_record(Fields& fields, std::uint32_t& data_len) {
+  const std::uint64_t start = pos_;
+  std::uint8_t len_bytes[4];
+  if (file_size_ - pos_ < 4) return stop(start, "file ends inside a record header"), false;
+  file_.seekg(static_cast<std::streamoff>(pos_));
+  file_.read(reinterpret_cast<char*>(len_bytes), 4);
+  const std::uint32_t header_len = u32_at(len_bytes);
+  if (header_len > kMaxHeaderBytes) return stop(start, "malformed record (header length " + std::to_string(header_len) + ")"), false;
+  if (file_size_ - pos_ < 8ull + header_len) return stop(start, "file ends inside a record header"), false;
+  std::vector<std::uint8_t> header(header_len + 4u);
+  file_.read(reinterpret_cast<char*>(header.data()), static_cast<std::streamsize>(header.size()));
+  if (!file_) return stop(start, std::string("read error: ") + std::strerror(errno)), false;
+  if (!parse_fields(header.data(), header_len, fields)) return stop(start, "malformed record header"), false;
+  data_len = u32_at(header.data() + header_len);
+  pos_ += 8ull + header_len;
+  return true;
+}
+
+bool BagScanner::load_next_chunk() {
+  while (!done_) {
+    if (pos_ == file_size_) return done_ = true, false;
+    const std::uint64_t record_pos = pos_;
+    Fields fields;
+    std::uint32_t data_len = 0;
+    std::uint8_t op = 0;
+    if (!read_top_record(fields, data_len)) return false;
+    if (!field(fields, rosbag::OP_FIELD_NAME, op)) return stop(record_pos, "record without op field"), false;
+    const std::uint64_t available = file_size_ - pos_;
+    if (op == rosbag::OP_CHUNK) {
+      std::string compression;
+      std::uint32_t size = 0;
+      if (fields.count(rosbag::COMPRESSION_FIELD_NAME)) compression = fields.at(rosbag::COMPRESSION_FIELD_NAME);
+      const bool cut = data_len == 0 || data_len > available;  // a killed recorder leaves size 0
+      chunk_pos_ = pos_;
+      chunk_read_ = 0;
+      file_.seekg(static_cast<std::streamoff>(pos_));
+      if (compression == rosbag::COMPRESSION_NONE) {
+        chunk_.resize(cut ? available : data_len);
+        file_.read(reinterpret_cast<char*>(chunk_.data()), static_cast<std::streamsize>(chunk_.size()));
+        chunk_cut_ = cut;
+        chunk_compressed_ = false;
+        pos_ += chunk_.size();
+        return true;
+      }
+      if (compression != rosbag::COMPRESSION_BZ2 && compression != rosbag::COMPRESSION_LZ4)
+        return stop(record_pos, "chunk with unknown compression '" + compression + "'"), false;
+      if (cut) return stop(record_pos, compression + " chunk cut short (the recording stopped inside it): its messages are lost"), false;
+      if (!field(fields, rosbag::SIZE_FIELD_NAME, size)) return stop(record_pos, "chunk without size field"), false;
+      compressed_.resize(data_len);
+      file_.read(reinterpret_cast<char*>(compressed_.data()), data_len);
+      chunk_.resize(size);
+      try {
+        rosbag::ChunkedFile decompressor;
+        decompressor.decompress(compression == rosbag::COMPRESSION_LZ4 ? rosbag::compression::LZ4 : rosbag::compression::BZ2,
+                                chunk_.data(), size, compressed_.data(), data_len);
+      } catch (const rosbag::BagException& e) {
+        return stop(record_pos, compression + " chunk does not decompress: " + e.what()), false;
+      }
+      chunk_cut_ = false;
+      chunk_compressed_ = true;
+      pos_ += data_len;
+      return true;
+    }
+    if (data_len > available) return stop(record_pos, "file ends inside the index records"), false;
+    if (op == rosbag::OP_CONNECTION) {
+      std::vector<std::uint8_t> data(data_len);
+      file_.seekg(static_cast<std::streamoff>(pos_));
+      file_.read(reinterpret_cast<char*>(data.data()), data_len);
+      std::uint32_t conn = 0;
+      Fields header;
+      if (field(fields, rosbag::CONNECTION_FIELD_NAME, conn) && parse_fields(data.data(), data_len, header) &&
+          !connections_.count(conn))
+        connections_[conn] = {fields[rosbag::TOPIC_FIELD_NAME], header["type"], header["md5sum"]};
+    } else if (op != rosbag::OP_INDEX_DATA && op != rosbag::OP_CHUNK_INFO) {
+      return stop(record_pos, "unknown record op " + std::to_string(op)), false;
+    }
+    pos_ += data_len;
+  }
+  return false;
+}
+
+bool BagScanner::next(Message& out) {
+  while (!done_) {
+    if (chunk_read_ >= chunk_.size()) {
+      if (chunk_cut_) {
+        chunk_cut_ = false;
+        return stop(file_size_, "the file ends inside the chunk starting at byte " + std::to_string(chunk_pos_) +
+                                    " (the recording stopped there; every whole message before it was read)"),
+               false;
+      }
+      if (!load_next_chunk()) return false;
+      continue;
+    }
+    // One record inside the chunk: u32 header length, header, u32 data length, data.
+    const std::uint8_t* p = chunk_.data() + chunk_read_;
+    const std::size_t left = chunk_.size() - chunk_read_;
+    const std::uint64_t at = chunk_compressed_ ? chunk_pos_ : chunk_pos_ + chunk_read_;
+    const std::uint32_t header_len = left >= 4 ? u32_at(p) : 0;
+    const bool whole = left >= 8 && header_len <= left - 8 && u32_at(p + 4 + header_len) <= left - 8 - header_len;
+    if (!whole) {
+      return stop(at, chunk_cut_ ? "the file ends inside a message record (the recording stopped there)"
+                                 : "a record overruns its chunk (corrupt chunk)"),
+             false;
+    }
+    const std::uint32_t data_len = u32_at(p + 4 + header_len);
+    const std::uint8_t* data = p + 8 + header_len;
+    chunk_read_ += 8ull + header_len + data_len;
+    Fields fields;
+    std::uint8_t op = 0;
+    std::uint32_t conn = 0;
+    if (!parse_fields(p + 4, header_len, fields) || !field(fields, rosbag::OP_FIELD_NAME, op) ||
+        !field(fields, rosbag::CONNECTION_FIELD_NAME, conn))
+      return stop(at, "malformed record header inside a chunk"), false;
+    if (op == rosbag::OP_CONNECTION) {
+      Fields header;
+      if (!parse_fields(data, data_len, header)) return stop(at, "malformed connection record"), false;
+      connections_[conn] = {fields[rosbag::TOPIC_FIELD_NAME], header["type"], header["md5sum"]};
+    } else if (op == rosbag::OP_MSG_DATA) {
+      std::uint32_t time[2] = {0, 0};  // sec, nsec
+      if (!field(fields, rosbag::TIME_FIELD_NAME, time)) return stop(at, "message record without time"), false;
+      out = {conn, time[0] + 1e-9 * time[1], data, data_len};
+      return true;
+    }
+  }
+  return false;
+}
+
+const BagScanner::Connection* BagScanner::connection(std::uint32_t id) const {
+  const auto it = connections_.find(id);
+  return it == connections_.end() ? nullptr : &it->second;
+}
+
+}  // namespace omni

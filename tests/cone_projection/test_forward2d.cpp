@@ -1,0 +1,70 @@
+// forward2d: a known side gives one point; an unknown side splits over the mirror pair or skips.
+#include <gtest/gtest.h>
+
+#include "support/cone_geometry_fixtures.hpp"
+#include "cone_projection/forward2d.hpp"
+
+namespace omni {
+namespace {
+
+using namespace testing_geo;
+
+Detection forward_detection(double alpha_deg, double yaw_deg) {
+  return detection_at(2.0, alpha_deg, Vec3(0.5, 0.5, 0.2), mount_rotation(yaw_deg, 0, 0), Vec3::UnitX());
+}
+
+Vec3 at_angle(const Detection& d, double angle_deg) {
+  return d.p_world_radar + d.range_m * Vec3(std::cos(angle_deg * kDeg), std::sin(angle_deg * kDeg), 0.0);
+}
+
+TEST(Forward2d, KnownSideGivesThePointAtPlusOrMinusAlpha) {
+  const Detection d = forward_detection(35.0, 0.0);
+  ProjectionOptions opt;
+  const Forward2dResult left = project_forward2d(d, PathSide::Left, opt);
+  ASSERT_EQ(left.points.size(), 1u);
+  EXPECT_LT((left.points[0].p_world - at_angle(d, 35.0)).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(left.points[0].weight, 1.0);
+  const Forward2dResult right = project_forward2d(d, PathSide::Right, opt);
+  ASSERT_EQ(right.points.size(), 1u);
+  EXPECT_LT((right.points[0].p_world - at_angle(d, -35.0)).norm(), 1e-12);
+}
+
+TEST(Forward2d, UnknownSideSplitsOverTheMirrorPair) {
+  const Detection d = forward_detection(35.0, 0.0);
+  ProjectionOptions opt;
+  const Forward2dResult r = project_forward2d(d, PathSide::Unknown, opt);
+  ASSERT_EQ(r.points.size(), 2u);
+  EXPECT_LT((r.points[0].p_world - at_angle(d, 35.0)).norm(), 1e-12);
+  EXPECT_LT((r.points[1].p_world - at_angle(d, -35.0)).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(r.points[0].weight, 0.5);
+  EXPECT_DOUBLE_EQ(r.points[1].weight, 0.5);
+
+  opt.unknown_side = UnknownSide::Skip;
+  const Forward2dResult s = project_forward2d(d, PathSide::Unknown, opt);
+  EXPECT_TRUE(s.points.empty());
+  EXPECT_EQ(s.reject, ProjectionReject::AmbiguousSide);
+}
+
+TEST(Forward2d, TheFieldOfViewResolvesASplit) {
+  // Boresight 50 deg left of the path, FOV 60: the right mirror point at -35 deg is 85 deg off.
+  const Detection d = forward_detection(35.0, 50.0);
+  ProjectionOptions opt;
+  opt.fov_azimuth_deg = 60.0;
+  const Forward2dResult r = project_forward2d(d, PathSide::Unknown, opt);
+  ASSERT_EQ(r.points.size(), 1u);
+  EXPECT_LT((r.points[0].p_world - at_angle(d, 35.0)).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(r.points[0].weight, 1.0);
+  // Both outside: a target at 150 deg.
+  EXPECT_EQ(project_forward2d(forward_detection(150.0, 0.0), PathSide::Unknown, opt).reject, ProjectionReject::OutsideFov);
+}
+
+TEST(Forward2d, StraightAheadIsOnePoint) {
+  const Detection d = forward_detection(0.0, 0.0);
+  const Forward2dResult r = project_forward2d(d, PathSide::Unknown, ProjectionOptions{});
+  ASSERT_EQ(r.points.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.points[0].weight, 1.0);
+  EXPECT_LT((r.points[0].p_world - at_angle(d, 0.0)).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace omni

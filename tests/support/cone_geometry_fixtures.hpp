@@ -1,0 +1,56 @@
+#pragma once
+// Shared helpers of the cone_projection geometry tests: noise-free detections of known targets.
+
+#include <algorithm>
+#include <cmath>
+
+#include "doppler/range_line.hpp"
+#include "radar_io/core/mount.hpp"
+
+namespace omni::testing_geo {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// The rotation of a mount given as yaw/pitch/roll degrees (ZYX) plus the inverted flag.
+inline Eigen::Quaterniond mount_rotation(double yaw_deg, double pitch_deg, double roll_deg, bool inverted = false) {
+  RadarMount m;
+  m.yaw_deg = yaw_deg;
+  m.pitch_deg = pitch_deg;
+  m.roll_deg = roll_deg;
+  m.inverted = inverted;
+  return Eigen::Quaterniond(m.T_base_radar().linear());
+}
+
+// The detection a radar at p_world with orientation q and unit velocity v makes of a static
+// target at t_world: range |t - p|, ratio cos(alpha) = (t - p) . v / range.
+inline Detection detection_of(const Vec3& t_world, const Vec3& p_world, const Eigen::Quaterniond& q_world_radar,
+                              const Vec3& v_dir_world) {
+  Detection d;
+  d.p_world_radar = p_world;
+  d.q_world_radar = q_world_radar;
+  d.v_dir_world = v_dir_world.normalized();
+  d.range_m = (t_world - p_world).norm();
+  d.ratio = std::clamp((t_world - p_world).dot(d.v_dir_world) / d.range_m, -1.0, 1.0);
+  return d;
+}
+
+// A detection from range, alpha and the radar's pose and velocity.
+inline Detection detection_at(double range_m, double alpha_deg, const Vec3& p_world,
+                              const Eigen::Quaterniond& q_world_radar, const Vec3& v_dir_world) {
+  Detection d;
+  d.p_world_radar = p_world;
+  d.q_world_radar = q_world_radar;
+  d.v_dir_world = v_dir_world.normalized();
+  d.range_m = range_m;
+  d.ratio = std::cos(alpha_deg * kDeg);
+  return d;
+}
+
+// The test's own field-of-view predicate (independent of sensor_window.cpp).
+inline bool sees(const Vec3& d_radar, double fov_azimuth_deg, double fov_elevation_deg) {
+  const double el = std::atan2(d_radar.z(), std::hypot(d_radar.x(), d_radar.y()));
+  const double az = std::atan2(d_radar.y(), d_radar.x());
+  return std::abs(el) <= fov_elevation_deg * kDeg && std::abs(az) <= fov_azimuth_deg * kDeg;
+}
+
+}  // namespace omni::testing_geo
