@@ -76,10 +76,9 @@ radar_add_test(test_doppler
   SOURCES doppler/test_binning.cpp doppler/test_peak_gradient.cpp doppler/test_doa.cpp doppler/test_cfar.cpp
           doppler/test_compensation.cpp doppler/test_reflector_fit.cpp
   LIBS doppler)
-radar_add_test(test_doppler_with_sources  # peaks, direct FMCW Doppler and calibration on simulated echoes
-  SOURCES doppler/test_peaks.cpp doppler/test_fmcw_doppler.cpp doppler/test_calibrate.cpp
-  LIBS doppler radar_sim yaml-cpp
-  PROGRAMS radar_calibrate)
+radar_add_test(test_doppler_with_sources  # peaks and direct FMCW Doppler on simulated echoes
+  SOURCES doppler/test_peaks.cpp doppler/test_fmcw_doppler.cpp
+  LIBS doppler radar_sim)
 radar_add_test(test_cone_projection
   SOURCES cone_projection/test_side2d.cpp cone_projection/test_sample_split.cpp cone_projection/test_side_choice.cpp
           cone_projection/test_ring3d.cpp cone_projection/test_two_sensor.cpp cone_projection/test_circle_meeting.cpp
@@ -102,19 +101,21 @@ radar_add_test(test_octo_run
           octo_server/run/test_sim3d_scenes.cpp octo_server/run/test_end_to_end.cpp
           octo_server/run/test_raw_end_to_end.cpp octo_server/run/test_geometry_scenes.cpp
           octo_server/run/test_kissfft_binding.cpp
-  LIBS octo_run yaml-cpp ${CMAKE_DL_LIBS}
-  PROGRAMS octo_server)
-radar_add_test(test_octo_figures SOURCES octo_server/figures/test_figure_data.cpp LIBS octo_figures PNG::PNG
-  PROGRAMS octo_server radar_plot)
+  LIBS octo_run yaml-cpp ${CMAKE_DL_LIBS})
+radar_add_test(test_octo_figures SOURCES octo_server/figures/test_figure_data.cpp LIBS octo_figures PNG::PNG)
+radar_add_test(test_octo_figures_with_sources  # the figures of mapped scenes, checked pixel by pixel
+  SOURCES octo_server/figures/test_figures.cpp
+  LIBS octo_figures octo_run PNG::PNG)
 radar_add_test(test_octo_live
   SOURCES octo_server/live/test_live.cpp octo_server/live/test_live_persist.cpp octo_server/live/test_live_http.cpp
   LIBS octo_live PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 
 # e2e: the programs as processes
 radar_add_test(test_e2e
-  SOURCES e2e/test_figures.cpp e2e/test_bag_mapping.cpp e2e/test_live_e2e.cpp support/bag_test_support.cpp
-  LIBS octo_run octo_figures PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG
-  PROGRAMS octo_server radar_plot radar_emulator)
+  SOURCES e2e/test_server_cli.cpp e2e/test_figures_cli.cpp e2e/test_bag_mapping.cpp
+          e2e/test_live_e2e.cpp e2e/test_calibrate.cpp support/bag_test_support.cpp
+  LIBS octo_run octo_figures PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG yaml-cpp
+  PROGRAMS octo_server radar_plot radar_emulator radar_calibrate)
 radar_add_test(test_e2e_usb  # octo_server on the emulated kit, in process and as a command
   SOURCES e2e/test_usb_server.cpp e2e/test_usb_command.cpp ${USB_KIT}
   LIBS octo_run PkgConfig::UMOCKDEV nlohmann_json::nlohmann_json

@@ -1,9 +1,8 @@
 // Figure data: the bounded mileage raster, the PREFIX_figdata.cbor round trip and its errors,
-// gnuplot discovery, and the --figures / radar_plot command lines.
+// gnuplot discovery (the --figures / radar_plot command lines: tests/e2e/test_figures_cli.cpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <limits>
 
@@ -17,8 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kRoot = OMNI_SOURCE_DIR;
-const std::string kServer = std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server";
-const std::string kPlot = std::string(OMNI_BINARY_DIR) + "/octo_server/apps/radar_plot";
 
 TEST(MileageRaster, MeansPerCellAndNaNWhereEmpty) {
   MileageRaster r(2, 4, 0.02, 0.01, 100);
@@ -182,37 +179,6 @@ TEST_F(FigureFiles, SmallAndEmptyDataStillDrawEveryFigure) {
       EXPECT_EQ(img.height, l.height_px) << prefix << " " << figure_name(kind);
     }
   }
-}
-
-int run(const std::string& cmd) {
-  const int status = std::system((cmd + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-TEST_F(FigureFiles, ServerFiguresFlagAndRadarPlot) {
-  std::ofstream(dir_ / "scene.yaml")
-      << "objects:\n  - {type: cylinder, x: 0.6, y: 0.7, radius_m: 0.033, z_max_m: 0.6}\n"
-      << "trajectory:\n  segments:\n    - {type: straight, length_m: 1.2, speed_mps: 0.2}\n";
-  const std::string prefix = (dir_ / "cli").string();
-  const std::string args = " --config " + kRoot + "/config/default.yaml --source sim:" + (dir_ / "scene.yaml").string() +
-                           " --out " + prefix + " --figures";
-  // Without gnuplot on PATH: exit 2 before mapping, nothing written.
-  EXPECT_EQ(run("env PATH=" + (dir_ / "nobin").string() + " " + kServer + args), 2);
-  EXPECT_FALSE(fs::exists(prefix + ".bt"));
-  ASSERT_EQ(run(kServer + args), 0);
-  EXPECT_TRUE(fs::exists(figure_data_path(prefix)));
-  for (FigureKind kind : kAllFigures) {
-    EXPECT_TRUE(fs::exists(figure_path(prefix, kind))) << figure_name(kind);
-    fs::remove(figure_path(prefix, kind));
-  }
-  ASSERT_EQ(run(kPlot + " " + prefix), 0);
-  for (FigureKind kind : kAllFigures) EXPECT_TRUE(fs::exists(figure_path(prefix, kind))) << figure_name(kind);
-  ASSERT_EQ(run(kPlot + " " + prefix + " --out " + (dir_ / "again").string() + " --only map,energy"), 0);
-  EXPECT_TRUE(fs::exists(figure_path((dir_ / "again").string(), FigureKind::Map)));
-  EXPECT_FALSE(fs::exists(figure_path((dir_ / "again").string(), FigureKind::Doa)));
-  EXPECT_EQ(run(kPlot + " " + prefix + " --only colours"), 2);
-  EXPECT_EQ(run(kPlot + " " + (dir_ / "no_such_run").string()), 2);
-  EXPECT_EQ(run("env PATH=" + (dir_ / "nobin").string() + " " + kPlot + " " + prefix), 2);
 }
 
 }  // namespace

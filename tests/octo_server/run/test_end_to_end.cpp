@@ -1,8 +1,7 @@
-// The default scene mapped end to end through the library and through the octo_server binary.
+// The default scene mapped end to end through the library (the command: tests/e2e/test_server_cli.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -17,7 +16,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kRoot = OMNI_SOURCE_DIR;
-const std::string kServer = std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server";
 
 using test::map_config;
 
@@ -34,64 +32,6 @@ TEST(EndToEnd, SameSeedSameMap) {
   EXPECT_EQ(a.slice.cells, b.slice.cells);
   const RunResult c = map_config(kRoot + "/config/default.yaml", {"sim.seed=2"});
   EXPECT_NE(a.slice.cells, c.slice.cells);
-}
-
-int run_server(const std::string& args) {
-  const std::string cmd = kServer + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-class ServerCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("omni_e2e_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string cfg() const { return "--config " + kRoot + "/config/default.yaml"; }
-  fs::path dir_;
-};
-
-TEST_F(ServerCli, WritesEveryOutputFile) {
-  const std::string prefix = (dir_ / "run").string();
-  ASSERT_EQ(run_server(cfg() + " --out " + prefix), 0);
-  for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"})
-    EXPECT_TRUE(fs::exists(prefix + suffix)) << suffix;
-  for (const auto& entry : fs::directory_iterator(dir_))
-    EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << entry.path();
-}
-
-TEST_F(ServerCli, BadUsageExitsTwoAndWritesNothing) {
-  const std::string prefix = (dir_ / "bad").string();
-  EXPECT_EQ(run_server(cfg() + " --out " + prefix + " --set radar.mount.yawdeg=3"), 2);
-  EXPECT_EQ(run_server(cfg() + " --out " + prefix + " --set map.resolution_m=-1"), 2);
-  EXPECT_EQ(run_server(cfg() + " --out " + prefix + " --source ftp:somewhere"), 2);
-  EXPECT_EQ(run_server(cfg() + " --out " + prefix + " --source sim:/nonexistent/scene.yaml"), 2);
-  EXPECT_EQ(run_server("--config /nonexistent.yaml --out " + prefix), 2);
-  EXPECT_EQ(run_server(cfg() + " --out /proc/forbidden/x"), 2);
-  EXPECT_EQ(run_server("--no-such-flag"), 2);
-  EXPECT_TRUE(fs::is_empty(dir_));
-}
-
-TEST_F(ServerCli, HelpAndVersion) {
-  EXPECT_EQ(run_server("--help"), 0);
-  EXPECT_EQ(run_server("--version"), 0);
-}
-
-TEST_F(ServerCli, BadSceneNamesTheKey) {
-  const fs::path scene = dir_ / "scene.yaml";
-  std::ofstream(scene) << "objects:\n  - {type: cylinder, x: 1, y: 1, radius_m: -0.1, z_max_m: 1}\n"
-                       << "trajectory:\n  segments:\n    - {type: straight, length_m: 1, speed_mps: 0.2}\n";
-  const std::string log = (dir_ / "log.txt").string();
-  const std::string cmd = kServer + " " + cfg() + " --out " + (dir_ / "x").string() + " --source sim:" +
-                          scene.string() + " 2>" + log;
-  const int status = std::system(cmd.c_str());
-  EXPECT_EQ(WEXITSTATUS(status), 2);
-  std::ifstream in(log);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("radius_m"), std::string::npos) << text;
-  EXPECT_NE(text.find("scene.yaml"), std::string::npos) << text;
 }
 
 }  // namespace
