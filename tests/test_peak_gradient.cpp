@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "doppler/peak_gradient.hpp"
 
@@ -119,6 +120,51 @@ TEST(PeakGradient, StandingStillKeepsTheTracks) {
   EXPECT_NEAR(d[0].ratio, 0.5, 0.02);
 }
 
+
+TEST(PeakGradient, RatioJustAboveOneWithinTheFitsNoiseIsAlphaZeroNotMotion) {
+  // A static reflector straight ahead: range falls by exactly 1 m per metre travelled; 1.5 mm
+  // of range noise takes single fits above 1. They are the edge of the physical range (clamped
+  // to 1), not motion: the track is never called dynamic and every fit is kept.
+  DopplerOptions opt;
+  opt.subbin_correction = false;
+  opt.max_fit_rms_m = 0.0;
+  PeakGradientEstimator est(opt, RadarParams{});
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.0015);
+  long n = 0;
+  for (int i = 0; i < 60; ++i) {
+    const double s = 0.02 * i;
+    for (const Detection& d : est.push(line_at(s, {3.0 - s + noise(rng)}, {1.0}))) {
+      EXPECT_LE(d.ratio, 1.0);
+      EXPECT_GT(d.ratio_sigma, 0.0);
+      ++n;
+    }
+  }
+  EXPECT_GT(est.stats().edge_ratio, 0);  // noise did take fits above 1
+  EXPECT_EQ(est.stats().rejected_ratio, 0);
+  EXPECT_EQ(est.stats().dynamic_tracks, 0);
+  EXPECT_EQ(n, 60 - window_points(opt) + 1);
+}
+
+TEST(PeakGradient, RatioBeyondTheFitsNoiseMarksTheTrackDynamic) {
+  DopplerOptions opt;
+  opt.subbin_correction = false;
+  PeakGradientEstimator est(opt, RadarParams{});
+  long n = 0;
+  for (int i = 0; i < 30; ++i) n += static_cast<long>(est.push(line_at(0.02 * i, {3.0 - 0.026 * i}, {1.0})).size());
+  EXPECT_EQ(n, 0);  // 1.3 v_R: moving by itself
+  EXPECT_EQ(est.stats().dynamic_tracks, 1);
+  EXPECT_GT(est.stats().suppressed_dynamic + est.stats().rejected_ratio, 20);
+
+  Detection d;
+  d.ratio = 1.01;
+  d.ratio_sigma = 0.005;
+  EXPECT_FALSE(ratio_beyond_static(d, opt));  // within the 0.02 margin
+  d.ratio = -1.05;
+  EXPECT_TRUE(ratio_beyond_static(d, opt));
+  d.ratio_sigma = 0.02;
+  EXPECT_FALSE(ratio_beyond_static(d, opt));  // within 3 standard errors
+}
 
 TEST(PeakGradient, RoughFitAlongATrackIsNotMapped) {
   // A track that jumps between two reflectors 1 cm apart (a crossing) is not a straight line

@@ -20,6 +20,11 @@ TrackPoint point_of(const RangeLine& line, const Peak& peak) {
 
 }  // namespace
 
+bool ratio_beyond_static(const Detection& d, const DopplerOptions& options) {
+  const double excess = std::abs(d.ratio) - 1.0;
+  return excess > options.dynamic_ratio_margin && excess > options.dynamic_sigma * d.ratio_sigma;
+}
+
 PeakGradientEstimator::PeakGradientEstimator(const DopplerOptions& options, const RadarParams& radar)
     : options_(options), radar_(radar), window_points_(window_points(options)) {}
 
@@ -33,13 +38,24 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
   DoaSums doa;
   Detection d = fit_window(track.window, &doa);
   d.track_id = track.id;
+  // One window's standard error rests on a few degrees of freedom and is itself noisy; the
+  // track's pooled value (RMS over its fits so far) keeps a lucky small one from passing a fit
+  // as certain (the dynamic test, the cross-range gate).
+  track.ratio_var_sum += d.ratio_sigma * d.ratio_sigma;
+  ++track.fits;
+  d.ratio_sigma = std::max(d.ratio_sigma, std::sqrt(track.ratio_var_sum / static_cast<double>(track.fits)));
   if (std::abs(d.ratio) > 1.0) {
-    ++stats_.rejected_ratio;
-    if (++track.over_speed_fits >= options_.dynamic_min_fits && !track.dynamic) {
-      track.dynamic = true;
-      ++stats_.dynamic_tracks;
+    if (ratio_beyond_static(d, options_)) {
+      ++stats_.rejected_ratio;
+      if (++track.over_speed_fits >= options_.dynamic_min_fits && !track.dynamic) {
+        track.dynamic = true;
+        ++stats_.dynamic_tracks;
+      }
+      return;
     }
-    return;
+    // Within the fit's noise of the physical limit: a static reflector at alpha ~ 0.
+    ++stats_.edge_ratio;
+    d.ratio = std::copysign(1.0, d.ratio);
   }
   track.over_speed_fits = 0;
   if (options_.max_fit_rms_m > 0.0 && d.fit_rms_m > options_.max_fit_rms_m) {
@@ -64,6 +80,7 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
 std::vector<Detection> PeakGradientEstimator::push(const RangeLine& line) {
   ++stats_.lines;
   std::vector<Detection> out;
+  ended_tracks_.clear();
   if (last_mileage_m_ && line.mileage_m - *last_mileage_m_ < options_.min_line_travel_m) {
     // Standing still: no range change to read; the tracks wait for motion.
     ++stats_.skipped_still;
@@ -97,7 +114,11 @@ std::vector<Detection> PeakGradientEstimator::push(const RangeLine& line) {
   }
   for (std::size_t t = 0; t < tracks_.size(); ++t)
     if (!track_used[t]) ++tracks_[t].missed_lines;
-  std::erase_if(tracks_, [&](const Track& tr) { return tr.missed_lines > options_.max_track_gap_lines; });
+  std::erase_if(tracks_, [&](const Track& tr) {
+    const bool ended = tr.missed_lines > options_.max_track_gap_lines;
+    if (ended) ended_tracks_.push_back(tr.id);
+    return ended;
+  });
   for (std::size_t j = 0; j < peaks.size(); ++j) {
     if (peak_used[j]) continue;
     Track track;

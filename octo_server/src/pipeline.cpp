@@ -24,6 +24,7 @@ void add_stats(PeakGradientStats& sum, const PeakGradientStats& s) {
   sum.matched += s.matched;
   sum.tracks += s.tracks;
   sum.rejected_ratio += s.rejected_ratio;
+  sum.edge_ratio += s.edge_ratio;
   sum.rejected_fit += s.rejected_fit;
   sum.dynamic_tracks += s.dynamic_tracks;
   sum.suppressed_dynamic += s.suppressed_dynamic;

@@ -46,6 +46,7 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"peaks", stats.doppler.peaks},
                       {"matched", stats.doppler.matched},
                       {"rejected_ratio_above_1", stats.doppler.rejected_ratio},
+                      {"edge_ratio_clamped", stats.doppler.edge_ratio},
                       {"rejected_fit_rms", stats.doppler.rejected_fit},
                       {"skipped_standing_still", stats.doppler.skipped_still},
                       {"detections", stats.detections},

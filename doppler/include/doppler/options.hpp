@@ -38,9 +38,16 @@ struct DopplerOptions {
   // at least this phase coherence along the track; otherwise the side is unknown.
   double doa_min_snr_db = 15.0;
   double doa_min_coherence = 0.6;
-  // Dynamic targets: a track whose fitted |v_D / v_R| exceeds 1 in this many consecutive fits
-  // is marked dynamic and never mapped again while it is tracked.
+  // Dynamic targets: a track whose fitted |v_D / v_R| exceeds 1 significantly in this many
+  // consecutive fits is marked dynamic and never mapped again while it is tracked.
   int dynamic_min_fits = 2;
+  // "Significantly": by more than dynamic_sigma standard errors of the fit (Detection::ratio_sigma)
+  // and by more than dynamic_ratio_margin (odometry scale error, sub-bin bias). A static
+  // reflector near the direction of travel has v_D / v_R = cos(alpha) close to 1, and noise takes
+  // single fits just above 1: such a fit is the edge of the physical range (alpha = 0), not
+  // motion. It is clamped to +-1, mapped like any other fit, and counted (edge_ratio).
+  double dynamic_sigma = 3.0;
+  double dynamic_ratio_margin = 0.02;
   InterferenceOptions interference;       // sweeps with a jumping noise floor are skipped
   bool skip_first_peak = false;           // SkipFirstPeak: ignore each line's first peak
   RangeCompensation range_compensation;   // f_r applied to each line before peak detection

@@ -17,13 +17,18 @@ struct PeakGradientStats {
   long peaks = 0;
   long matched = 0;          // peaks that continued a track
   long tracks = 0;           // tracks started
-  long rejected_ratio = 0;   // |v_D / v_R| > 1: impossible in a static scene
+  long rejected_ratio = 0;   // |v_D / v_R| > 1 beyond the fit's noise: impossible in a static scene
+  long edge_ratio = 0;       // |v_D / v_R| > 1 within the fit's noise: clamped to +-1 (alpha = 0) and kept
   long rejected_fit = 0;     // range fit along the track too rough (doppler.max_fit_rms_m)
   long dynamic_tracks = 0;   // tracks marked as moving by themselves
   long suppressed_dynamic = 0;  // fits of dynamic tracks kept out of the map
   long doa_known = 0;        // detections with a DOA estimate
   long skipped_still = 0;    // lines with too little travel since the previous one
 };
+
+// True when a fit's |v_D / v_R| exceeds 1 by more than its noise allows for a static reflector
+// (DopplerOptions::dynamic_sigma standard errors and dynamic_ratio_margin): evidence of motion.
+bool ratio_beyond_static(const Detection& detection, const DopplerOptions& options);
 
 class PeakGradientEstimator {
  public:
@@ -40,6 +45,9 @@ class PeakGradientEstimator {
   const std::vector<Peak>& last_peaks() const { return last_peaks_; }
   // False when the last line was skipped because the radar had not moved since the previous one.
   bool last_line_moved() const { return last_line_moved_; }
+  // Ids of the tracks that ended (missed more than max_track_gap_lines) in the last push, in
+  // the order they were started: they report no more detections.
+  const std::vector<long>& ended_tracks() const { return ended_tracks_; }
 
  private:
   void extend(Track& track, const TrackPoint& point, std::vector<Detection>& out);
@@ -50,6 +58,7 @@ class PeakGradientEstimator {
   std::optional<double> last_mileage_m_;
   std::vector<Track> tracks_;
   std::vector<Peak> last_peaks_;
+  std::vector<long> ended_tracks_;
   bool last_line_moved_ = false;
   long next_track_id_ = 0;
   PeakGradientStats stats_;

@@ -45,7 +45,7 @@ struct Detection {
   double range_m = 0.0;
   double ratio = 0.0;                    // v_D / v_R = -d(range)/d(mileage), in [-1, 1]
   double fit_rms_m = 0.0;                // RMS residual of the straight-line range fit along the track
-  double ratio_sigma = 0.0;              // standard error of ratio from that fit's residuals
+  double ratio_sigma = 0.0;              // standard error of ratio: the fit's, or the track's pooled RMS if larger
   double height = 0.0;
   double fwhm_m = 0.0;
   double snr_db = 0.0;
