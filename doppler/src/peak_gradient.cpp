@@ -38,8 +38,14 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
   DoaSums doa;
   Detection d = fit_window(track.window, &doa);
   d.track_id = track.id;
+  // A rough fit took peaks of two reflectors (a track that jumped between them): its slope is
+  // evidence of neither motion nor rest, and it is not mapped.
+  if (options_.max_fit_rms_m > 0.0 && d.fit_rms_m > options_.max_fit_rms_m) {
+    ++stats_.rejected_fit;
+    return;
+  }
   // One window's standard error rests on a few degrees of freedom and is itself noisy; the
-  // track's pooled value (RMS over its fits so far) keeps a lucky small one from passing a fit
+  // track's pooled value (RMS over its smooth fits so far) keeps a lucky small one from passing a fit
   // as certain (the dynamic test, the cross-range gate).
   track.ratio_var_sum += d.ratio_sigma * d.ratio_sigma;
   ++track.fits;
@@ -58,10 +64,6 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
     d.ratio = std::copysign(1.0, d.ratio);
   }
   track.over_speed_fits = 0;
-  if (options_.max_fit_rms_m > 0.0 && d.fit_rms_m > options_.max_fit_rms_m) {
-    ++stats_.rejected_fit;
-    return;
-  }
   if (track.dynamic) {
     ++stats_.suppressed_dynamic;
     return;
