@@ -109,5 +109,5 @@ radar_add_test(test_raw_end_to_end
   LIBS octo_server_lib)
 # Every geometry on its shipped scene: forward2d sides, ring3d, two-sensor, free space on/off.
 radar_add_test(test_geometry_scenes
-  SOURCES test_geometry_scenes.cpp
+  SOURCES test_geometry_scenes.cpp test_forward_tracks.cpp
   LIBS octo_server_lib)

@@ -38,6 +38,25 @@ PathSide choose_side(const Detection& detection, double min_separation_deg) {
   return c->to_left < c->to_right ? PathSide::Left : PathSide::Right;
 }
 
+double side_log_likelihood_ratio(const Detection& detection, const SideEvidenceModel& model) {
+  const std::optional<Candidates> c = candidate_angles(detection);
+  if (!c) return 0.0;
+  const double tolerance = model.tolerance_deg * M_PI / 180.0;
+  if (std::min(c->to_left, c->to_right) > tolerance) return 0.0;
+  const double snr = std::pow(10.0, detection.snr_db / 10.0);
+  const double coherence = std::clamp(detection.doa_coherence, 1e-6, 1.0);
+  const double term_var = std::max(-2.0 * std::log(coherence), snr > 0.0 ? 1.0 / snr : 1.0);
+  const double phase_var = term_var / static_cast<double>(std::max(1, model.window_points));
+  const double cos_theta = std::max(0.05, std::cos(*detection.doa_theta_rad));
+  const double sine_per_phase = model.phase_to_sine / cos_theta;
+  const double floor = model.floor_deg * M_PI / 180.0;
+  const double var = phase_var * sine_per_phase * sine_per_phase + floor * floor;
+  if (!(var > 0.0)) return 0.0;
+  const double llr = (c->to_right * c->to_right - c->to_left * c->to_left) / (2.0 * var) /
+                     static_cast<double>(std::max(1, model.window_points));
+  return std::clamp(llr, -model.max_abs, model.max_abs);
+}
+
 std::optional<double> doa_mismatch_rad(const Detection& detection, PathSide side) {
   if (side == PathSide::Unknown) return std::nullopt;
   const std::optional<Candidates> c = candidate_angles(detection);

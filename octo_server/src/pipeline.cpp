@@ -11,12 +11,16 @@
 #include "cone_projection/side2d.hpp"
 #include "cone_projection/side_choice.hpp"
 #include "cone_projection/two_sensor3d.hpp"
+#include "doppler/tracks.hpp"
 
 namespace omni {
 namespace {
 
 // A pending batch of the other radar older than this is not paired (it is counted unpaired).
 constexpr double kMaxPairAgeS = 1.0;
+// forward2d: a track still undecided after this many detections has its waiting ones mapped as
+// undecided (bounded memory on long live runs); it may still decide for the later ones.
+constexpr std::size_t kMaxPendingPerTrack = 4096;
 
 void add_stats(PeakGradientStats& sum, const PeakGradientStats& s) {
   sum.lines += s.lines;
@@ -83,6 +87,11 @@ void MappingPipeline::process(const Frame& frame) {
 void MappingPipeline::finish() {
   for (std::size_t s = 0; s < chains_.size(); ++s)
     if (auto line = chains_[s].binner.flush()) map_line(s, std::move(*line));
+  for (SensorChain& chain : chains_) {
+    for (auto& [id, track] : chain.track_sides)
+      if (!track.pending.empty()) flush_undecided(track);
+    chain.track_sides.clear();
+  }
   for (auto& pending : pending_) {
     if (pending) stats_.two_sensor_unpaired += static_cast<long>(pending->detections.size());
     pending.reset();
@@ -115,7 +124,7 @@ std::vector<WeightedPoint> MappingPipeline::project_planar_mode(const Detection&
     if (!r.p_world) return {};
     return {{*r.p_world, 1.0}};
   }
-  // forward2d: the side of the path from the DOA.
+  // forward2d: the side of the path from this detection's DOA (side_decision detection).
   const PathSide side = choose_side(d, config_.geometry.side_min_separation_deg);
   if (side == PathSide::Left) ++stats_.side_left;
   if (side == PathSide::Right) ++stats_.side_right;
@@ -178,6 +187,74 @@ void MappingPipeline::map_detections(const std::vector<Detection>& detections) {
       map_ring(d);
     else
       add_points(d, project_planar_mode(d));
+  }
+}
+
+void MappingPipeline::map_forward_detection(const Detection& d, int side_value, bool undecided_track) {
+  const PathSide side = static_cast<PathSide>(side_value);
+  if (side == PathSide::Left) ++stats_.side_left;
+  if (side == PathSide::Right) ++stats_.side_right;
+  if (side == PathSide::Unknown) ++stats_.side_unknown;
+  if (undecided_track && side == PathSide::Unknown && config_.geometry.unknown_side == UnknownSide::Split) {
+    const double offset_m = d.range_m * std::sqrt(std::max(0.0, 1.0 - d.ratio * d.ratio));
+    if (offset_m > config_.geometry.undecided_split_max_offset_m) {
+      count_reject(ProjectionReject::AmbiguousSide);
+      if (observer_) observer_->on_detection(d, std::nullopt);
+      return;
+    }
+  }
+  const std::optional<double> mismatch = doa_mismatch_rad(d, side);
+  if (mismatch && *mismatch > config_.geometry.doa_tolerance_deg * M_PI / 180.0) {
+    ++stats_.rejected_doa;
+    if (observer_) observer_->on_detection(d, std::nullopt);
+    return;
+  }
+  Forward2dResult r = project_forward2d(d, side, config_.geometry);
+  count_reject(r.reject);
+  add_points(d, r.points);
+}
+
+void MappingPipeline::flush_undecided(TrackSide& track) {
+  ++stats_.side_tracks_undecided;
+  for (const Detection& d : track.pending) map_forward_detection(d, static_cast<int>(PathSide::Unknown), true);
+  track.pending.clear();
+  track.pending.shrink_to_fit();
+}
+
+void MappingPipeline::map_forward_tracks(SensorChain& chain, const std::vector<Detection>& detections) {
+  const ProjectionOptions& g = config_.geometry;
+  SideEvidenceModel model;
+  model.phase_to_sine = config_.radar.wavelength_m() / (2.0 * M_PI * config_.radar.rx_spacing_m);
+  model.window_points = window_points(config_.doppler);
+  model.floor_deg = g.side_doa_sigma_deg;
+  model.tolerance_deg = g.doa_tolerance_deg;
+  model.max_abs = 0.25 * g.side_decision_llr;
+  for (const Detection& d : detections) {
+    TrackSide& track = chain.track_sides[d.track_id];
+    if (track.side == 0) {
+      track.llr += side_log_likelihood_ratio(d, model);
+      if (track.llr >= g.side_decision_llr) track.side = static_cast<int>(PathSide::Left);
+      if (track.llr <= -g.side_decision_llr) track.side = static_cast<int>(PathSide::Right);
+      if (track.side == 0) {
+        track.pending.push_back(d);
+        if (track.pending.size() >= kMaxPendingPerTrack) {
+          flush_undecided(track);
+          --stats_.side_tracks_undecided;  // counted when it ends
+        }
+        continue;
+      }
+      ++stats_.side_tracks_decided;
+      for (const Detection& p : track.pending) map_forward_detection(p, track.side);
+      track.pending.clear();
+      track.pending.shrink_to_fit();
+    }
+    map_forward_detection(d, track.side);
+  }
+  for (long id : chain.estimator.ended_tracks()) {
+    auto it = chain.track_sides.find(id);
+    if (it == chain.track_sides.end()) continue;
+    if (it->second.side == 0) flush_undecided(it->second);
+    chain.track_sides.erase(it);
   }
 }
 
@@ -261,6 +338,10 @@ void MappingPipeline::map_line(std::size_t sensor, RangeLine line) {
   map_free_space(chain, line);
   if (config_.geometry.mode == GeometryMode::TwoSensor3d) {
     map_two_sensor(sensor, std::move(detections), line.stamp_s);
+    return;
+  }
+  if (config_.geometry.mode == GeometryMode::Forward2d && config_.geometry.side_decision == SideDecision::Track) {
+    map_forward_tracks(chain, detections);
     return;
   }
   map_detections(detections);

@@ -64,6 +64,8 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"side_left", stats.side_left},
                       {"side_right", stats.side_right},
                       {"side_unknown", stats.side_unknown},
+                      {"side_tracks_decided", stats.side_tracks_decided},
+                      {"side_tracks_undecided", stats.side_tracks_undecided},
                       {"free_space_updates", stats.free_space_updates},
                       {"free_space_out_of_view", stats.free_space_out_of_view},
                       {"two_sensor_pairs", stats.two_sensor_pairs},

@@ -5,8 +5,15 @@ namespace omni {
 
 enum class GeometryMode { Side2d, Forward2d, Ring3d, TwoSensor3d };
 
-// forward2d: what to do with a detection whose side the DOA cannot tell.
+// forward2d: what to do with a detection (or, with SideDecision::Track, a whole track) whose
+// side the DOA cannot tell.
 enum class UnknownSide { Split, Skip };
+
+// forward2d: whose DOA decides the side. Track: the DOA evidence of all of a track's detections
+// is accumulated (side_log_likelihood_ratio) and the track's detections wait, both mirror
+// hypotheses open, until it decides; then all of them go to that side. A track that ends
+// undecided is split or skipped (unknown_side). Detection: every detection on its own DOA.
+enum class SideDecision { Track, Detection };
 
 // Free space: which empty range bins of a line are free. FirstPeak: only those nearer than the
 // line's first peak (nothing can hide in front of the nearest echo; safe with specular walls,
@@ -48,6 +55,18 @@ struct ProjectionOptions {
   UnknownSide unknown_side = UnknownSide::Split;
   // forward2d: the DOA bearing must be this much closer (deg) to one mirror candidate.
   double side_min_separation_deg = 5.0;
+  SideDecision side_decision = SideDecision::Track;
+  // SideDecision::Track: a track decides when its accumulated log-likelihood ratio of left over
+  // right reaches +-side_decision_llr (8: odds of about 3000 to 1); one detection contributes at
+  // most a quarter of that, so no single fit decides a track alone.
+  double side_decision_llr = 8.0;
+  // Bearing error added in quadrature to the DOA's phase noise (deg): mount, multipath.
+  double side_doa_sigma_deg = 2.0;
+  // SideDecision::Track with UnknownSide::Split: a detection of a track that ended undecided is
+  // split over its two mirror points only when they lie within this of the radar's path line
+  // (half their distance, R sin(alpha)): both then mark the same obstacle on the path. Farther
+  // out one of them would be a mirror ghost, and the detection is skipped (AmbiguousSide).
+  double undecided_split_max_offset_m = 0.05;
 };
 
 }  // namespace omni

@@ -22,4 +22,23 @@ PathSide choose_side(const Detection& detection, double min_separation_deg);
 // DOA disagree: one of them (or the track) is wrong.
 std::optional<double> doa_mismatch_rad(const Detection& detection, PathSide side);
 
+// Evidence for the side of the path from one detection's DOA, to decide a whole track
+// (SideDecision::Track): the log-likelihood ratio of Left over Right (positive: left) for a
+// Gaussian error of the DOA bearing about the true mirror candidate. The bearing's standard
+// error comes from the DOA's phase noise: per cross term max(-2 ln coherence, 1 / SNR) (the
+// spread the coherence shows, and the thermal floor of the SNR), over the window's
+// `window_points` terms, through d theta = phase_to_sine / cos(theta) d phi, with floor_deg
+// added in quadrature. Consecutive detections of a track share all but one line of their fit
+// windows, so each counts 1 / window_points; the result is clamped to +-max_abs. 0 without a
+// DOA, without horizontal motion, or when neither candidate lies within tolerance_deg of the
+// DOA bearing (an echo of something else).
+struct SideEvidenceModel {
+  double phase_to_sine = 0.686;  // lambda / (2 pi d): sin(theta) per radian of phase
+  int window_points = 5;         // lines in one fit window
+  double floor_deg = 2.0;
+  double tolerance_deg = 10.0;
+  double max_abs = 2.0;
+};
+double side_log_likelihood_ratio(const Detection& detection, const SideEvidenceModel& model);
+
 }  // namespace omni

@@ -4,6 +4,7 @@
 // (Frame::sensor_index); incremental: only past and present sweeps are used.
 
 #include <array>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -29,7 +30,9 @@ struct PipelineStats {
   long rejected_doa = 0;        // forward2d: Doppler angle and DOA bearing disagree (geometry.doa_tolerance_deg)
   long rejected_uncertain = 0;  // cross-range error too large (geometry.max_cross_range_sigma_m)
   long voxel_updates = 0;    // hit updates
-  long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides from the DOA
+  long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides of the projected detections
+  long side_tracks_decided = 0;    // forward2d, side_decision track: tracks whose DOA decided their side
+  long side_tracks_undecided = 0;  // ... tracks that ended undecided (their detections split or skipped)
   long free_space_updates = 0;  // miss updates (geometry.free_space)
   long free_space_out_of_view = 0;  // misses not applied: outside a hit voxel's view cones (map.miss_view_cone_deg)
   long two_sensor_pairs = 0;      // two_sensor3d: associated detection pairs
@@ -68,6 +71,11 @@ class MappingPipeline {
   void set_observer(PipelineObserver* observer) { observer_ = observer; }
 
  private:
+  struct TrackSide {
+    double llr = 0.0;                   // accumulated side_log_likelihood_ratio (+ left)
+    int side = 0;                       // PathSide once decided (0 = undecided)
+    std::vector<Detection> pending;     // detections mapped when the track decides or ends
+  };
   struct SensorChain {
     Iso3 T_base_radar;
     SweepBinner binner;
@@ -75,6 +83,9 @@ class MappingPipeline {
     InterferenceGuard interference;
     std::optional<FreeSpaceStencil> stencil;
     std::optional<Vec3> last_line_p_world;  // for the travel direction of free space
+    // forward2d, side_decision track: the side evidence of every live track (by track id) and
+    // its detections waiting for the decision.
+    std::map<long, TrackSide> track_sides;
   };
   // two_sensor3d: the latest detections of one radar still waiting for the other's.
   struct PendingBatch {
@@ -85,6 +96,12 @@ class MappingPipeline {
   void map_line(std::size_t sensor, RangeLine line);
   void map_free_space(SensorChain& chain, const RangeLine& line);
   void map_detections(const std::vector<Detection>& detections);
+  // forward2d with side_decision track: side evidence per track, deferred detections.
+  void map_forward_tracks(SensorChain& chain, const std::vector<Detection>& detections);
+  void flush_undecided(TrackSide& track);
+  // forward2d: one detection on a known side (or Unknown: split / skip) into the map;
+  // `undecided_track` applies geometry.undecided_split_max_offset_m to a split.
+  void map_forward_detection(const Detection& detection, int side, bool undecided_track = false);
   void map_two_sensor(std::size_t sensor, std::vector<Detection> detections, double stamp_s);
   // Hits at points seen by d's radar (and, for two_sensor3d, also from also_seen_from).
   void add_points(const Detection& d, const std::vector<WeightedPoint>& points,
