@@ -106,6 +106,21 @@ PipelineStats map_straight_ahead(Edit edit, std::set<std::tuple<int, int, int>>*
   return pipeline.stats();
 }
 
+TEST(ForwardTracks, UncertainSmallAngleDetectionsAreSpreadOrRejectedAndCounted) {
+  // Head on, most of the can's detections are too uncertain across the line of sight for the
+  // 5 cm gate. With spreading on, those with an arc up to 0.6 m are spread instead; the rest
+  // stay rejected, and the report counts both.
+  const std::string scene = kScenes + "forward_straight_ahead.yaml";
+  const RunResult gated = map_forward(scene);
+  const RunResult spread = map_forward(scene, {"geometry.spread_max_arc_m=0.6"});
+  EXPECT_EQ(count(gated, "spread_uncertain"), 0);
+  EXPECT_GT(count(gated, "rejected_uncertain"), 30);
+  EXPECT_GT(count(spread, "spread_uncertain"), 20);
+  EXPECT_EQ(count(spread, "spread_uncertain") + count(spread, "rejected_uncertain"), count(gated, "rejected_uncertain"));
+  EXPECT_TRUE(object(*spread.quality, "can_ahead")->found);
+  EXPECT_EQ(count(spread, "mapped"), count(gated, "mapped") + count(spread, "spread_uncertain"));
+}
+
 TEST(ForwardTracks, TargetWalkingTowardsTheRadarIsStillSuppressed) {
   // A person straight ahead walks towards the robot (0.2 m/s) at 0.06 m/s for 6 s: v_D / v_R =
   // 1.3, well beyond the fit's noise; then stands (v_D / v_R = 1: still suppressed while

@@ -343,6 +343,7 @@ const std::vector<KeySpec>& keys() {
       number("geometry.undecided_split_max_offset_m", OMNI_FIELD(geometry.undecided_split_max_offset_m), closed(0, 10), "forward2d, side_decision track, unknown_side split: a track that never decided is split only within this of the path line, skipped farther out (m)"),
       number("geometry.side_doa_sigma_deg", OMNI_FIELD(geometry.side_doa_sigma_deg), closed(0, 45), "forward2d, side_decision track: bearing error added to the DOA's phase noise (deg)"),
       number("geometry.max_cross_range_sigma_m", OMNI_FIELD(geometry.max_cross_range_sigma_m), closed(0, 10), "largest cross-range standard error R sigma(v_D/v_R) / sin(alpha) still mapped (m; 0 = off)"),
+      number("geometry.spread_max_arc_m", OMNI_FIELD(geometry.spread_max_arc_m), closed(0, 10), "forward2d: a detection over max_cross_range_sigma_m is spread over its possible arc when that is at most this long (m; 0 = rejected)"),
       number("geometry.doa_tolerance_deg", OMNI_FIELD(geometry.doa_tolerance_deg), closed(0, 90), "ring3d / two_sensor3d: measured DOA +- this narrows the arc or gates candidates (deg)"),
       number("geometry.two_sensor_gap_m", OMNI_FIELD(geometry.two_sensor_gap_m), left_open(0, 1), "two_sensor3d: largest gap between the two radars' circles that still meets (m)"),
       flag("geometry.ground_constraint", OMNI_FIELD(geometry.ground_constraint), "two_sensor3d: drop intersections below geometry.ground_z_m"),

@@ -136,6 +136,7 @@ std::vector<WeightedPoint> MappingPipeline::project_planar_mode(const Detection&
   }
   Forward2dResult r = project_forward2d(d, side, config_.geometry);
   count_reject(r.reject);
+  if (r.spread && !r.points.empty()) ++stats_.spread_uncertain;
   return std::move(r.points);
 }
 
@@ -211,6 +212,7 @@ void MappingPipeline::map_forward_detection(const Detection& d, int side_value, 
   }
   Forward2dResult r = project_forward2d(d, side, config_.geometry);
   count_reject(r.reject);
+  if (r.spread && !r.points.empty()) ++stats_.spread_uncertain;
   add_points(d, r.points);
 }
 

@@ -29,6 +29,9 @@ struct ProjectionOptions {
   // where alpha = acos(v_D / v_R) is steep) are not mapped: largest cross-range standard error
   // R * sigma(v_D / v_R) / sin(alpha) accepted, in metres (0 = off).
   double max_cross_range_sigma_m = 0.05;
+  // forward2d: such a detection is not only rejected but, when the arc its v_D / v_R leaves
+  // possible is at most this long (m), spread over that arc (forward2d.hpp); 0 = always rejected.
+  double spread_max_arc_m = 0.0;
 
   // DOA: ring3d narrows its arc to a measured azimuth / elevation +- this; two_sensor3d drops an
   // intersection candidate whose predicted angle differs from a measured DOA by more; forward2d
