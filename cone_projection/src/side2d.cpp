@@ -8,7 +8,6 @@ namespace omni {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-constexpr double kMinSideAngleDeg = 10.0;
 
 // Unit vector of v projected onto the xy plane, or nullopt when v is (nearly) vertical.
 std::optional<Vec3> horizontal_unit(const Vec3& v) {

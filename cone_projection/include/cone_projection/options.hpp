@@ -1,12 +1,38 @@
 #pragma once
 // Options of the reprojection geometry.
 
+#include <array>
+#include <string_view>
+#include <utility>
+
 namespace omni {
 
 enum class GeometryMode { Side2d, Forward2d, Ring3d, TwoSensor3d };
 
-// forward2d: what to do with a detection whose side the DOA cannot tell.
+// Every mode with its name in configurations and reports (geometry.mode), written once.
+inline constexpr std::array<std::pair<std::string_view, GeometryMode>, 4> kGeometryModes{{
+    {"side2d", GeometryMode::Side2d},
+    {"forward2d", GeometryMode::Forward2d},
+    {"ring3d", GeometryMode::Ring3d},
+    {"two_sensor3d", GeometryMode::TwoSensor3d},
+}};
+
+// The name of `mode` in kGeometryModes.
+constexpr std::string_view geometry_mode_name(GeometryMode mode) {
+  for (const auto& [name, m] : kGeometryModes)
+    if (m == mode) return name;
+  return "?";
+}
+
+// forward2d: what to do with a detection (or, with SideDecision::Track, a whole track) whose
+// side the DOA cannot tell.
 enum class UnknownSide { Split, Skip };
+
+// forward2d: whose DOA decides the side. Track: the DOA evidence of all of a track's detections
+// is accumulated (side_log_likelihood_ratio) and the track's detections wait, both mirror
+// hypotheses open, until it decides; then all of them go to that side. A track that ends
+// undecided is split or skipped (unknown_side). Detection: every detection on its own DOA.
+enum class SideDecision { Track, Detection };
 
 // Free space: which empty range bins of a line are free. FirstPeak: only those nearer than the
 // line's first peak (nothing can hide in front of the nearest echo; safe with specular walls,
@@ -22,6 +48,9 @@ struct ProjectionOptions {
   // where alpha = acos(v_D / v_R) is steep) are not mapped: largest cross-range standard error
   // R * sigma(v_D / v_R) / sin(alpha) accepted, in metres (0 = off).
   double max_cross_range_sigma_m = 0.05;
+  // forward2d: such a detection is not only rejected but, when the arc its v_D / v_R leaves
+  // possible is at most this long (m), spread over that arc (forward2d.hpp); 0 = always rejected.
+  double spread_max_arc_m = 0.0;
 
   // DOA: ring3d narrows its arc to a measured azimuth / elevation +- this; two_sensor3d drops an
   // intersection candidate whose predicted angle differs from a measured DOA by more; forward2d
@@ -48,6 +77,18 @@ struct ProjectionOptions {
   UnknownSide unknown_side = UnknownSide::Split;
   // forward2d: the DOA bearing must be this much closer (deg) to one mirror candidate.
   double side_min_separation_deg = 5.0;
+  SideDecision side_decision = SideDecision::Track;
+  // SideDecision::Track: a track decides when its accumulated log-likelihood ratio of left over
+  // right reaches +-side_decision_llr (8: odds of about 3000 to 1); one detection contributes at
+  // most a quarter of that, so no single fit decides a track alone.
+  double side_decision_llr = 8.0;
+  // Bearing error added in quadrature to the DOA's phase noise (deg): mount, multipath.
+  double side_doa_sigma_deg = 2.0;
+  // SideDecision::Track with UnknownSide::Split: a detection of a track that ended undecided is
+  // split over its two mirror points only when they lie within this of the radar's path line
+  // (half their distance, R sin(alpha)): both then mark the same obstacle on the path. Farther
+  // out one of them would be a mirror ghost, and the detection is skipped (AmbiguousSide).
+  double undecided_split_max_offset_m = 0.05;
 };
 
 }  // namespace omni

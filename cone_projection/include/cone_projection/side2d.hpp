@@ -9,6 +9,10 @@
 
 namespace omni {
 
+// A boresight closer than this to the velocity line looks to neither side: side2d does not map
+// its detections, and free space does not clear its bins.
+inline constexpr double kMinSideAngleDeg = 10.0;
+
 enum class ProjectionReject {
   None,
   NoMotion,
@@ -28,6 +32,7 @@ struct Side2dResult {
 
 // Side of the path the radar looks to: +1 left of its velocity, -1 right, 0 when the boresight
 // lies within `min_side_angle_deg` of the velocity line (forward or backward looking).
+// side2d and free space use kMinSideAngleDeg.
 int looking_side(const Vec3& v_dir_world, const Eigen::Quaterniond& q_world_radar,
                  double min_side_angle_deg);
 

@@ -35,6 +35,10 @@ const MapOptions& validated(const MapOptions& o) {
 
 RadarMap::RadarMap(const MapOptions& options)
     : options_(validated(options)), tree_(options.resolution_m) {
+  configure_tree();
+}
+
+void RadarMap::configure_tree() {
   view_cos_ = options_.miss_view_cone_deg >= 180.0 ? -2.0 : std::cos(options_.miss_view_cone_deg * M_PI / 180.0);
   view_merge_cos_ = std::cos(0.5 * options_.miss_view_cone_deg * M_PI / 180.0);
   tree_.setProbHit(options_.prob_hit);
@@ -175,13 +179,7 @@ const MapOptions& matching(const MapOptions& options, const octomap::OcTree& tre
 
 RadarMap::RadarMap(const MapOptions& options, const octomap::OcTree& tree)
     : options_(matching(options, tree)), tree_(tree) {
-  view_cos_ = options_.miss_view_cone_deg >= 180.0 ? -2.0 : std::cos(options_.miss_view_cone_deg * M_PI / 180.0);
-  view_merge_cos_ = std::cos(0.5 * options_.miss_view_cone_deg * M_PI / 180.0);
-  tree_.setProbHit(options_.prob_hit);
-  tree_.setProbMiss(options_.prob_miss);
-  tree_.setClampingThresMin(options_.clamp_min);
-  tree_.setClampingThresMax(options_.clamp_max);
-  tree_.setOccupancyThres(options_.occupancy_thresh);
+  configure_tree();
 }
 
 std::size_t RadarMap::clear_box(const Vec3& min_world, const Vec3& max_world) {

@@ -3,19 +3,6 @@
 #include <sys/resource.h>
 
 namespace omni {
-namespace {
-
-const char* mode_name(GeometryMode mode) {
-  switch (mode) {
-    case GeometryMode::Side2d: return "side2d";
-    case GeometryMode::Forward2d: return "forward2d";
-    case GeometryMode::Ring3d: return "ring3d";
-    case GeometryMode::TwoSensor3d: return "two_sensor3d";
-  }
-  return "?";
-}
-
-}  // namespace
 
 double peak_rss_mib() {
   rusage usage{};
@@ -35,7 +22,7 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
   report["version"] = OMNI_VERSION;
   report["source"] = source;
   report["config"] = config_file;
-  report["geometry_mode"] = mode_name(config.geometry.mode);
+  report["geometry_mode"] = std::string(geometry_mode_name(config.geometry.mode));
   report["map"] = {{"resolution_m", config.map.resolution_m},
                    {"leaf_nodes", tree.getNumLeafNodes()},
                    {"occupied_voxels", occupied},
@@ -46,6 +33,7 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"peaks", stats.doppler.peaks},
                       {"matched", stats.doppler.matched},
                       {"rejected_ratio_above_1", stats.doppler.rejected_ratio},
+                      {"edge_ratio_clamped", stats.doppler.edge_ratio},
                       {"rejected_fit_rms", stats.doppler.rejected_fit},
                       {"skipped_standing_still", stats.doppler.skipped_still},
                       {"detections", stats.detections},
@@ -54,6 +42,7 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"rejected_ambiguous_side", stats.rejected_side},
                       {"rejected_no_motion", stats.rejected_motion},
                       {"rejected_uncertain", stats.rejected_uncertain},
+                      {"spread_uncertain", stats.spread_uncertain},
                       {"rejected_doa_mismatch", stats.rejected_doa},
                       {"voxel_updates", stats.voxel_updates},
                       {"tracks", stats.doppler.tracks},
@@ -63,6 +52,8 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"side_left", stats.side_left},
                       {"side_right", stats.side_right},
                       {"side_unknown", stats.side_unknown},
+                      {"side_tracks_decided", stats.side_tracks_decided},
+                      {"side_tracks_undecided", stats.side_tracks_undecided},
                       {"free_space_updates", stats.free_space_updates},
                       {"free_space_out_of_view", stats.free_space_out_of_view},
                       {"two_sensor_pairs", stats.two_sensor_pairs},

@@ -91,6 +91,8 @@ class RadarMap {
   std::size_t clear_box(const Vec3& min_world, const Vec3& max_world);
 
  private:
+  // The tree's probabilities and clamps and the view-cone cosines, from options_.
+  void configure_tree();
   // Key of p for an update of the given weight, or false (counted) if the update is rejected.
   bool accept(const Vec3& p, double weight, octomap::OcTreeKey& key);
   // accept() plus a finite intensity (counted as rejected otherwise).
