@@ -4,7 +4,6 @@
 // Exit status: 0 done, 2 bad usage or configuration, 1 failure at run time.
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <csignal>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -17,14 +16,6 @@
 #include "octo_server/run/recording.hpp"
 #include "octo_server/run/source_factory.hpp"
 #include "program.hpp"
-
-namespace {
-
-std::atomic<bool> g_stop{false};
-
-void on_signal(int) { g_stop.store(true); }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   omni::app::start_logging("octo_server");
@@ -104,10 +95,9 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  omni::app::stop_on_signals();
   omni::ProgressLine progress(stderr, run.config.progress_interval_s);
-  run.stop = &g_stop;
+  run.stop = &omni::app::stop_flag();
   run.progress = &progress;
   return http.empty() ? omni::app::run_offline_command(run) : omni::app::run_live_command(run);
 }

@@ -1,8 +1,11 @@
 #pragma once
-// What every program of octo_server/apps shares: its log line prefix, --version, --set and the
-// exit status of a command line that does not parse (0 for --help / --version, else 2).
+// What every program of octo_server/apps shares: its log line prefix, --version, --set, the
+// exit status of a command line that does not parse (0 for --help / --version, else 2), and the
+// stop flag SIGINT / SIGTERM raise.
 
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <optional>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -38,6 +41,20 @@ inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
     return rc == 0 ? 0 : 2;
   }
   return std::nullopt;
+}
+
+// Set once SIGINT or SIGTERM arrived (after stop_on_signals()).
+inline std::atomic<bool>& stop_flag() {
+  static std::atomic<bool> stop{false};
+  return stop;
+}
+
+// From now on SIGINT and SIGTERM raise stop_flag() instead of ending the program.
+inline void stop_on_signals() {
+  static_cast<void>(stop_flag());  // constructed before any handler can run
+  const auto raise_stop = [](int) { stop_flag().store(true); };
+  std::signal(SIGINT, raise_stop);
+  std::signal(SIGTERM, raise_stop);
 }
 
 }  // namespace omni::app

@@ -5,21 +5,12 @@
 // Exit status: 0 streamed to the end (or stopped by SIGINT / SIGTERM), 2 bad usage or
 // configuration, 1 failure at run time.
 
-#include <atomic>
 #include <csignal>
 
 #include "octo_server/config/loader.hpp"
 #include "octo_server/run/source_factory.hpp"
 #include "program.hpp"
 #include "radar_io/link/streamer.hpp"
-
-namespace {
-
-std::atomic<bool> g_stop{false};
-
-void on_signal(int) { g_stop.store(true); }
-
-}  // namespace
 
 int main(int argc, char** argv) {
   omni::app::start_logging("radar_emulator");
@@ -59,20 +50,19 @@ int main(int argc, char** argv) {
   endpoint.port = omni::net::local_port(listener);
   spdlog::info("listening on {} ({} at {}x)", endpoint.str(), source->describe(), speed);
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  omni::app::stop_on_signals();
   std::signal(SIGPIPE, SIG_IGN);
   omni::StreamerOptions options;
   options.speed = speed;
   omni::TcpStreamer streamer(std::move(listener), *source, options);
   try {
-    streamer.run(&g_stop, [](const std::string& line) { spdlog::info("{}", line); });
+    streamer.run(&omni::app::stop_flag(), [](const std::string& line) { spdlog::info("{}", line); });
   } catch (const std::exception& e) {
     spdlog::error("{}: {}", source->describe(), e.what());
     return 1;
   }
   const omni::StreamerStats& s = streamer.stats();
-  spdlog::info("{}: {} frames in {} packets to {} client(s){}", g_stop ? "stopped" : "stream ended", s.frames, s.packets,
+  spdlog::info("{}: {} frames in {} packets to {} client(s){}", omni::app::stop_flag() ? "stopped" : "stream ended", s.frames, s.packets,
                s.clients, s.lost_clients ? " (" + std::to_string(s.lost_clients) + " lost)" : "");
   return 0;
 }

@@ -162,6 +162,27 @@ TEST_F(LiveE2e, SigtermEndsAnOfflineRunOnADeadLink) {
   EXPECT_EQ(r["interrupted"], true);
 }
 
+// radar_emulator needs no configuration file: on octo_server's built-in defaults it streams a
+// scene, and octo_server maps that stream.
+TEST_F(LiveE2e, EmulatorRunsWithoutAConfigFile) {
+  test::ChildProcess emulator({kBin + "radar_emulator", "--source", "sim:" + kRoot + "/config/scenes/side_cans.yaml",
+                               "--listen", "127.0.0.1:0", "--speed", "0"},
+                              log("noconfig_emulator.log"));
+  const auto radar_port = emulator.wait_for_log(R"(listening on 127\.0\.0\.1:(\d+))", 60);
+  ASSERT_TRUE(radar_port) << emulator.log();
+  const std::string prefix = (dir_ / "noconfig").string();
+  test::ChildProcess server({kBin + "octo_server", "--config", kConfig, "--source", "tcp:127.0.0.1:" + *radar_port,
+                             "--out", prefix},
+                            log("noconfig_server.log"));
+  EXPECT_EQ(emulator.wait(120), 0) << emulator.log();  // the stream ends with the scene
+  server.signal(SIGTERM);
+  EXPECT_EQ(server.wait(120), 0) << server.log();
+  std::ifstream report(prefix + "_report.json");
+  ASSERT_TRUE(report) << server.log();
+  const nlohmann::json r = nlohmann::json::parse(report);
+  EXPECT_GT(r["counts"]["mapped"].get<long>(), 0) << r.dump();
+}
+
 // A live run that fails at run time (here: its HTTP port is taken) exits 1, as an offline run
 // does; exit 2 stays for bad usage and configuration.
 TEST_F(LiveE2e, ARunTimeFailureExitsOne) {
