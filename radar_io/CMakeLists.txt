@@ -1,7 +1,8 @@
 # radar_io: the radar's data, one library per subsystem. Dependencies point one way:
-#   core <- signal, pose <- link, usb, bag.
+#   core <- config (the YAML key engine), signal, pose <- link, usb, bag.
 # The algorithm stages (doppler, cone_projection) link only radar_core.
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(signal)
 add_subdirectory(pose)
 add_subdirectory(link)

@@ -36,6 +36,7 @@ set(USB_KIT support/usb_kit/kit_model.cpp support/usb_kit/synth_sweep.cpp suppor
             support/usb_kit/umockdev_usbdevfs.cpp)
 
 # radar_io
+radar_add_test(test_radar_config SOURCES radar_io/config/test_config_engine.cpp LIBS radar_config)
 radar_add_test(test_radar_signal SOURCES radar_io/signal/test_echo_decoder.cpp LIBS radar_signal)
 radar_add_test(test_radar_signal_with_sources  # both range transforms on simulated echoes, peaks by doppler's fit
   SOURCES radar_io/signal/test_range_fft.cpp
