@@ -1,5 +1,6 @@
 # cone_projection: reprojection geometry, detections -> weighted world points. Pure computation.
 add_library(cone_projection
+  src/option_keys.cpp
   src/side2d.cpp
   src/sample_split.cpp
   src/side_choice.cpp

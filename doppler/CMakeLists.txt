@@ -1,5 +1,6 @@
 # doppler: binning, peak detection and the peak-gradient v_D / v_R estimate. Pure computation.
 add_library(doppler
+  src/option_keys.cpp
   src/binning.cpp
   src/peaks.cpp
   src/peak_gradient.cpp

@@ -2,6 +2,7 @@
 # materials, occlusion, the echo model, profile and raw rendering, trajectories, the sensor rig,
 # ground truth, odometry drift and the sim: source.
 add_library(radar_sim
+  src/option_keys.cpp
   src/echo_model.cpp
   src/materials.cpp
   src/occlusion.cpp

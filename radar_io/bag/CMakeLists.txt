@@ -19,6 +19,7 @@ radar_asan_clone(radar_bag_ros)
 
 # radar_bag: bag:FILE.bag on top of it (C++20): the poses of a recording, the BagSource.
 add_library(radar_bag
+  src/option_keys.cpp
   src/poses.cpp
   src/source.cpp
   src/source_report.cpp

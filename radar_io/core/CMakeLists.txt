@@ -3,6 +3,7 @@
 add_library(radar_core
   src/ground_truth.cpp
   src/option_keys.cpp
+  src/radar_option_keys.cpp
   src/range_axis.cpp
   src/stamped_transform.cpp
   src/sweep_feed.cpp

@@ -1,6 +1,7 @@
 # radar_signal: packed one-bit echoes -> range profiles (decoding, bit decimation, the fast and the
 # full range transform, the range processor).
 add_library(radar_signal
+  src/option_keys.cpp
   src/bit_decimator.cpp
   src/echo_decoder.cpp
   src/range_fft_fast.cpp

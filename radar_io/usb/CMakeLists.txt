@@ -1,5 +1,6 @@
 # radar_usb: usb[:SERIAL], the RIC60A kit's FT232H driven directly with libusb-1.0.
 add_library(radar_usb
+  src/option_keys.cpp
   src/echo.cpp
   src/feed.cpp
   src/kit.cpp

@@ -5,32 +5,25 @@
 // and broken cross-key rules are errors naming the file and the key (exit status 2).
 
 #include <filesystem>
-#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "octo_server/config/app_config.hpp"
+#include "radar_io/config/key_error.hpp"
 
 namespace omni {
 
 // A bad configuration. what() reads "FILE: KEY: message" ("FILE: --set KEY: message" for an
 // override, "FILE: message" for file-level problems such as a syntax error with its line).
-class ConfigError : public std::runtime_error {
+class ConfigError : public KeyError {
  public:
   // `key` "" for a file-level error; `from_override` for a value that came from --set.
-  ConfigError(std::string file, std::string key, const std::string& message,
-              bool from_override = false);
-
-  // The configuration file as given to load_config.
-  const std::string& file() const noexcept { return file_; }
-  // The dotted key path; "" for file-level errors; the raw text of an override without "=".
-  const std::string& key() const noexcept { return key_; }
-  // Whether the bad value (or the override itself) came from --set.
-  bool from_override() const noexcept { return from_override_; }
-
- private:
-  std::string file_, key_;
-  bool from_override_;
+  ConfigError(std::string file, std::string key, const std::string& message, bool from_override = false)
+      : KeyError(std::move(file), std::move(key), message, from_override) {}
+  // file(): the configuration file as given to load_config; key(): the dotted key path, "" for
+  // file-level errors, the raw text of an override without "="; from_override(): whether the bad
+  // value (or the override itself) came from --set.
 };
 
 // Reads `file`, applies `overrides` ("dotted.key=VALUE", VALUE a YAML scalar) in order on top,

@@ -1,0 +1,24 @@
+#include "radar_io/signal/option_keys.hpp"
+
+#include <string>
+
+#include "radar_io/core/option_key_builders.hpp"
+#include "radar_io/core/option_rules.hpp"
+
+namespace omni {
+
+const OptionKeys<RangeFftOptions>& range_fft_option_keys() {
+  static const OptionKeys<RangeFftOptions> table = {
+      keys::choice<RangeFftOptions, RangeFftMode>("range_fft", OMNI_KEY_FIELD(mode), {{"fast", RangeFftMode::Fast}, {"full", RangeFftMode::Full}}, "packed echoes -> range profiles: fast (decimate the bits, short FFT) or full (reference: full-length FFT)"),
+  };
+  return table;
+}
+
+const OptionRules<RangeFftOptions>& range_fft_option_rules() {
+  static const OptionRules<RangeFftOptions> rules = {};
+  return rules;
+}
+
+void validate(const RangeFftOptions& options) { keys::check_options(options, range_fft_option_keys(), range_fft_option_rules(), "radar."); }
+
+}  // namespace omni
