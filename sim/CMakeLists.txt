@@ -9,14 +9,14 @@ add_library(radar_sim
   src/odometry_drift.cpp
   src/profile_render.cpp
   src/raw_sim.cpp
+  src/scene_keys.cpp
   src/scene_loader.cpp
   src/sensor_rig.cpp
   src/source.cpp
   src/trajectory.cpp
   src/truth_recorder.cpp
-  src/yaml_fields.cpp
 )
 target_include_directories(radar_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(radar_sim PUBLIC radar_signal radar_core PRIVATE yaml-cpp)
+target_link_libraries(radar_sim PUBLIC radar_signal radar_core PRIVATE radar_config yaml-cpp)
 radar_set_target_options(radar_sim)
 radar_asan_clone(radar_sim)
