@@ -5,29 +5,16 @@
 #include <string>
 #include <vector>
 
+#include "octo_server/map/option_keys.hpp"
+
 namespace omni {
 
 namespace {
 
-// Throws std::invalid_argument naming the key unless lo < value < hi.
-void require_open_range(const char* key, double value, double lo, double hi) {
-  if (!(value > lo && value < hi)) {
-    throw std::invalid_argument(std::string("map.") + key + " = " + std::to_string(value) +
-                                " must lie in (" + std::to_string(lo) + ", " + std::to_string(hi) +
-                                ")");
-  }
-}
-
+// `o` after checking it against the map's key table: the ranges and rules the configuration
+// loader applies (octo_server/map/option_keys.hpp). Throws std::invalid_argument naming the key.
 const MapOptions& validated(const MapOptions& o) {
-  require_open_range("resolution_m", o.resolution_m, 0.0, 1.0e3);
-  require_open_range("prob_hit", o.prob_hit, 0.5, 1.0);
-  require_open_range("prob_miss", o.prob_miss, 0.0, 0.5);
-  require_open_range("clamp_min", o.clamp_min, 0.0, 1.0);
-  require_open_range("clamp_max", o.clamp_max, o.clamp_min, 1.0);
-  require_open_range("occupancy_thresh", o.occupancy_thresh, 0.0, 1.0);
-  if (!(o.miss_view_cone_deg > 0.0 && o.miss_view_cone_deg <= 180.0))
-    throw std::invalid_argument("map.miss_view_cone_deg = " + std::to_string(o.miss_view_cone_deg) +
-                                " must lie in (0, 180]");
+  validate(o);
   return o;
 }
 

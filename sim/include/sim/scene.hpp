@@ -24,7 +24,8 @@
 //       - {type: hover, duration_s: 2.0}                      # stands still
 //   odometry_noise: {translation_per_m: 0.005, yaw_deg_per_m: 0.2}  # optional random walk
 //   radar_mount: {x: 0.1, y: 0.0, z: 0.15, roll_deg: 0, pitch_deg: 0, yaw_deg: 90,
-//                 inverted: false}       # optional (keys default to 0 / false); absent -> the
+//                 inverted: false}       # optional (keys default to 0 / false, angles in
+//                                        # [-360, 360] as radar.mount.*); absent -> the
 //                                        # configuration's mount is used (sensor 0)
 //   radar_mounts:                        # optional, instead of radar_mount: the true mount of
 //     - {y: 0.1, yaw_deg: 90}            # every radar on the body, in sensor_index order; the
