@@ -36,6 +36,7 @@ set(USB_KIT support/usb_kit/kit_model.cpp support/usb_kit/synth_sweep.cpp suppor
             support/usb_kit/umockdev_usbdevfs.cpp)
 
 # radar_io
+radar_add_test(test_radar_config SOURCES radar_io/config/test_config_engine.cpp LIBS radar_config)
 radar_add_test(test_radar_signal SOURCES radar_io/signal/test_echo_decoder.cpp LIBS radar_signal)
 radar_add_test(test_radar_signal_with_sources  # both range transforms on simulated echoes, peaks by doppler's fit
   SOURCES radar_io/signal/test_range_fft.cpp
@@ -86,7 +87,7 @@ radar_add_test(test_cone_projection
   LIBS cone_projection)
 
 # octo_server
-radar_add_test(test_octo_map SOURCES octo_server/map/test_slice.cpp LIBS octo_map)
+radar_add_test(test_octo_map SOURCES octo_server/map/test_slice.cpp octo_server/map/test_map_options.cpp LIBS octo_map)
 radar_add_test(test_octo_export
   SOURCES octo_server/export/test_exports.cpp octo_server/export/test_hit_views.cpp
   LIBS octo_export ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} yaml-cpp)
