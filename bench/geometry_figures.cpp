@@ -39,7 +39,8 @@ double ring3d_updates_per_s() {
   long updates = 0, calls = 0;
   std::size_t i = 0;
   const double s = seconds_per_call([&] {
-    updates += static_cast<long>(project_ring3d(detections[i++ % detections.size()], options, kResolution_m).voxels.size());
+    updates +=
+        static_cast<long>(project_ring3d(detections[i++ % detections.size()], options, kResolution_m).voxels.size());
     ++calls;
   });
   return static_cast<double>(updates) / static_cast<double>(calls) / s;
@@ -51,23 +52,26 @@ double free_space_updates_per_s() {
   const ProjectionOptions options;
   const RadarParams radar;
   const int n_bins = radar.n_range_bins();
-  const FreeSpaceStencil stencil =
-      build_free_space_stencil(FreeSpaceShape::Shell3d, kResolution_m, radar.range_resolution_m(), n_bins, 0.30,
-                               options.fov_azimuth_deg, options.fov_elevation_deg, options.free_space_shell_step_voxels);
+  const FreeSpaceStencil stencil = build_free_space_stencil(
+      FreeSpaceShape::Shell3d, kResolution_m, radar.range_resolution_m(), n_bins, 0.30, options.fov_azimuth_deg,
+      options.fov_elevation_deg, options.free_space_shell_step_voxels);
   std::vector<Peak> peaks(4);
   for (std::size_t k = 0; k < peaks.size(); ++k) {
     peaks[k].range_m = 0.7 + 0.8 * static_cast<double>(k);
     peaks[k].fwhm_m = 0.04;
   }
-  const std::vector<bool> occupied = occupied_bins(peaks, n_bins, radar.range_resolution_m(), options.free_space_peak_margin_m);
+  const std::vector<bool> occupied =
+      occupied_bins(peaks, n_bins, radar.range_resolution_m(), options.free_space_peak_margin_m);
   long updates = 0, calls = 0;
-  const double s = seconds_per_call([&] {
-    Iso3 T = Iso3::Identity();  // the radar moves 2 cm per scan, so the grid alignment varies
-    T.translation() = Vec3(0.02 * static_cast<double>(calls % 50), 0.0, 1.5);
-    T.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
-    updates += static_cast<long>(free_space_misses(stencil, T, occupied, options.free_space_weight).size());
-    ++calls;
-  }, 1);
+  const double s = seconds_per_call(
+      [&] {
+        Iso3 T = Iso3::Identity();  // the radar moves 2 cm per scan, so the grid alignment varies
+        T.translation() = Vec3(0.02 * static_cast<double>(calls % 50), 0.0, 1.5);
+        T.linear() = Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix();
+        updates += static_cast<long>(free_space_misses(stencil, T, occupied, options.free_space_weight).size());
+        ++calls;
+      },
+      1);
   return static_cast<double>(updates) / static_cast<double>(calls) / s;
 }
 

@@ -39,9 +39,9 @@
 namespace omni::bench {
 namespace {
 
-constexpr std::size_t kFrames = 4000;  // 2 s of sweeps at 2000/s
-constexpr double kMaxRateSpeed = 10.0;    // live_cpu_sweeps_per_s_at_10x streams at 10x real time
-constexpr double kOneCoreOffer = 20.0;    // live_max_sweeps_per_s offers 20x
+constexpr std::size_t kFrames = 4000;   // 2 s of sweeps at 2000/s
+constexpr double kMaxRateSpeed = 10.0;  // live_cpu_sweeps_per_s_at_10x streams at 10x real time
+constexpr double kOneCoreOffer = 20.0;  // live_max_sweeps_per_s offers 20x
 const std::vector<std::string> kFastSweeps = {"radar.t_sweep_s=0.0005", "sim.sweep_period_s=0.0005",
                                               "live.queue_frames=4096"};
 
@@ -134,12 +134,14 @@ std::pair<MapperStatus, double> run_raw_link(double speed, bool one_core = false
   if (one_core) {
     // The server's threads (started from here on) inherit the main thread's CPU; the sender
     // takes the next CPU when there is one.
-    if (sched_getaffinity(0, sizeof all_cpus, &all_cpus) != 0) throw std::runtime_error("live figures: sched_getaffinity");
+    if (sched_getaffinity(0, sizeof all_cpus, &all_cpus) != 0)
+      throw std::runtime_error("live figures: sched_getaffinity");
     int picked = 0;
     for (int c = 0; c < CPU_SETSIZE && picked < 2; ++c)
       if (CPU_ISSET(c, &all_cpus)) CPU_SET(c, picked++ == 0 ? &server_cpu : &sender_cpu);
     if (picked < 2) sender_cpu = server_cpu;
-    if (sched_setaffinity(0, sizeof server_cpu, &server_cpu) != 0) throw std::runtime_error("live figures: sched_setaffinity");
+    if (sched_setaffinity(0, sizeof server_cpu, &server_cpu) != 0)
+      throw std::runtime_error("live figures: sched_setaffinity");
     config.live.queue_frames = LiveOptions{}.queue_frames;
   }
   config.source_uri = "tcp:127.0.0.1:" + std::to_string(net::local_port(listener));
@@ -193,7 +195,8 @@ class MemorySource : public Source {
   MemorySource(const std::vector<Frame>& frames, double speed) : frames_(frames), speed_(speed) {}
   std::optional<Frame> next() override {
     if (i_ >= frames_.size()) return std::nullopt;
-    std::this_thread::sleep_until(t0_ + std::chrono::duration<double>((frames_[i_].stamp_s - frames_[0].stamp_s) / speed_));
+    std::this_thread::sleep_until(t0_ +
+                                  std::chrono::duration<double>((frames_[i_].stamp_s - frames_[0].stamp_s) / speed_));
     return frames_[i_++];
   }
   double data_seconds() const override { return 0.0; }
@@ -208,9 +211,13 @@ class MemorySource : public Source {
 
 }  // namespace
 
-double live_latency_p50_ms() { return realtime_latency().p50_ms; }
+double live_latency_p50_ms() {
+  return realtime_latency().p50_ms;
+}
 
-double live_latency_p99_ms() { return realtime_latency().p99_ms; }
+double live_latency_p99_ms() {
+  return realtime_latency().p99_ms;
+}
 
 double live_cpu_sweeps_per_s_at_10x() {
   double best = 0.0;
@@ -235,8 +242,10 @@ double live_mapping_only_sweeps_per_s() {
   std::vector<Frame> frames;
   auto sim = open_source(config.source_uri, config);
   while (frames.size() < kFrames)
-    if (auto f = sim->next()) frames.push_back(std::move(*f));
-    else throw std::logic_error("live figures: the scene is too short");
+    if (auto f = sim->next())
+      frames.push_back(std::move(*f));
+    else
+      throw std::logic_error("live figures: the scene is too short");
   double best = 0.0;
   for (int run = 0; run < 3; ++run) {
     MemorySource source(frames, kMaxRateSpeed);

@@ -49,7 +49,8 @@ std::vector<WeightedVoxel> arc_voxels(const Circle3& circle, const std::vector<A
   }
   const auto [e1, e2] = circle_basis(circle.normal);
   std::vector<double> crossings;
-  for (int k = 0; k < 3; ++k) plane_crossings(circle.centre[k], e1[k], e2[k], circle.radius, resolution_m, intervals, crossings);
+  for (int k = 0; k < 3; ++k)
+    plane_crossings(circle.centre[k], e1[k], e2[k], circle.radius, resolution_m, intervals, crossings);
   std::sort(crossings.begin(), crossings.end());
 
   std::vector<double> breaks;

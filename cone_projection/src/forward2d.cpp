@@ -31,8 +31,10 @@ std::optional<Forward2dResult> spread_forward2d(const Detection& d, PathSide sid
   if (arc_m > options.spread_max_arc_m) return std::nullopt;
   const int n = std::clamp(static_cast<int>(std::ceil(arc_m / kSpreadStepM)) + 1, 2, kMaxSpreadSamples);
   std::vector<int> sides;
-  if (side != PathSide::Unknown) sides.push_back(static_cast<int>(side));
-  else sides = {1, -1};
+  if (side != PathSide::Unknown)
+    sides.push_back(static_cast<int>(side));
+  else
+    sides = {1, -1};
   const double fov = options.fov_azimuth_deg * M_PI / 180.0;
   Forward2dResult result;
   result.spread = true;
@@ -89,8 +91,8 @@ Forward2dResult project_forward2d(const Detection& detection, PathSide side, con
   }
   for (const Side2dResult* r : {&left, &right}) {
     if (!r->p_world) continue;
-    const bool same_as_first =
-        !result.points.empty() && (result.points.front().p_world - *r->p_world).norm() < 1e-9 * (1.0 + detection.range_m);
+    const bool same_as_first = !result.points.empty() &&
+                               (result.points.front().p_world - *r->p_world).norm() < 1e-9 * (1.0 + detection.range_m);
     if (!same_as_first) result.points.push_back({*r->p_world, 1.0});
   }
   if (result.points.empty()) {

@@ -9,28 +9,68 @@ namespace omni {
 
 const OptionKeys<ProjectionOptions>& projection_option_keys() {
   static const OptionKeys<ProjectionOptions> table = {
-      keys::choice<ProjectionOptions, GeometryMode>("mode", OMNI_KEY_FIELD(mode), {kGeometryModes.begin(), kGeometryModes.end()}, "reprojection geometry"),
-      keys::number<ProjectionOptions>("fov_azimuth_deg", OMNI_KEY_FIELD(fov_azimuth_deg), key_range::left_open(0, 180), "half-angle of the azimuth field of view (deg)"),
-      keys::number<ProjectionOptions>("fov_elevation_deg", OMNI_KEY_FIELD(fov_elevation_deg), key_range::left_open(0, 90), "half-angle of the elevation field of view (deg)"),
-      keys::choice<ProjectionOptions, UnknownSide>("unknown_side", OMNI_KEY_FIELD(unknown_side), {{"split", UnknownSide::Split}, {"skip", UnknownSide::Skip}}, "forward2d: a detection (side_decision detection) or a track (side_decision track) whose side the DOA cannot tell"),
-      keys::number<ProjectionOptions>("side_min_separation_deg", OMNI_KEY_FIELD(side_min_separation_deg), key_range::closed(0, 90), "forward2d, side_decision detection: DOA margin between the mirror candidates (deg)"),
-      keys::choice<ProjectionOptions, SideDecision>("side_decision", OMNI_KEY_FIELD(side_decision), {{"track", SideDecision::Track}, {"detection", SideDecision::Detection}}, "forward2d: the side is decided per track from its accumulated DOA (its detections wait), or per detection"),
-      keys::number<ProjectionOptions>("side_decision_llr", OMNI_KEY_FIELD(side_decision_llr), key_range::closed(0.1, 1000), "forward2d, side_decision track: log-likelihood ratio of left over right that decides a track"),
-      keys::number<ProjectionOptions>("undecided_split_max_offset_m", OMNI_KEY_FIELD(undecided_split_max_offset_m), key_range::closed(0, 10), "forward2d, side_decision track, unknown_side split: a track that never decided is split only within this of the path line, skipped farther out (m)"),
-      keys::number<ProjectionOptions>("side_doa_sigma_deg", OMNI_KEY_FIELD(side_doa_sigma_deg), key_range::closed(0, 45), "forward2d, side_decision track: bearing error added to the DOA's phase noise (deg)"),
-      keys::number<ProjectionOptions>("spread_max_arc_m", OMNI_KEY_FIELD(spread_max_arc_m), key_range::closed(0, 10), "forward2d: a detection over max_cross_range_sigma_m is spread over its possible arc when that is at most this long (m; 0 = rejected)"),
-      keys::number<ProjectionOptions>("max_cross_range_sigma_m", OMNI_KEY_FIELD(max_cross_range_sigma_m), key_range::closed(0, 10), "largest cross-range standard error R sigma(v_D/v_R) / sin(alpha) still mapped (m; 0 = off)"),
-      keys::number<ProjectionOptions>("doa_tolerance_deg", OMNI_KEY_FIELD(doa_tolerance_deg), key_range::closed(0, 90), "ring3d / two_sensor3d: measured DOA +- this narrows the arc or gates candidates (deg)"),
-      keys::number<ProjectionOptions>("two_sensor_gap_m", OMNI_KEY_FIELD(two_sensor_gap_m), key_range::left_open(0, 1), "two_sensor3d: largest gap between the two radars' circles that still meets (m)"),
-      keys::flag<ProjectionOptions>("ground_constraint", OMNI_KEY_FIELD(ground_constraint), "two_sensor3d: drop intersections below geometry.ground_z_m"),
-      keys::number<ProjectionOptions>("ground_z_m", OMNI_KEY_FIELD(ground_z_m), key_range::any(), "two_sensor3d: height of the ground in the world frame (m)"),
-      keys::flag<ProjectionOptions>("free_space", OMNI_KEY_FIELD(free_space), "map range bins without a peak as free space on their arc (2D) or shell (3D)"),
-      keys::choice<ProjectionOptions, FreeSpaceExtent>("free_space_extent", OMNI_KEY_FIELD(free_space_extent), {{"first_peak", FreeSpaceExtent::FirstPeak}, {"all_bins", FreeSpaceExtent::AllBins}}, "free space: bins nearer than the first echo (first_peak) or every empty bin (all_bins)"),
-      keys::number<ProjectionOptions>("free_space_fov_scale", OMNI_KEY_FIELD(free_space_fov_scale), key_range::left_open(0, 1), "free space only inside this fraction of the FOV half-angles"),
-      keys::number<ProjectionOptions>("free_space_weight", OMNI_KEY_FIELD(free_space_weight), key_range::left_open(0, 1), "weight of one free-space miss update of a voxel per line"),
-      keys::number<ProjectionOptions>("free_space_peak_margin_m", OMNI_KEY_FIELD(free_space_peak_margin_m), key_range::closed(0, 1), "bins within a peak's FWHM / 2 + this are not free (m)"),
-      keys::number<ProjectionOptions>("free_space_arc_step_voxels", OMNI_KEY_FIELD(free_space_arc_step_voxels), key_range::closed(0.05, 10), "2D free space: sample spacing along the arc (voxels)"),
-      keys::number<ProjectionOptions>("free_space_shell_step_voxels", OMNI_KEY_FIELD(free_space_shell_step_voxels), key_range::closed(0.05, 20), "3D free space: sample spacing on the shell (voxels)"),
+      keys::choice<ProjectionOptions, GeometryMode>(
+          "mode", OMNI_KEY_FIELD(mode), {kGeometryModes.begin(), kGeometryModes.end()}, "reprojection geometry"),
+      keys::number<ProjectionOptions>("fov_azimuth_deg", OMNI_KEY_FIELD(fov_azimuth_deg), key_range::left_open(0, 180),
+                                      "half-angle of the azimuth field of view (deg)"),
+      keys::number<ProjectionOptions>("fov_elevation_deg", OMNI_KEY_FIELD(fov_elevation_deg),
+                                      key_range::left_open(0, 90), "half-angle of the elevation field of view (deg)"),
+      keys::choice<ProjectionOptions, UnknownSide>("unknown_side", OMNI_KEY_FIELD(unknown_side),
+                                                   {{"split", UnknownSide::Split}, {"skip", UnknownSide::Skip}},
+                                                   "forward2d: a detection (side_decision detection) or a track "
+                                                   "(side_decision track) whose side the DOA cannot tell"),
+      keys::number<ProjectionOptions>(
+          "side_min_separation_deg", OMNI_KEY_FIELD(side_min_separation_deg), key_range::closed(0, 90),
+          "forward2d, side_decision detection: DOA margin between the mirror candidates (deg)"),
+      keys::choice<ProjectionOptions, SideDecision>(
+          "side_decision", OMNI_KEY_FIELD(side_decision),
+          {{"track", SideDecision::Track}, {"detection", SideDecision::Detection}},
+          "forward2d: the side is decided per track from its accumulated DOA (its detections wait), or per detection"),
+      keys::number<ProjectionOptions>(
+          "side_decision_llr", OMNI_KEY_FIELD(side_decision_llr), key_range::closed(0.1, 1000),
+          "forward2d, side_decision track: log-likelihood ratio of left over right that decides a track"),
+      keys::number<ProjectionOptions>("undecided_split_max_offset_m", OMNI_KEY_FIELD(undecided_split_max_offset_m),
+                                      key_range::closed(0, 10),
+                                      "forward2d, side_decision track, unknown_side split: a track that never decided "
+                                      "is split only within this of the path line, skipped farther out (m)"),
+      keys::number<ProjectionOptions>(
+          "side_doa_sigma_deg", OMNI_KEY_FIELD(side_doa_sigma_deg), key_range::closed(0, 45),
+          "forward2d, side_decision track: bearing error added to the DOA's phase noise (deg)"),
+      keys::number<ProjectionOptions>("spread_max_arc_m", OMNI_KEY_FIELD(spread_max_arc_m), key_range::closed(0, 10),
+                                      "forward2d: a detection over max_cross_range_sigma_m is spread over its possible "
+                                      "arc when that is at most this long (m; 0 = rejected)"),
+      keys::number<ProjectionOptions>(
+          "max_cross_range_sigma_m", OMNI_KEY_FIELD(max_cross_range_sigma_m), key_range::closed(0, 10),
+          "largest cross-range standard error R sigma(v_D/v_R) / sin(alpha) still mapped (m; 0 = off)"),
+      keys::number<ProjectionOptions>(
+          "doa_tolerance_deg", OMNI_KEY_FIELD(doa_tolerance_deg), key_range::closed(0, 90),
+          "ring3d / two_sensor3d: measured DOA +- this narrows the arc or gates candidates (deg)"),
+      keys::number<ProjectionOptions>("two_sensor_gap_m", OMNI_KEY_FIELD(two_sensor_gap_m), key_range::left_open(0, 1),
+                                      "two_sensor3d: largest gap between the two radars' circles that still meets (m)"),
+      keys::flag<ProjectionOptions>("ground_constraint", OMNI_KEY_FIELD(ground_constraint),
+                                    "two_sensor3d: drop intersections below geometry.ground_z_m"),
+      keys::number<ProjectionOptions>("ground_z_m", OMNI_KEY_FIELD(ground_z_m), key_range::any(),
+                                      "two_sensor3d: height of the ground in the world frame (m)"),
+      keys::flag<ProjectionOptions>("free_space", OMNI_KEY_FIELD(free_space),
+                                    "map range bins without a peak as free space on their arc (2D) or shell (3D)"),
+      keys::choice<ProjectionOptions, FreeSpaceExtent>(
+          "free_space_extent", OMNI_KEY_FIELD(free_space_extent),
+          {{"first_peak", FreeSpaceExtent::FirstPeak}, {"all_bins", FreeSpaceExtent::AllBins}},
+          "free space: bins nearer than the first echo (first_peak) or every empty bin (all_bins)"),
+      keys::number<ProjectionOptions>("free_space_fov_scale", OMNI_KEY_FIELD(free_space_fov_scale),
+                                      key_range::left_open(0, 1),
+                                      "free space only inside this fraction of the FOV half-angles"),
+      keys::number<ProjectionOptions>("free_space_weight", OMNI_KEY_FIELD(free_space_weight),
+                                      key_range::left_open(0, 1),
+                                      "weight of one free-space miss update of a voxel per line"),
+      keys::number<ProjectionOptions>("free_space_peak_margin_m", OMNI_KEY_FIELD(free_space_peak_margin_m),
+                                      key_range::closed(0, 1), "bins within a peak's FWHM / 2 + this are not free (m)"),
+      keys::number<ProjectionOptions>("free_space_arc_step_voxels", OMNI_KEY_FIELD(free_space_arc_step_voxels),
+                                      key_range::closed(0.05, 10),
+                                      "2D free space: sample spacing along the arc (voxels)"),
+      keys::number<ProjectionOptions>("free_space_shell_step_voxels", OMNI_KEY_FIELD(free_space_shell_step_voxels),
+                                      key_range::closed(0.05, 20),
+                                      "3D free space: sample spacing on the shell (voxels)"),
   };
   return table;
 }
@@ -40,6 +80,8 @@ const OptionRules<ProjectionOptions>& projection_option_rules() {
   return rules;
 }
 
-void validate(const ProjectionOptions& options) { keys::check_options(options, projection_option_keys(), projection_option_rules(), "geometry."); }
+void validate(const ProjectionOptions& options) {
+  keys::check_options(options, projection_option_keys(), projection_option_rules(), "geometry.");
+}
 
 }  // namespace omni

@@ -33,7 +33,9 @@ TrigPoly2 weighted_square(const SensorSinusoid& d, const Vec3& w) {
 }
 
 // n . d(phi) as a trig polynomial of degree 1.
-TrigPoly2 linear(const SensorSinusoid& d, const Vec3& n) { return {n.dot(d.a), n.dot(d.b), n.dot(d.c), 0.0, 0.0}; }
+TrigPoly2 linear(const SensorSinusoid& d, const Vec3& n) {
+  return {n.dot(d.a), n.dot(d.b), n.dot(d.c), 0.0, 0.0};
+}
 
 // Angles where d(phi) may cross a boundary of the window.
 std::vector<double> window_breakpoints(const SensorSinusoid& d, const SensorWindow& window) {
@@ -66,7 +68,8 @@ std::vector<double> window_breakpoints(const SensorSinusoid& d, const SensorWind
 
 Circle3 ring_circle(const Detection& detection) {
   const double v_norm = detection.v_dir_world.norm();
-  if (!(v_norm > 1e-9)) throw std::invalid_argument("ring_circle: detection has no direction of travel (v_dir_world = 0)");
+  if (!(v_norm > 1e-9))
+    throw std::invalid_argument("ring_circle: detection has no direction of travel (v_dir_world = 0)");
   const Vec3 v = detection.v_dir_world / v_norm;
   const double alpha = std::acos(std::clamp(detection.ratio, -1.0, 1.0));
   return {detection.p_world_radar + detection.range_m * std::cos(alpha) * v, v, detection.range_m * std::sin(alpha)};
@@ -104,8 +107,8 @@ std::vector<AngleInterval> clip_arc(const Circle3& circle, const Iso3& T_world_r
   return out;
 }
 
-std::vector<AngleInterval> clip_arc_to_fov(const Circle3& circle, const Iso3& T_world_radar,
-                                           double fov_azimuth_deg, double fov_elevation_deg) {
+std::vector<AngleInterval> clip_arc_to_fov(const Circle3& circle, const Iso3& T_world_radar, double fov_azimuth_deg,
+                                           double fov_elevation_deg) {
   return clip_arc(circle, T_world_radar, fov_window(fov_azimuth_deg, fov_elevation_deg));
 }
 
@@ -113,7 +116,8 @@ Ring3dResult project_ring3d(const Detection& detection, const ProjectionOptions&
                             std::optional<double> azimuth_doa_rad, std::optional<double> elevation_doa_rad) {
   Ring3dResult result;
   if (options.max_cross_range_sigma_m > 0.0 &&
-      cross_range_sigma_m(detection.range_m, detection.ratio, detection.ratio_sigma) > options.max_cross_range_sigma_m) {
+      cross_range_sigma_m(detection.range_m, detection.ratio, detection.ratio_sigma) >
+          options.max_cross_range_sigma_m) {
     result.reject = ProjectionReject::Uncertain;
     return result;
   }

@@ -38,7 +38,9 @@ double azimuth_of(const Vec3& d_radar) {
   return std::atan2(d_radar.y(), d_radar.x());
 }
 
-double elevation_of(const Vec3& d_radar) { return std::atan2(d_radar.z(), d_radar.head<2>().norm()); }
+double elevation_of(const Vec3& d_radar) {
+  return std::atan2(d_radar.z(), d_radar.head<2>().norm());
+}
 
 bool in_window(const Vec3& d_radar, const SensorWindow& window) {
   const double el = elevation_of(d_radar);

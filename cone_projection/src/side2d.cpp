@@ -19,8 +19,7 @@ std::optional<Vec3> horizontal_unit(const Vec3& v) {
 
 }  // namespace
 
-int looking_side(const Vec3& v_dir_world, const Eigen::Quaterniond& q_world_radar,
-                 double min_side_angle_deg) {
+int looking_side(const Vec3& v_dir_world, const Eigen::Quaterniond& q_world_radar, double min_side_angle_deg) {
   const auto v = horizontal_unit(v_dir_world);
   const auto b = horizontal_unit(q_world_radar * Vec3::UnitX());
   if (!v || !b) return 0;
@@ -39,7 +38,8 @@ double cross_range_sigma_m(double range_m, double ratio, double ratio_sigma) {
 Side2dResult project_planar(const Detection& detection, int side, const ProjectionOptions& options) {
   Side2dResult result;
   if (options.max_cross_range_sigma_m > 0.0 &&
-      cross_range_sigma_m(detection.range_m, detection.ratio, detection.ratio_sigma) > options.max_cross_range_sigma_m) {
+      cross_range_sigma_m(detection.range_m, detection.ratio, detection.ratio_sigma) >
+          options.max_cross_range_sigma_m) {
     result.reject = ProjectionReject::Uncertain;
     return result;
   }

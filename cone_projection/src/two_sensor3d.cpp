@@ -16,7 +16,9 @@ Vec3 in_sensor_frame(const Vec3& p_world, const Detection& d) {
   return d.q_world_radar.normalized().conjugate() * (p_world - d.p_world_radar);
 }
 
-double angle_difference(double x, double y) { return std::abs(std::remainder(x - y, 2.0 * M_PI)); }
+double angle_difference(double x, double y) {
+  return std::abs(std::remainder(x - y, 2.0 * M_PI));
+}
 
 // True when no given DOA angle differs from the candidate's by more than tolerance_rad.
 bool doa_agrees(const Vec3& d_radar, const DoaObservation& doa, double tolerance_rad) {
@@ -46,9 +48,8 @@ TwoSensorResult intersect_two_sensors(const Detection& a, const Detection& b, co
     return result;
   }
   const SensorWindow fov = fov_window(options.fov_azimuth_deg, options.fov_elevation_deg);
-  filter(candidates, TwoSensorReject::OutsideFov, result.reject, [&](const Vec3& p) {
-    return in_window(in_sensor_frame(p, a), fov) && in_window(in_sensor_frame(p, b), fov);
-  });
+  filter(candidates, TwoSensorReject::OutsideFov, result.reject,
+         [&](const Vec3& p) { return in_window(in_sensor_frame(p, a), fov) && in_window(in_sensor_frame(p, b), fov); });
   if (options.ground_constraint) {
     filter(candidates, TwoSensorReject::BelowGround, result.reject,
            [&](const Vec3& p) { return p.z() >= options.ground_z_m - options.two_sensor_gap_m; });

@@ -12,11 +12,13 @@ constexpr float kTinyMagnitude = 1e-12f;
 // the Doppler shift with opposite signs, so their sum is centred on the true range.
 // |z| as sqrt(re^2 + im^2): range-profile values are volts, far from overflow, and this is
 // several times cheaper than std::abs's hypot.
-inline float magnitude(const cfloat& z) { return std::sqrt(z.real() * z.real() + z.imag() * z.imag()); }
+inline float magnitude(const cfloat& z) {
+  return std::sqrt(z.real() * z.real() + z.imag() * z.imag());
+}
 
 float sweep_magnitude(const RangeProfile& p, int k) {
-  return 0.25f * (magnitude(p.rx1_up[k]) + magnitude(p.rx2_up[k]) + magnitude(p.rx1_down[k]) +
-                  magnitude(p.rx2_down[k]));
+  return 0.25f *
+         (magnitude(p.rx1_up[k]) + magnitude(p.rx2_up[k]) + magnitude(p.rx1_down[k]) + magnitude(p.rx2_down[k]));
 }
 
 }  // namespace
@@ -63,8 +65,7 @@ double mean_of(MeanKind kind, const std::vector<float>& values, std::vector<floa
 
 SweepBinner::SweepBinner(const DopplerOptions& options) : options_(options) {}
 
-std::optional<RangeLine> SweepBinner::push(double stamp_s, const Iso3& T_world_radar,
-                                           const RangeProfile& profile) {
+std::optional<RangeLine> SweepBinner::push(double stamp_s, const Iso3& T_world_radar, const RangeProfile& profile) {
   const Vec3 p = T_world_radar.translation();
   if (last_p_) mileage_m_ += (p - *last_p_).norm();
   last_p_ = p;
@@ -72,20 +73,19 @@ std::optional<RangeLine> SweepBinner::push(double stamp_s, const Iso3& T_world_r
   // Bins are fixed stretches of mileage [i d, (i+1) d): the first sweep of a new stretch (or a
   // profile of another length, or a full bin) closes the open bin.
   constexpr double kTravelEpsilon_m = 1e-9;  // float round-off of summed steps
-  const auto bin_index = static_cast<long>(
-      std::floor((mileage_m_ + kTravelEpsilon_m) / options_.accumulation_distance_m));
+  const auto bin_index =
+      static_cast<long>(std::floor((mileage_m_ + kTravelEpsilon_m) / options_.accumulation_distance_m));
   const int n_bins = profile.size();
   std::optional<RangeLine> finished;
-  if (n_ > 0 && (bin_index != bin_index_ || static_cast<int>(cross_sum_.size()) != n_bins ||
-                 n_ >= kMaxSweepsPerBin)) {
+  if (n_ > 0 && (bin_index != bin_index_ || static_cast<int>(cross_sum_.size()) != n_bins || n_ >= kMaxSweepsPerBin)) {
     finished = finish_bin();
   }
   if (n_ == 0) {
     bin_index_ = bin_index;
     bin_m_ = profile.bin_m;
     cross_sum_.assign(static_cast<std::size_t>(n_bins), cfloat{});
-    cross_el_sum_.assign(profile.rx3_up.size() == static_cast<std::size_t>(n_bins) ? static_cast<std::size_t>(n_bins) : 0u,
-                         cfloat{});
+    cross_el_sum_.assign(
+        profile.rx3_up.size() == static_cast<std::size_t>(n_bins) ? static_cast<std::size_t>(n_bins) : 0u, cfloat{});
     magnitudes_.clear();
   }
   // A bin mixing sweeps with and without Rx3 keeps no elevation.

@@ -53,7 +53,8 @@ std::vector<float> cfar_thresholds(const std::vector<float>& magnitude, int firs
       for (double p : window) noise_power += p;
       noise_power /= static_cast<double>(window.size());
     } else {
-      const auto rank = window.begin() + std::min<std::ptrdiff_t>(k - 1, static_cast<std::ptrdiff_t>(window.size()) - 1);
+      const auto rank =
+          window.begin() + std::min<std::ptrdiff_t>(k - 1, static_cast<std::ptrdiff_t>(window.size()) - 1);
       std::nth_element(window.begin(), rank, window.end());
       noise_power = *rank;
     }

@@ -11,8 +11,8 @@ double sweep_noise_floor(const RangeProfile& profile, int first_bin) {
   // the floor. (The median of a root is the root of the median: one root per sweep.)
   thread_local std::vector<float> values;
   values.clear();
-  const std::size_t n = std::min({profile.rx1_up.size(), profile.rx2_up.size(), profile.rx1_down.size(),
-                                  profile.rx2_down.size()});
+  const std::size_t n =
+      std::min({profile.rx1_up.size(), profile.rx2_up.size(), profile.rx1_down.size(), profile.rx2_down.size()});
   for (std::size_t k = static_cast<std::size_t>(std::max(0, first_bin)); k < n; ++k)
     values.push_back(0.25f * (std::norm(profile.rx1_up[k]) + std::norm(profile.rx2_up[k]) +
                               std::norm(profile.rx1_down[k]) + std::norm(profile.rx2_down[k])));

@@ -69,8 +69,8 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
     return;
   }
   if (d.snr_db >= options_.doa_min_snr_db) {
-    d.doa_theta_rad = doa_theta(doa.cross, doa.cross_abs, radar_.wavelength_m(), radar_.rx_spacing_m,
-                                options_.doa_min_coherence);
+    d.doa_theta_rad =
+        doa_theta(doa.cross, doa.cross_abs, radar_.wavelength_m(), radar_.rx_spacing_m, options_.doa_min_coherence);
     d.doa_coherence = doa.cross_abs > 0.0 ? std::abs(doa.cross) / doa.cross_abs : 0.0;
     d.doa_elevation_rad = doa_theta(doa.cross_el, doa.cross_el_abs, radar_.wavelength_m(), radar_.rx_spacing_m,
                                     options_.doa_min_coherence);

@@ -35,7 +35,8 @@ std::vector<Peak> find_peaks(const RangeLine& line, const DopplerOptions& option
   if (options.range_compensation.enabled) {
     compensated.resize(line.magnitude.size());
     for (std::size_t k = 0; k < compensated.size(); ++k)
-      compensated[k] = static_cast<float>(line.magnitude[k] * options.range_compensation.factor(static_cast<double>(k) * line.bin_m));
+      compensated[k] = static_cast<float>(line.magnitude[k] *
+                                          options.range_compensation.factor(static_cast<double>(k) * line.bin_m));
     source = &compensated;
   }
   const auto& m = *source;
@@ -52,7 +53,8 @@ std::vector<Peak> find_peaks(const RangeLine& line, const DopplerOptions& option
     // The left neighbour may lie in the muted zone: it still shapes the fit, but a peak whose
     // maximum is the muted zone's edge slope is rejected by requiring a true local maximum.
     if (!(m[k] > m[k - 1] && m[k] >= m[k + 1])) continue;
-    const double local = options.threshold == ThresholdKind::Cfar ? cfar[static_cast<std::size_t>(k)] : median_threshold;
+    const double local =
+        options.threshold == ThresholdKind::Cfar ? cfar[static_cast<std::size_t>(k)] : median_threshold;
     if (m[k] < std::max(options.min_peak_height, local)) continue;
     const auto fit = fit_gaussian3(m[k - 1], m[k], m[k + 1]);
     Peak p;

@@ -22,8 +22,8 @@ struct Invocation {
   std::string config_file;
   AppConfig config;
   bool realtime = false;
-  std::string http;                  // --http HOST:PORT; empty: offline
-  std::filesystem::path gnuplot;     // --figures: the gnuplot found; empty: no figures
+  std::string http;               // --http HOST:PORT; empty: offline
+  std::filesystem::path gnuplot;  // --figures: the gnuplot found; empty: no figures
   std::unique_ptr<Source> source;
   std::unique_ptr<RadarMap> map;
   std::unique_ptr<BagWriter> record;  // --record; null: none

@@ -1,8 +1,8 @@
 // The live command: map while serving the map over HTTP, until SIGINT / SIGTERM; then save.
 // A failure at run time exits 1 (as offline), after the server saved what was mapped.
 
-#include <csignal>
 #include <spdlog/spdlog.h>
+#include <csignal>
 
 #include "command.hpp"
 #include "octo_server/live/run.hpp"

@@ -3,10 +3,10 @@
 //               [--figures] [--http HOST:PORT] [--resume PREFIX.ot] [--poses URI] [--record OUT.bag]
 // Exit status: 0 done, 2 bad usage or configuration, 1 failure at run time.
 
-#include <CLI/CLI.hpp>
-#include <csignal>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+#include <csignal>
 
 #include "command.hpp"
 #include "octo_server/config/loader.hpp"
@@ -38,8 +38,9 @@ int main(int argc, char** argv) {
       ->type_name("HOST:PORT");
   app.add_option("--resume", resume, "continue the map saved in PREFIX.ot (same map.resolution_m)")
       ->type_name("PREFIX.ot");
-  app.add_option("--poses", poses_uri, "pose input of a pose-less radar (usb): tcp:HOST:PORT or udp:HOST:PORT "
-                                       "(overrides source.poses)")
+  app.add_option("--poses", poses_uri,
+                 "pose input of a pose-less radar (usb): tcp:HOST:PORT or udp:HOST:PORT "
+                 "(overrides source.poses)")
       ->type_name("URI");
   app.add_option("--record", record_path,
                  "also record the run as a ROS bag in the thesis layout (radar echoes, /odom, /tf); needs raw "
@@ -85,11 +86,11 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    run.source = omni::open_source(run.config.source_uri, run.config,
-                                   [](const std::string& line) { spdlog::info("{}", line); });
+    run.source =
+        omni::open_source(run.config.source_uri, run.config, [](const std::string& line) { spdlog::info("{}", line); });
     if (!record_path.empty()) run.record = omni::start_recording(record_path, run.config, *run.source);
-    run.map = resume.empty() ? std::make_unique<omni::RadarMap>(run.config.map)
-                             : omni::load_map_ot(resume, run.config.map);
+    run.map =
+        resume.empty() ? std::make_unique<omni::RadarMap>(run.config.map) : omni::load_map_ot(resume, run.config.map);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -27,9 +27,11 @@ int write_outputs(const Invocation& run, RunResult& result, FigureRecorder* reco
   if (result.lidar) {
     try {
       export_lidar_comparison(*result.lidar, result.slice, config.map, config.out_prefix);
-      spdlog::info("wrote {}_lidar.pgm _lidar.yaml _overlay.png (radar occupied cells on lidar occupied {}, free {}, "
-                   "unknown {})", config.out_prefix, result.lidar->on_lidar_occupied, result.lidar->on_lidar_free,
-                   result.lidar->on_lidar_unknown);
+      spdlog::info(
+          "wrote {}_lidar.pgm _lidar.yaml _overlay.png (radar occupied cells on lidar occupied {}, free {}, "
+          "unknown {})",
+          config.out_prefix, result.lidar->on_lidar_occupied, result.lidar->on_lidar_free,
+          result.lidar->on_lidar_unknown);
     } catch (const std::exception& e) {
       spdlog::error("{}", e.what());
       status = 1;
@@ -51,8 +53,8 @@ int write_outputs(const Invocation& run, RunResult& result, FigureRecorder* reco
   }
   if (result.quality) {
     const auto& q = *result.quality;
-    spdlog::info("quality: precision {:.3f} recall {:.3f} f1 {:.3f} chamfer {:.3f} m", q.precision, q.recall,
-                 q.f1, q.chamfer_m);
+    spdlog::info("quality: precision {:.3f} recall {:.3f} f1 {:.3f} chamfer {:.3f} m", q.precision, q.recall, q.f1,
+                 q.chamfer_m);
   }
   return status;
 }
@@ -76,8 +78,8 @@ int run_offline_command(Invocation& run) {
   RunControls controls{run.realtime, run.stop, run.progress, run.config_file};
   std::unique_ptr<FigureRecorder> recorder;
   if (!run.gnuplot.empty()) {
-    recorder = std::make_unique<FigureRecorder>(
-        config, std::filesystem::path(config.out_prefix).filename().string(), run.source->describe());
+    recorder = std::make_unique<FigureRecorder>(config, std::filesystem::path(config.out_prefix).filename().string(),
+                                                run.source->describe());
     controls.observer = recorder.get();
   }
   RunResult result;

@@ -3,12 +3,12 @@
 // exit status of a command line that does not parse (0 for --help / --version, else 2), and the
 // stop flag SIGINT / SIGTERM raise.
 
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <optional>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
 #include <string>
 #include <vector>
 

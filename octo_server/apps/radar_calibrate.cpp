@@ -10,8 +10,8 @@
 
 #include "doppler/compensation.hpp"
 #include "doppler/reflector_fit.hpp"
-#include "octo_server/export/atomic_file.hpp"
 #include "octo_server/config/loader.hpp"
+#include "octo_server/export/atomic_file.hpp"
 #include "octo_server/run/source_factory.hpp"
 #include "program.hpp"
 
@@ -31,7 +31,9 @@ struct TurnSweep {
   double s_rx1, s_rx2;
 };
 
-double wrap(double a) { return std::remainder(a, 2.0 * M_PI); }
+double wrap(double a) {
+  return std::remainder(a, 2.0 * M_PI);
+}
 
 std::string table_yaml(const omni::AngleCompensation& t) {
   std::ostringstream out;
@@ -51,7 +53,8 @@ int main(int argc, char** argv) {
   std::string config_file, source_uri, range_text, out_file;
   int n_bins = 60;
   app.add_option("--config", config_file, "YAML configuration (mount, radar constants)")->required();
-  app.add_option("--source", source_uri, "recording or scene of the turn, e.g. sim:config/scenes/calibration_turn.yaml")->required();
+  app.add_option("--source", source_uri, "recording or scene of the turn, e.g. sim:config/scenes/calibration_turn.yaml")
+      ->required();
   app.add_option("--range", range_text, "range window holding the reflector, MIN:MAX in metres")->required();
   app.add_option("--bins", n_bins, "orientation bins over 360 deg")->check(CLI::Range(4, 3600));
   app.add_option("--out", out_file, "write the table here (YAML); default: standard output");
@@ -71,8 +74,8 @@ int main(int argc, char** argv) {
     std::vector<TurnSweep> sweeps;
     while (auto f = source->next()) {
       const int lo = static_cast<int>(std::floor(r_min / f->profile.bin_m));
-      const int hi = std::min(static_cast<int>(std::ceil(r_max / f->profile.bin_m)),
-                              static_cast<int>(f->profile.rx1_up.size()));
+      const int hi =
+          std::min(static_cast<int>(std::ceil(r_max / f->profile.bin_m)), static_cast<int>(f->profile.rx1_up.size()));
       if (hi <= lo) continue;
       const omni::Iso3 T = f->T_world_base * T_base_radar;
       const omni::Vec3 boresight = T.rotation() * omni::Vec3::UnitX();
@@ -112,9 +115,12 @@ int main(int argc, char** argv) {
       return 1;
     }
     const std::string yaml = table_yaml(table);
-    if (out_file.empty()) std::cout << yaml;
-    else omni::write_file_atomically(out_file, yaml);
-    std::cerr << "radar_calibrate: " << samples.size() << " sweeps, " << table.azimuth_deg.size() << " orientation bins\n";
+    if (out_file.empty())
+      std::cout << yaml;
+    else
+      omni::write_file_atomically(out_file, yaml);
+    std::cerr << "radar_calibrate: " << samples.size() << " sweeps, " << table.azimuth_deg.size()
+              << " orientation bins\n";
   } catch (const omni::ConfigError& e) {
     std::cerr << "radar_calibrate: " << e.what() << "\n";
     return 2;

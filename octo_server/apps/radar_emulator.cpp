@@ -38,8 +38,10 @@ int main(int argc, char** argv) {
   try {
     config = config_file.empty() ? omni::load_default_config(overrides) : omni::load_config(config_file, overrides);
     if (config.source_uri.empty())
-      throw std::invalid_argument("no source: give --source URI" + (config_file.empty() ? "" : " or source.uri in " + config_file));
-    if (config.source_uri.starts_with("tcp:")) throw std::invalid_argument("--source tcp: would stream a link into itself");
+      throw std::invalid_argument("no source: give --source URI" +
+                                  (config_file.empty() ? "" : " or source.uri in " + config_file));
+    if (config.source_uri.starts_with("tcp:"))
+      throw std::invalid_argument("--source tcp: would stream a link into itself");
     endpoint = omni::net::parse_endpoint(listen);
     source = omni::open_source(config.source_uri, config);
     listener = omni::net::listen_tcp(endpoint);
@@ -62,7 +64,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const omni::StreamerStats& s = streamer.stats();
-  spdlog::info("{}: {} frames in {} packets to {} client(s){}", omni::app::stop_flag() ? "stopped" : "stream ended", s.frames, s.packets,
-               s.clients, s.lost_clients ? " (" + std::to_string(s.lost_clients) + " lost)" : "");
+  spdlog::info("{}: {} frames in {} packets to {} client(s){}", omni::app::stop_flag() ? "stopped" : "stream ended",
+               s.frames, s.packets, s.clients, s.lost_clients ? " (" + std::to_string(s.lost_clients) + " lost)" : "");
   return 0;
 }

@@ -29,8 +29,7 @@ std::optional<Reflection> reflection_of(const SceneObject& obj, const Vec3& o_wo
       const double dist_m = to_center.norm();
       if (dist_m <= obj.radius_m) return std::nullopt;  // inside
       const Vec2 s_xy = obj.center_xy - obj.radius_m * to_center / dist_m;
-      return Reflection{Vec3(s_xy.x(), s_xy.y(), z),
-                        kCylinderEchoScale * std::sqrt(obj.radius_m) * reflectivity, 2};
+      return Reflection{Vec3(s_xy.x(), s_xy.y(), z), kCylinderEchoScale * std::sqrt(obj.radius_m) * reflectivity, 2};
     }
     case ObjectKind::Wall: {
       const Vec2 ab = obj.b_xy - obj.a_xy;
@@ -41,8 +40,8 @@ std::optional<Reflection> reflection_of(const SceneObject& obj, const Vec3& o_wo
       return Reflection{Vec3(foot.x(), foot.y(), z), kWallEchoScale_m * reflectivity, 1};
     }
     case ObjectKind::Point:
-      return Reflection{Vec3(obj.center_xy.x(), obj.center_xy.y(), obj.z_min_m),
-                        std::sqrt(obj.rcs_m2) * reflectivity, 2};
+      return Reflection{Vec3(obj.center_xy.x(), obj.center_xy.y(), obj.z_min_m), std::sqrt(obj.rcs_m2) * reflectivity,
+                        2};
   }
   return std::nullopt;
 }
@@ -55,9 +54,8 @@ double beam_gain(double azimuth_rad, double elevation_rad, const SimOptions& sim
   return std::pow(10.0, -3.0 / 20.0 * (ua * ua + ue * ue));
 }
 
-std::optional<Echo> object_echo(const SceneObject& object, const Iso3& T_world_radar,
-                                const Vec3& v_world_radar_mps, const RadarParams& params,
-                                const SimOptions& sim) {
+std::optional<Echo> object_echo(const SceneObject& object, const Iso3& T_world_radar, const Vec3& v_world_radar_mps,
+                                const RadarParams& params, const SimOptions& sim) {
   const Vec3 o_world = T_world_radar.translation();
   const std::optional<Reflection> refl = reflection_of(object, o_world);
   if (!refl) return std::nullopt;
@@ -70,8 +68,7 @@ std::optional<Echo> object_echo(const SceneObject& object, const Iso3& T_world_r
   echo.range_m = range_m;
   echo.azimuth_rad = std::atan2(q_radar.y(), q_radar.x());
   echo.elevation_rad = std::atan2(q_radar.z(), q_radar.head<2>().norm());
-  echo.amplitude_v = sim.echo_scale_v * refl->strength *
-                     beam_gain(echo.azimuth_rad, echo.elevation_rad, sim) /
+  echo.amplitude_v = sim.echo_scale_v * refl->strength * beam_gain(echo.azimuth_rad, echo.elevation_rad, sim) /
                      std::pow(range_m, refl->range_power);
   echo.closing_speed_mps = v_world_radar_mps.dot(los_world) / range_m;
   echo.surface_xy = refl->p_world.head<2>();
@@ -80,17 +77,14 @@ std::optional<Echo> object_echo(const SceneObject& object, const Iso3& T_world_r
 }
 
 std::vector<Echo> scene_echoes(const std::vector<SceneObject>& objects, const Iso3& T_world_radar,
-                               const Vec3& v_world_radar_mps, const RadarParams& params,
-                               const SimOptions& sim) {
+                               const Vec3& v_world_radar_mps, const RadarParams& params, const SimOptions& sim) {
   std::vector<Echo> echoes;
   const Vec3 o_world = T_world_radar.translation();
   for (std::size_t i = 0; i < objects.size(); ++i) {
-    std::optional<Echo> echo =
-        object_echo(objects[i], T_world_radar, v_world_radar_mps, params, sim);
+    std::optional<Echo> echo = object_echo(objects[i], T_world_radar, v_world_radar_mps, params, sim);
     if (!echo) continue;
     const Vec3 p_world(echo->surface_xy.x(), echo->surface_xy.y(), echo->surface_z_m);
-    const double transmission =
-        path_transmission(objects, static_cast<int>(i), o_world, p_world);
+    const double transmission = path_transmission(objects, static_cast<int>(i), o_world, p_world);
     if (transmission <= 0.0) continue;
     echo->object_index = static_cast<int>(i);
     echo->amplitude_v *= transmission;

@@ -20,15 +20,16 @@ constexpr std::array<NamedMaterial, 5> kMaterials{{
     {"plastic", -20.0, 1.0},
 }};
 
-double db_to_amplitude(double db) { return std::pow(10.0, db / 20.0); }
+double db_to_amplitude(double db) {
+  return std::pow(10.0, db / 20.0);
+}
 
 }  // namespace
 
 std::optional<Material> find_material(const std::string& name) {
   for (const NamedMaterial& m : kMaterials) {
     if (name == m.name) {
-      const double two_way = std::isinf(m.one_way_loss_db) ? 0.0
-                                                           : db_to_amplitude(-2.0 * m.one_way_loss_db);
+      const double two_way = std::isinf(m.one_way_loss_db) ? 0.0 : db_to_amplitude(-2.0 * m.one_way_loss_db);
       return Material{db_to_amplitude(m.reflect_db), two_way};
     }
   }

@@ -9,7 +9,9 @@
 namespace omni {
 namespace {
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross2(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 // Parameter t in (0, 1) along from -> to where the xy segment is inside the object (the middle
 // of the chord for discs), or nullopt when it misses.
@@ -43,8 +45,8 @@ std::optional<double> crossing_t(const SceneObject& obj, const Vec2& from, const
 
 }  // namespace
 
-double path_transmission(const std::vector<SceneObject>& objects, int skip_index,
-                         const Vec3& from_world, const Vec3& to_world) {
+double path_transmission(const std::vector<SceneObject>& objects, int skip_index, const Vec3& from_world,
+                         const Vec3& to_world) {
   double factor = 1.0;
   for (std::size_t i = 0; i < objects.size() && factor > 0.0; ++i) {
     if (static_cast<int>(i) == skip_index) continue;

@@ -11,13 +11,11 @@ void add_tone(std::vector<cfloat>& spectrum, double k_center, std::complex<doubl
   const int k_hi = std::min(n - 1, static_cast<int>(std::floor(k_center + kToneHalfWidthBins)));
   for (int k = k_lo; k <= k_hi; ++k) {
     const std::complex<double> v = amplitude_v * blackman_kernel(k - k_center);
-    spectrum[static_cast<std::size_t>(k)] += cfloat(static_cast<float>(v.real()),
-                                                    static_cast<float>(v.imag()));
+    spectrum[static_cast<std::size_t>(k)] += cfloat(static_cast<float>(v.real()), static_cast<float>(v.imag()));
   }
 }
 
-RangeProfile render_clean_profile(const std::vector<Echo>& echoes, const RadarParams& params,
-                                  const SimOptions& sim) {
+RangeProfile render_clean_profile(const std::vector<Echo>& echoes, const RadarParams& params, const SimOptions& sim) {
   RangeProfile profile;
   profile.bin_m = params.range_resolution_m();
   const auto n = static_cast<std::size_t>(params.n_range_bins());
@@ -31,8 +29,8 @@ RangeProfile render_clean_profile(const std::vector<Echo>& echoes, const RadarPa
   }
   const double lambda_m = params.wavelength_m();
   const double t_half_s = 0.5 * params.t_sweep_s;
-  const auto add_all = [&](double k_up, double k_down, std::complex<double> a1,
-                           std::complex<double> a2, std::complex<double> a3) {
+  const auto add_all = [&](double k_up, double k_down, std::complex<double> a1, std::complex<double> a2,
+                           std::complex<double> a3) {
     add_tone(profile.rx1_up, k_up, a1);
     add_tone(profile.rx2_up, k_up, a2);
     add_tone(profile.rx1_down, k_down, a1);
@@ -42,20 +40,16 @@ RangeProfile render_clean_profile(const std::vector<Echo>& echoes, const RadarPa
       add_tone(profile.rx3_down, k_down, a3);
     }
   };
-  const auto carrier = [&](double range_m) {
-    return std::polar(1.0, -4.0 * M_PI * range_m / lambda_m);
-  };
+  const auto carrier = [&](double range_m) { return std::polar(1.0, -4.0 * M_PI * range_m / lambda_m); };
   for (const Echo& e : echoes) {
     const double k_range = e.range_m / profile.bin_m;
     const double k_doppler = 2.0 * e.closing_speed_mps / lambda_m * t_half_s;  // f_D T_d
     const std::complex<double> a1 = e.amplitude_v * carrier(e.range_m);
     // Path differences d u_y and d u_z: the line of sight's direction cosines along +y and +z.
     const double u_y = std::sin(e.azimuth_rad) * std::cos(e.elevation_rad);
-    const std::complex<double> a2 =
-        a1 * std::polar(1.0, -2.0 * M_PI * params.rx_spacing_m * u_y / lambda_m);
+    const std::complex<double> a2 = a1 * std::polar(1.0, -2.0 * M_PI * params.rx_spacing_m * u_y / lambda_m);
     const std::complex<double> a3 =
-        a1 * std::polar(1.0, -2.0 * M_PI * params.rx_spacing_m * std::sin(e.elevation_rad) /
-                                 lambda_m);
+        a1 * std::polar(1.0, -2.0 * M_PI * params.rx_spacing_m * std::sin(e.elevation_rad) / lambda_m);
     add_all(k_range - k_doppler, k_range + k_doppler, a1, a2, a3);
   }
   const std::complex<double> crosstalk(sim.crosstalk_v, 0.0);
@@ -70,8 +64,8 @@ void add_noise(RangeProfile& profile, double noise_v, std::mt19937_64& rng) {
   if (noise_v <= 0.0) return;
   std::normal_distribution<float> gauss(0.0f, static_cast<float>(noise_v / std::sqrt(2.0)));
   // Rx3 last, so that two-receiver profiles draw exactly the same numbers as before it existed.
-  for (auto* v : {&profile.rx1_up, &profile.rx2_up, &profile.rx1_down, &profile.rx2_down,
-                  &profile.rx3_up, &profile.rx3_down}) {
+  for (auto* v :
+       {&profile.rx1_up, &profile.rx2_up, &profile.rx1_down, &profile.rx2_down, &profile.rx3_up, &profile.rx3_down}) {
     for (cfloat& bin : *v) {
       const float re = gauss(rng);  // two statements: argument order would be unspecified
       const float im = gauss(rng);

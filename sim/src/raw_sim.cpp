@@ -11,7 +11,7 @@ namespace omni {
 namespace {
 
 constexpr float kMid_v = 1.2f, kHalfScale_v = 2.4f;  // ADC full scale [-1.2, 3.6] V
-constexpr float kS1Limit = 8.0f, kS2Limit = 16.0f;    // integrator clamps (overload recovery)
+constexpr float kS1Limit = 8.0f, kS2Limit = 16.0f;   // integrator clamps (overload recovery)
 
 }  // namespace
 
@@ -76,7 +76,8 @@ void RawEchoRenderer::half(const std::vector<Tone>& tones, long first_sample, st
   for (long n0 = 0; n0 < n_half_; n0 += kPhasorBlock) {
     // Exact phasors at the block start; +2: the modulator's output lags its input by 2 samples.
     for (std::size_t t = 0; t < tones.size(); ++t) {
-      const double phase = 2.0 * M_PI * tones[t].freq_hz * (static_cast<double>(n0 + 2) - centre) / params_.sample_rate_hz;
+      const double phase =
+          2.0 * M_PI * tones[t].freq_hz * (static_cast<double>(n0 + 2) - centre) / params_.sample_rate_hz;
       const std::complex<double> rot = std::polar(1.0, phase);
       const std::complex<double> q1 = tones[t].a1 * rot, q2 = tones[t].a2 * rot;
       p1r[t] = static_cast<float>(q1.real());

@@ -17,14 +17,19 @@ OptionKey<SceneObject> material_key() {
   return keys::custom<SceneObject>(
       "material", "string",
       [](SceneObject& o, const std::string& name, const auto&) {
-        if (!find_material(name)) throw std::invalid_argument("unknown material '" + name + "' (known: " + material_names() + ")");
+        if (!find_material(name))
+          throw std::invalid_argument("unknown material '" + name + "' (known: " + material_names() + ")");
         o.material = name;
       },
       [](const SceneObject& o) { return o.material; }, "one of sim/materials.hpp (default metal)");
 }
 
-OptionKey<SceneObject> name_key() { return keys::text<SceneObject>("name", OMNI_KEY_FIELD(name), "default <type>_<index>"); }
-OptionKey<SceneObject> type_key() { return keys::required(keys::node<SceneObject>("type", "cylinder | bar | wall | point")); }
+OptionKey<SceneObject> name_key() {
+  return keys::text<SceneObject>("name", OMNI_KEY_FIELD(name), "default <type>_<index>");
+}
+OptionKey<SceneObject> type_key() {
+  return keys::required(keys::node<SceneObject>("type", "cylinder | bar | wall | point"));
+}
 
 // A point [x, y] into `member`.
 OptionKey<SceneObject> xy_key(std::string path, Vec2 TruthObject::*member, std::string help) {
@@ -42,7 +47,9 @@ OptionKey<SceneObject> xy_key(std::string path, Vec2 TruthObject::*member, std::
 }
 
 template <class T>
-OptionKey<T> req(OptionKey<T> k) { return keys::required(std::move(k)); }
+OptionKey<T> req(OptionKey<T> k) {
+  return keys::required(std::move(k));
+}
 
 }  // namespace
 
@@ -60,7 +67,8 @@ const OptionKeys<Scene>& scene_root_keys() {
 
 const OptionKeys<SceneObject>& round_object_keys() {
   static const OptionKeys<SceneObject> table = {
-      type_key(), name_key(),
+      type_key(),
+      name_key(),
       req(keys::number<SceneObject>("x", OMNI_KEY_FIELD(center_xy.x()), key_range::any(), "centre, world x (m)")),
       req(keys::number<SceneObject>("y", OMNI_KEY_FIELD(center_xy.y()), key_range::any(), "centre, world y (m)")),
       req(keys::number<SceneObject>("radius_m", OMNI_KEY_FIELD(radius_m), kPositive, "radius (m)")),
@@ -73,7 +81,8 @@ const OptionKeys<SceneObject>& round_object_keys() {
 
 const OptionKeys<SceneObject>& wall_object_keys() {
   static const OptionKeys<SceneObject> table = {
-      type_key(), name_key(),
+      type_key(),
+      name_key(),
       req(xy_key("from", &TruthObject::a_xy, "one end (m)")),
       req(xy_key("to", &TruthObject::b_xy, "other end (m)")),
       keys::number<SceneObject>("z_min_m", OMNI_KEY_FIELD(z_min_m), key_range::any(), "bottom (m)"),
@@ -85,11 +94,13 @@ const OptionKeys<SceneObject>& wall_object_keys() {
 
 const OptionKeys<SceneObject>& point_object_keys() {
   static const OptionKeys<SceneObject> table = {
-      type_key(), name_key(),
+      type_key(),
+      name_key(),
       req(keys::number<SceneObject>("x", OMNI_KEY_FIELD(center_xy.x()), key_range::any(), "world x (m)")),
       req(keys::number<SceneObject>("y", OMNI_KEY_FIELD(center_xy.y()), key_range::any(), "world y (m)")),
       req(keys::number<SceneObject>("z", OMNI_KEY_FIELD(z_min_m), key_range::any(), "world z (m)")),
-      req(keys::number<SceneObject>("rcs_m2", OMNI_KEY_FIELD(rcs_m2), kPositive, "metal-equivalent cross-section (m^2)")),
+      req(keys::number<SceneObject>("rcs_m2", OMNI_KEY_FIELD(rcs_m2), kPositive,
+                                    "metal-equivalent cross-section (m^2)")),
       material_key(),
   };
   return table;
@@ -117,10 +128,12 @@ const OptionKeys<Segment>& segment_keys(Segment::Kind kind) {
   const auto type = keys::required(keys::node<Segment>("type", "straight | arc | turn | climb | hover"));
   const auto length = req(keys::number<Segment>("length_m", OMNI_KEY_FIELD(length_m), kPositive, "path length (m)"));
   const auto radius = req(keys::number<Segment>("radius_m", OMNI_KEY_FIELD(radius_m), kPositive, "radius (m)"));
-  const auto angle = req(keys::number<Segment>("angle_deg", OMNI_KEY_FIELD(angle_deg), key_range::any(), "heading change, non-zero (deg)"));
+  const auto angle = req(keys::number<Segment>("angle_deg", OMNI_KEY_FIELD(angle_deg), key_range::any(),
+                                               "heading change, non-zero (deg)"));
   const auto speed = req(keys::number<Segment>("speed_mps", OMNI_KEY_FIELD(speed_mps), kPositive, "speed (m/s)"));
   const auto rate = req(keys::number<Segment>("rate_deg_s", OMNI_KEY_FIELD(rate_deg_s), kPositive, "yaw rate (deg/s)"));
-  const auto climb = keys::number<Segment>("climb_mps", OMNI_KEY_FIELD(climb_mps), key_range::any(), "vertical speed (m/s)");
+  const auto climb =
+      keys::number<Segment>("climb_mps", OMNI_KEY_FIELD(climb_mps), key_range::any(), "vertical speed (m/s)");
   const auto dz = keys::number<Segment>("dz_m", OMNI_KEY_FIELD(dz_m), key_range::any(), "height change (m)");
   const auto duration = req(keys::number<Segment>("duration_s", OMNI_KEY_FIELD(duration_s), kPositive, "time (s)"));
   static const OptionKeys<Segment> straight = {type, length, speed, climb, dz};
@@ -129,19 +142,26 @@ const OptionKeys<Segment>& segment_keys(Segment::Kind kind) {
   static const OptionKeys<Segment> climb_only = {type, keys::required(dz), speed};
   static const OptionKeys<Segment> hover = {type, duration};
   switch (kind) {
-    case Segment::Kind::Straight: return straight;
-    case Segment::Kind::Arc: return arc;
-    case Segment::Kind::Turn: return turn;
-    case Segment::Kind::Climb: return climb_only;
-    case Segment::Kind::Hover: break;
+    case Segment::Kind::Straight:
+      return straight;
+    case Segment::Kind::Arc:
+      return arc;
+    case Segment::Kind::Turn:
+      return turn;
+    case Segment::Kind::Climb:
+      return climb_only;
+    case Segment::Kind::Hover:
+      break;
   }
   return hover;
 }
 
 const OptionKeys<OdometryNoise>& odometry_noise_keys() {
   static const OptionKeys<OdometryNoise> table = {
-      keys::number<OdometryNoise>("translation_per_m", OMNI_KEY_FIELD(translation_per_m), key_range::at_least(0), "std-dev per metre (m)"),
-      keys::number<OdometryNoise>("yaw_deg_per_m", OMNI_KEY_FIELD(yaw_deg_per_m), key_range::at_least(0), "std-dev per metre (deg)"),
+      keys::number<OdometryNoise>("translation_per_m", OMNI_KEY_FIELD(translation_per_m), key_range::at_least(0),
+                                  "std-dev per metre (m)"),
+      keys::number<OdometryNoise>("yaw_deg_per_m", OMNI_KEY_FIELD(yaw_deg_per_m), key_range::at_least(0),
+                                  "std-dev per metre (deg)"),
   };
   return table;
 }

@@ -27,7 +27,9 @@ std::string format_number(double v) {
   return out.str();
 }
 
-KeySource at(const std::string& file, const std::string& where) { return {file, where, Syntax::Yaml}; }
+KeySource at(const std::string& file, const std::string& where) {
+  return {file, where, Syntax::Yaml};
+}
 
 // The text of the required "type" tag of the map `node` at `path`.
 std::string type_of(const YAML::Node& node, const std::string& file, const std::string& path) {
@@ -39,8 +41,8 @@ std::string type_of(const YAML::Node& node, const std::string& file, const std::
 
 void check_height(const SceneObject& obj, const std::string& file, const std::string& path) {
   if (!(obj.z_max_m > obj.z_min_m))
-    scene_fail(file, path + ".z_max_m", "must be > z_min_m (got " + format_number(obj.z_max_m) + " <= " +
-                                            format_number(obj.z_min_m) + ")");
+    scene_fail(file, path + ".z_max_m",
+               "must be > z_min_m (got " + format_number(obj.z_max_m) + " <= " + format_number(obj.z_min_m) + ")");
 }
 
 SceneObject parse_object(const YAML::Node& node, const std::string& file, std::size_t index) {
@@ -73,17 +75,24 @@ TrajectorySegment parse_segment(const YAML::Node& node, const std::string& file,
   using Kind = TrajectorySegment::Kind;
   const std::string type = type_of(node, file, path);
   TrajectorySegment s;
-  if (type == "straight") s.kind = Kind::Straight;
-  else if (type == "arc") s.kind = Kind::Arc;
-  else if (type == "turn") s.kind = Kind::Turn;
-  else if (type == "climb") s.kind = Kind::Climb;
-  else if (type == "hover") s.kind = Kind::Hover;
-  else scene_fail(file, path + ".type", "unknown segment type '" + type + "' (known: straight, arc, turn, climb, hover)");
+  if (type == "straight")
+    s.kind = Kind::Straight;
+  else if (type == "arc")
+    s.kind = Kind::Arc;
+  else if (type == "turn")
+    s.kind = Kind::Turn;
+  else if (type == "climb")
+    s.kind = Kind::Climb;
+  else if (type == "hover")
+    s.kind = Kind::Hover;
+  else
+    scene_fail(file, path + ".type", "unknown segment type '" + type + "' (known: straight, arc, turn, climb, hover)");
   const Given given = read_map(node, segment_keys(s.kind), at(file, path), s);
   // Optional vertical motion of a straight, arc or turn: climb_mps or dz_m, not both.
   if (s.kind != Kind::Climb && given.count("climb_mps") && given.count("dz_m"))
     scene_fail(file, path + ".dz_m", "give climb_mps or dz_m, not both");
-  if ((s.kind == Kind::Arc || s.kind == Kind::Turn) && s.angle_deg == 0.0) scene_fail(file, path + ".angle_deg", "must be non-zero");
+  if ((s.kind == Kind::Arc || s.kind == Kind::Turn) && s.angle_deg == 0.0)
+    scene_fail(file, path + ".angle_deg", "must be non-zero");
   if (s.kind == Kind::Climb && s.dz_m == 0.0) scene_fail(file, path + ".dz_m", "must be non-zero");
   return s;
 }

@@ -26,8 +26,7 @@ const SimOptions& checked(const SimOptions& sim) {
     throw std::invalid_argument("sim.level raw renders the RIC60A's two receivers (sim.receivers must be 2)");
   }
   if (sim.receivers != 2 && sim.receivers != 3) {
-    throw std::invalid_argument("sim.receivers must be 2 or 3 (got " +
-                                std::to_string(sim.receivers) + ")");
+    throw std::invalid_argument("sim.receivers must be 2 or 3 (got " + std::to_string(sim.receivers) + ")");
   }
   return sim;
 }
@@ -38,13 +37,12 @@ std::vector<TruthObject> truth_objects(const std::vector<SceneObject>& objects) 
 
 }  // namespace
 
-SimSource::SimSource(Scene scene, const RadarParams& params, const RadarMount& mapper_mount,
-                     const SimOptions& sim, const RangeFftOptions& range_fft)
+SimSource::SimSource(Scene scene, const RadarParams& params, const RadarMount& mapper_mount, const SimOptions& sim,
+                     const RangeFftOptions& range_fft)
     : SimSource(std::move(scene), params, std::vector<RadarMount>{mapper_mount}, sim, range_fft) {}
 
-SimSource::SimSource(Scene scene, const RadarParams& params,
-                     const std::vector<RadarMount>& mapper_mounts, const SimOptions& sim,
-                     const RangeFftOptions& range_fft)
+SimSource::SimSource(Scene scene, const RadarParams& params, const std::vector<RadarMount>& mapper_mounts,
+                     const SimOptions& sim, const RangeFftOptions& range_fft)
     : scene_(std::move(scene)),
       params_(params),
       sim_(checked(sim)),
@@ -64,8 +62,9 @@ SimSource::SimSource(Scene scene, const RadarParams& params,
 RangeProfile SimSource::render_raw(const std::vector<Echo>& echoes, double t_s, int sensor_index) {
   raw_renderers_[static_cast<std::size_t>(sensor_index)].render(echoes, t_s, noise_rng_, raw_echo_);
   const std::optional<EchoLayout> layout = range_processor_->decoder().accept(raw_echo_);
-  if (!layout) throw std::logic_error("raw simulation: rendered an echo the decoder rejects: " +
-                                      range_processor_->decoder().last_rejection());
+  if (!layout)
+    throw std::logic_error("raw simulation: rendered an echo the decoder rejects: " +
+                           range_processor_->decoder().last_rejection());
   RangeProfile profile;
   range_processor_->sweep_profile(raw_echo_, *layout, 0, profile);
   return profile;
@@ -86,8 +85,7 @@ void SimSource::record_path(double t0_s, double t1_s, int sensor_index) {
   const int n = std::max({1, static_cast<int>(std::ceil(moved_m / kPathSubStep_m)),
                           static_cast<int>(std::ceil(turned_rad / kPathSubStep_rad))});
   for (int i = 1; i <= n; ++i) {
-    recorder_.add_radar_pose(sensor_index,
-                             true_T_world_radar(t0_s + (t1_s - t0_s) * i / n, sensor_index));
+    recorder_.add_radar_pose(sensor_index, true_T_world_radar(t0_s + (t1_s - t0_s) * i / n, sensor_index));
   }
 }
 
@@ -102,8 +100,8 @@ std::optional<Frame> SimSource::next() {
   const Pose2 true_base = trajectory_.at(t_s);
   const double true_z_m = trajectory_.z_at(t_s);
   const Iso3 T_world_radar = to_iso3(true_base, true_z_m) * rig_.T_base_radar(sensor);
-  const std::vector<Echo> echoes = scene_echoes(
-      scene_.objects, T_world_radar, true_v_world_radar_mps(t_s, sensor), params_, sim_);
+  const std::vector<Echo> echoes =
+      scene_echoes(scene_.objects, T_world_radar, true_v_world_radar_mps(t_s, sensor), params_, sim_);
 
   Frame frame;
   frame.stamp_s = t_s;

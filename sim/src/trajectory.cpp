@@ -10,12 +10,14 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-double sign_of(double v) { return v < 0.0 ? -1.0 : 1.0; }
+double sign_of(double v) {
+  return v < 0.0 ? -1.0 : 1.0;
+}
 
 void require_positive(double v, const char* what, std::size_t index) {
   if (!(v > 0.0)) {
-    throw std::invalid_argument("trajectory segment " + std::to_string(index) + ": " + what +
-                                " must be > 0 (got " + std::to_string(v) + ")");
+    throw std::invalid_argument("trajectory segment " + std::to_string(index) + ": " + what + " must be > 0 (got " +
+                                std::to_string(v) + ")");
   }
 }
 
@@ -23,16 +25,13 @@ void require_positive(double v, const char* what, std::size_t index) {
 double segment_duration_s(const TrajectorySegment& s, std::size_t index) {
   using K = TrajectorySegment::Kind;
   if ((s.kind == K::Arc || s.kind == K::Turn) && s.angle_deg == 0.0) {
-    throw std::invalid_argument("trajectory segment " + std::to_string(index) +
-                                ": angle_deg must be non-zero");
+    throw std::invalid_argument("trajectory segment " + std::to_string(index) + ": angle_deg must be non-zero");
   }
   if (!std::isfinite(s.climb_mps) || !std::isfinite(s.dz_m)) {
-    throw std::invalid_argument("trajectory segment " + std::to_string(index) +
-                                ": climb_mps and dz_m must be finite");
+    throw std::invalid_argument("trajectory segment " + std::to_string(index) + ": climb_mps and dz_m must be finite");
   }
   if (s.kind != K::Climb && s.kind != K::Hover && s.climb_mps != 0.0 && s.dz_m != 0.0) {
-    throw std::invalid_argument("trajectory segment " + std::to_string(index) +
-                                ": give climb_mps or dz_m, not both");
+    throw std::invalid_argument("trajectory segment " + std::to_string(index) + ": give climb_mps or dz_m, not both");
   }
   if (s.kind == K::Hover && (s.climb_mps != 0.0 || s.dz_m != 0.0)) {
     throw std::invalid_argument("trajectory segment " + std::to_string(index) +
@@ -52,8 +51,7 @@ double segment_duration_s(const TrajectorySegment& s, std::size_t index) {
       return std::abs(s.angle_deg) / s.rate_deg_s;
     case K::Climb:
       if (s.dz_m == 0.0) {
-        throw std::invalid_argument("trajectory segment " + std::to_string(index) +
-                                    ": dz_m must be non-zero");
+        throw std::invalid_argument("trajectory segment " + std::to_string(index) + ": dz_m must be non-zero");
       }
       require_positive(s.speed_mps, "speed_mps", index);
       return std::abs(s.dz_m) / s.speed_mps;
@@ -106,9 +104,8 @@ Trajectory::Trajectory(const TrajectorySpec& spec) {
 
 const Trajectory::Piece& Trajectory::piece_at(double t_s) const {
   // First piece whose end lies after t_s; the last piece for t_s at or beyond the end.
-  const auto it = std::upper_bound(
-      pieces_.begin(), pieces_.end(), t_s,
-      [](double t, const Piece& p) { return t < p.t0_s + p.duration_s; });
+  const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t_s,
+                                   [](double t, const Piece& p) { return t < p.t0_s + p.duration_s; });
   return it == pieces_.end() ? pieces_.back() : *it;
 }
 

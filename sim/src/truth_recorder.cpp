@@ -6,8 +6,8 @@
 
 namespace omni {
 
-TruthRecorder::TruthRecorder(std::vector<TruthObject> objects, double surface_cell_m,
-                             double path_step_m, double path_step_deg)
+TruthRecorder::TruthRecorder(std::vector<TruthObject> objects, double surface_cell_m, double path_step_m,
+                             double path_step_deg)
     : path_step_m_(path_step_m), path_step_rad_(path_step_deg * M_PI / 180.0) {
   truth_.objects = std::move(objects);
   truth_.surface_cell_m = surface_cell_m;
@@ -15,11 +15,9 @@ TruthRecorder::TruthRecorder(std::vector<TruthObject> objects, double surface_ce
 
 void TruthRecorder::add_seen_surface(const Vec2& p_world_xy) {
   const auto cell = [&](double v) {
-    return static_cast<std::uint32_t>(static_cast<std::int32_t>(
-        std::floor(v / truth_.surface_cell_m)));
+    return static_cast<std::uint32_t>(static_cast<std::int32_t>(std::floor(v / truth_.surface_cell_m)));
   };
-  const std::uint64_t key = (static_cast<std::uint64_t>(cell(p_world_xy.x())) << 32) |
-                            cell(p_world_xy.y());
+  const std::uint64_t key = (static_cast<std::uint64_t>(cell(p_world_xy.x())) << 32) | cell(p_world_xy.y());
   if (cells_.insert(key).second) truth_.seen_surface_xy.push_back(p_world_xy);
 }
 
@@ -27,11 +25,9 @@ void TruthRecorder::add_seen_surface(const Vec3& p_world) {
   add_seen_surface(Vec2(p_world.head<2>()));
   // 21 bits per axis (two's complement): +-2^20 cubes, kilometres at centimetre cubes.
   const auto cube = [&](double v) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(
-               std::floor(v / truth_.surface_cell_m))) & 0x1FFFFFu;
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / truth_.surface_cell_m))) & 0x1FFFFFu;
   };
-  const std::uint64_t key = (cube(p_world.x()) << 42) | (cube(p_world.y()) << 21) |
-                            cube(p_world.z());
+  const std::uint64_t key = (cube(p_world.x()) << 42) | (cube(p_world.y()) << 21) | cube(p_world.z());
   if (cubes_.insert(key).second) truth_.seen_surface_xyz.push_back(p_world);
 }
 

@@ -1,8 +1,8 @@
 // forward2d: a known side gives one point; an unknown side splits over the mirror pair or skips.
 #include <gtest/gtest.h>
 
-#include "support/cone_geometry_fixtures.hpp"
 #include "cone_projection/forward2d.hpp"
+#include "support/cone_geometry_fixtures.hpp"
 
 namespace omni {
 namespace {
@@ -55,7 +55,8 @@ TEST(Forward2d, TheFieldOfViewResolvesASplit) {
   EXPECT_LT((r.points[0].p_world - at_angle(d, 35.0)).norm(), 1e-12);
   EXPECT_DOUBLE_EQ(r.points[0].weight, 1.0);
   // Both outside: a target at 150 deg.
-  EXPECT_EQ(project_forward2d(forward_detection(150.0, 0.0), PathSide::Unknown, opt).reject, ProjectionReject::OutsideFov);
+  EXPECT_EQ(project_forward2d(forward_detection(150.0, 0.0), PathSide::Unknown, opt).reject,
+            ProjectionReject::OutsideFov);
 }
 
 TEST(Forward2d, StraightAheadIsOnePoint) {

@@ -6,8 +6,8 @@
 #include <set>
 #include <tuple>
 
-#include "support/cone_geometry_fixtures.hpp"
 #include "cone_projection/free_space.hpp"
+#include "support/cone_geometry_fixtures.hpp"
 
 namespace omni {
 namespace {
@@ -73,7 +73,8 @@ TEST_P(FreeSpaceStencilBounds, NeverOutsideTheFovOrBeyondTheBin) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sweep, FreeSpaceStencilBounds,
-                         ::testing::Combine(::testing::Values(0, 1), ::testing::Values(0.02, 0.05), ::testing::Range(0, 4)));
+                         ::testing::Combine(::testing::Values(0, 1), ::testing::Values(0.02, 0.05),
+                                            ::testing::Range(0, 4)));
 
 TEST(FreeSpace, OccupiedBinsEmitNothingAndStencilSizeIsBounded) {
   const FreeSpaceStencil s = build_free_space_stencil(FreeSpaceShape::Arc2d, 0.02, kBin, kBins, 0.3, 80.0, 15.0, 0.5);
@@ -107,7 +108,8 @@ TEST(FreeSpace, ArcStencilCoversTheVoxelsOfTheArc) {
       const VoxelKey key = voxel_key(p + r * Vec3(std::cos(a), std::sin(a), 0.0), res);
       const Vec3 d = voxel_centre(key, res) - p;
       const double h = std::hypot(d.x(), d.y());
-      if (h <= r + 0.5 * res && std::abs(std::remainder(std::atan2(d.y(), d.x()) - 25.0 * kDeg, 2 * M_PI)) <= fov * kDeg) {
+      if (h <= r + 0.5 * res &&
+          std::abs(std::remainder(std::atan2(d.y(), d.x()) - 25.0 * kDeg, 2 * M_PI)) <= fov * kDeg) {
         dense.insert(key);
       }
     }
@@ -153,11 +155,16 @@ TEST(FreeSpace, Side2dFreesOnlyTheMountedSide) {
 }
 
 TEST(FreeSpace, BadStencilArgumentsThrow) {
-  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Arc2d, 0.0, kBin, kBins, 0.3, 80, 15, 0.5), std::invalid_argument);
-  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Arc2d, 0.02, 0.0, kBins, 0.3, 80, 15, 0.5), std::invalid_argument);
-  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Shell3d, 0.02, kBin, -1, 0.3, 80, 15, 0.5), std::invalid_argument);
-  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Shell3d, 0.02, kBin, kBins, 0.3, 80, 15, 0.0), std::invalid_argument);
-  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Shell3d, 0.02, kBin, kBins, 0.3, 200, 15, 0.5), std::invalid_argument);
+  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Arc2d, 0.0, kBin, kBins, 0.3, 80, 15, 0.5),
+               std::invalid_argument);
+  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Arc2d, 0.02, 0.0, kBins, 0.3, 80, 15, 0.5),
+               std::invalid_argument);
+  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Shell3d, 0.02, kBin, -1, 0.3, 80, 15, 0.5),
+               std::invalid_argument);
+  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Shell3d, 0.02, kBin, kBins, 0.3, 80, 15, 0.0),
+               std::invalid_argument);
+  EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Shell3d, 0.02, kBin, kBins, 0.3, 200, 15, 0.5),
+               std::invalid_argument);
 }
 
 }  // namespace

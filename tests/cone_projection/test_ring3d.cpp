@@ -5,8 +5,8 @@
 #include <map>
 #include <tuple>
 
-#include "support/cone_geometry_fixtures.hpp"
 #include "cone_projection/ring3d.hpp"
+#include "support/cone_geometry_fixtures.hpp"
 
 namespace omni {
 namespace {
@@ -18,7 +18,8 @@ struct MountSpec {
   double yaw_deg, pitch_deg, roll_deg;
   bool inverted;
 };
-const MountSpec kMounts[] = {{90, 0, 0, false}, {0, 0, 0, false}, {0, 25, 0, false}, {-90, 0, 0, true}, {35, -20, 10, false}};
+const MountSpec kMounts[] = {
+    {90, 0, 0, false}, {0, 0, 0, false}, {0, 25, 0, false}, {-90, 0, 0, true}, {35, -20, 10, false}};
 struct FovSpec {
   double az_deg, el_deg;
 };
@@ -31,8 +32,8 @@ class Ring3dGeometry : public ::testing::TestWithParam<Params> {
   Detection detection() const {
     const auto [range_m, alpha_deg, vi, mi] = GetParam();
     const MountSpec& m = kMounts[mi];
-    return detection_at(range_m, alpha_deg, kRadarPosition, mount_rotation(m.yaw_deg, m.pitch_deg, m.roll_deg, m.inverted),
-                        kVelocities[vi]);
+    return detection_at(range_m, alpha_deg, kRadarPosition,
+                        mount_rotation(m.yaw_deg, m.pitch_deg, m.roll_deg, m.inverted), kVelocities[vi]);
   }
 };
 
@@ -45,7 +46,8 @@ bool in_intervals(double phi, const std::vector<AngleInterval>& intervals) {
 
 double distance_to_boundary(double phi, const std::vector<AngleInterval>& intervals) {
   double best = 1e9;
-  for (const AngleInterval& iv : intervals) best = std::min({best, std::abs(phi - iv.begin_rad), std::abs(phi - iv.end_rad)});
+  for (const AngleInterval& iv : intervals)
+    best = std::min({best, std::abs(phi - iv.begin_rad), std::abs(phi - iv.end_rad)});
   return best;
 }
 
@@ -144,8 +146,9 @@ TEST_P(Ring3dGeometry, ArcVoxelsAreDistinctVisibleAndWeightedByArcLength) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Sweep, Ring3dGeometry,
-                         ::testing::Combine(::testing::Values(0.5, 2.5, 4.0), ::testing::Values(10.0, 60.0, 90.0, 150.0),
-                                            ::testing::Range(0, 5), ::testing::Range(0, 5)));
+                         ::testing::Combine(::testing::Values(0.5, 2.5, 4.0),
+                                            ::testing::Values(10.0, 60.0, 90.0, 150.0), ::testing::Range(0, 5),
+                                            ::testing::Range(0, 5)));
 
 TEST(Ring3d, ElevationDoaNarrowsTheArcAroundTheTarget) {
   // A drone at 2 m flying +x with a forward radar pitched 20 deg down and three receivers.

@@ -40,10 +40,11 @@ TEST_P(Side2dGeometry, PointAtRangeAndAlphaOnTheMountedSide) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Sweep, Side2dGeometry,
-    ::testing::Combine(::testing::Values(0.35, 1.0, 2.5, 4.0), ::testing::Values(15.0, 45.0, 90.0, 120.0, 165.0),
-                       ::testing::Values(0.0, 37.0, 90.0, -135.0, 180.0), ::testing::Values(1, -1)));
+INSTANTIATE_TEST_SUITE_P(Sweep, Side2dGeometry,
+                         ::testing::Combine(::testing::Values(0.35, 1.0, 2.5, 4.0),
+                                            ::testing::Values(15.0, 45.0, 90.0, 120.0, 165.0),
+                                            ::testing::Values(0.0, 37.0, 90.0, -135.0, 180.0),
+                                            ::testing::Values(1, -1)));
 
 TEST(Side2d, RejectsOutsideTheFieldOfView) {
   ProjectionOptions opt;

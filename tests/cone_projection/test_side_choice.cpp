@@ -62,8 +62,8 @@ TEST(SideChoice, TrackEvidenceGrowsWithSnrCoherenceAndAngle) {
     d.doa_coherence = coherence;
     return side_log_likelihood_ratio(d, m);
   };
-  EXPECT_GT(llr(10.0, 30.0, 0.95), 0.0);   // left
-  EXPECT_LT(llr(-10.0, 30.0, 0.95), 0.0);  // right
+  EXPECT_GT(llr(10.0, 30.0, 0.95), 0.0);       // left
+  EXPECT_LT(llr(-10.0, 30.0, 0.95), 0.0);      // right
   EXPECT_GT(llr(10.0, 30.0, 0.95, 8.0), 0.0);  // squinted mount: the candidates, not the sign of theta
   EXPECT_NEAR(llr(10.0, 30.0, 0.95), -llr(-10.0, 30.0, 0.95), 1e-9);
   EXPECT_GT(llr(10.0, 30.0, 0.99), llr(10.0, 12.0, 0.99));  // weaker echo: less evidence

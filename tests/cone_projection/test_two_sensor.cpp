@@ -5,9 +5,9 @@
 #include <random>
 #include <tuple>
 
-#include "support/cone_geometry_fixtures.hpp"
 #include "cone_projection/ring3d.hpp"
 #include "cone_projection/two_sensor3d.hpp"
+#include "support/cone_geometry_fixtures.hpp"
 
 namespace omni {
 namespace {
@@ -18,7 +18,7 @@ using namespace testing_geo;
 struct Rig {
   Vec3 p_body = Vec3(0.5, -1.0, 1.5);
   Eigen::Quaterniond q_body = Eigen::Quaterniond::Identity();
-  Vec3 arm_a, arm_b;              // body frame
+  Vec3 arm_a, arm_b;  // body frame
   Eigen::Quaterniond mount_a, mount_b;
   Vec3 p_a() const { return p_body + q_body * arm_a; }
   Vec3 p_b() const { return p_body + q_body * arm_b; }
@@ -31,14 +31,29 @@ Rig make_rig(int kind, const Vec3& v) {
   Rig r;
   r.q_body = Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(v.y(), v.x()), Vec3::UnitZ()));
   switch (kind) {
-    case 0: r.arm_a = Vec3(0, 0.2, 0.3); r.arm_b = Vec3(0, 0.2, -0.3);
-            r.mount_a = r.mount_b = mount_rotation(90, 0, 0); break;
-    case 1: r.arm_a = Vec3(0.2, 0.25, 0); r.arm_b = Vec3(0.2, -0.25, 0);
-            r.mount_a = mount_rotation(20, 0, 0); r.mount_b = mount_rotation(-20, 0, 0, true); break;
-    case 2: r.arm_a = Vec3(0.3, 0, 0.1); r.arm_b = Vec3(0, 0.25, -0.1);
-            r.mount_a = mount_rotation(0, 0, 0); r.mount_b = mount_rotation(70, 10, 0); break;
-    default: r.arm_a = Vec3(0.2, 0, 0.4); r.arm_b = Vec3(0.2, 0, -0.4);
-            r.mount_a = mount_rotation(30, 15, 0); r.mount_b = mount_rotation(30, -15, 0); break;
+    case 0:
+      r.arm_a = Vec3(0, 0.2, 0.3);
+      r.arm_b = Vec3(0, 0.2, -0.3);
+      r.mount_a = r.mount_b = mount_rotation(90, 0, 0);
+      break;
+    case 1:
+      r.arm_a = Vec3(0.2, 0.25, 0);
+      r.arm_b = Vec3(0.2, -0.25, 0);
+      r.mount_a = mount_rotation(20, 0, 0);
+      r.mount_b = mount_rotation(-20, 0, 0, true);
+      break;
+    case 2:
+      r.arm_a = Vec3(0.3, 0, 0.1);
+      r.arm_b = Vec3(0, 0.25, -0.1);
+      r.mount_a = mount_rotation(0, 0, 0);
+      r.mount_b = mount_rotation(70, 10, 0);
+      break;
+    default:
+      r.arm_a = Vec3(0.2, 0, 0.4);
+      r.arm_b = Vec3(0.2, 0, -0.4);
+      r.mount_a = mount_rotation(30, 15, 0);
+      r.mount_b = mount_rotation(30, -15, 0);
+      break;
   }
   return r;
 }
@@ -48,7 +63,8 @@ Vec3 visible_target(const Rig& rig, double az_deg, double el_deg, std::mt19937_6
   std::uniform_real_distribution<double> u(-1.0, 1.0), range(0.5, 4.0);
   for (int tries = 0; tries < 10000; ++tries) {
     const double az = u(rng) * az_deg * kDeg, el = u(rng) * el_deg * kDeg;
-    const Vec3 t = rig.p_a() + rig.q_a() * (range(rng) * Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)));
+    const Vec3 t = rig.p_a() + rig.q_a() * (range(rng) * Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                                              std::sin(el)));
     const Vec3 seen_b = rig.q_b().conjugate() * (t - rig.p_b());
     if (seen_b.norm() > 0.3 && seen_b.norm() < 4.5 && sees(seen_b, az_deg, el_deg)) return t;
   }
@@ -77,8 +93,8 @@ TEST_P(TwoSensorExact, TranslatingBodyRecoversTheTargetAndItsMirror) {
   std::mt19937_64 rng(static_cast<unsigned>(100 * vi + kind));
   for (int i = 0; i < 40; ++i) {
     const Vec3 t = visible_target(rig, opt.fov_azimuth_deg, opt.fov_elevation_deg, rng);
-    const TwoSensorResult r = intersect_two_sensors(detection_of(t, rig.p_a(), rig.q_a(), v),
-                                                    detection_of(t, rig.p_b(), rig.q_b(), v), opt);
+    const TwoSensorResult r =
+        intersect_two_sensors(detection_of(t, rig.p_a(), rig.q_a(), v), detection_of(t, rig.p_b(), rig.q_b(), v), opt);
     ASSERT_EQ(r.reject, TwoSensorReject::None) << "target " << t.transpose();
     EXPECT_LT(r.gap_m, 1e-9);
     EXPECT_LT(nearest(r, t), 1e-6);
@@ -103,8 +119,8 @@ TEST(TwoSensor, BothMirrorPointsWhenNothingResolvesThem) {
   opt.fov_azimuth_deg = 180.0;
   opt.fov_elevation_deg = 90.0;
   const Vec3 t = rig.p_a() + Vec3(1.2, 1.5, 0.4);
-  const TwoSensorResult r = intersect_two_sensors(detection_of(t, rig.p_a(), rig.q_a(), v),
-                                                  detection_of(t, rig.p_b(), rig.q_b(), v), opt);
+  const TwoSensorResult r =
+      intersect_two_sensors(detection_of(t, rig.p_a(), rig.q_a(), v), detection_of(t, rig.p_b(), rig.q_b(), v), opt);
   ASSERT_EQ(r.points.size(), 2u);
   EXPECT_TRUE(r.ambiguous());
   const Vec3 m = v.cross(rig.p_b() - rig.p_a()).normalized();
@@ -114,8 +130,8 @@ TEST(TwoSensor, BothMirrorPointsWhenNothingResolvesThem) {
   EXPECT_DOUBLE_EQ(r.points[1].weight, 0.5);
 
   opt.fov_azimuth_deg = 80.0;  // left-looking radars cannot see the mirror on the right
-  const TwoSensorResult f = intersect_two_sensors(detection_of(t, rig.p_a(), rig.q_a(), v),
-                                                  detection_of(t, rig.p_b(), rig.q_b(), v), opt);
+  const TwoSensorResult f =
+      intersect_two_sensors(detection_of(t, rig.p_a(), rig.q_a(), v), detection_of(t, rig.p_b(), rig.q_b(), v), opt);
   ASSERT_EQ(f.points.size(), 1u);
   EXPECT_LT(nearest(f, t), 1e-9);
   EXPECT_DOUBLE_EQ(f.points[0].weight, 1.0);
@@ -199,7 +215,9 @@ TEST(TwoSensor, RotatingBodyUsesTheNumericIntersection) {
   for (int i = 0; i < 30; ++i) {
     const Vec3 t(ux(rng), uy(rng), uz(rng));
     const Detection a = detection_of(t, p + arm_a, left, va), b = detection_of(t, p + arm_b, left, vb);
-    if (!sees(left.conjugate() * (t - a.p_world_radar), 80, 60) || !sees(left.conjugate() * (t - b.p_world_radar), 80, 60)) continue;
+    if (!sees(left.conjugate() * (t - a.p_world_radar), 80, 60) ||
+        !sees(left.conjugate() * (t - b.p_world_radar), 80, 60))
+      continue;
     ASSERT_FALSE(parallel_circles(ring_circle(a), ring_circle(b)));
     const TwoSensorResult r = intersect_two_sensors(a, b, opt);
     ASSERT_EQ(r.reject, TwoSensorReject::None);
@@ -214,7 +232,8 @@ TEST(TwoSensor, AssociationPairsTheTrueTargetsOneToOne) {
   const Vec3 v = Vec3::UnitX();
   const Rig rig = make_rig(0, v);
   std::vector<Vec3> targets;
-  for (int i = 0; i < 6; ++i) targets.push_back(rig.p_a() + Vec3(-1.5 + 0.5 * i, 1.0 + 0.3 * (i % 3), 0.4 * ((i % 2) ? 1 : -1)));
+  for (int i = 0; i < 6; ++i)
+    targets.push_back(rig.p_a() + Vec3(-1.5 + 0.5 * i, 1.0 + 0.3 * (i % 3), 0.4 * ((i % 2) ? 1 : -1)));
   std::vector<Detection> a, b;
   for (const Vec3& t : targets) {
     a.push_back(detection_of(t, rig.p_a(), rig.q_a(), v));

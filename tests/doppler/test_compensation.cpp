@@ -11,7 +11,7 @@ namespace {
 TEST(RangeCompensation, ShapeOfFr) {
   RangeCompensation f{true, 0.5, 2.0, 1.0};
   EXPECT_EQ(f.factor(0.0), 0.0);
-  EXPECT_NEAR(f.factor(100.0), 2.0, 1e-6);  // 1 / c_a far away
+  EXPECT_NEAR(f.factor(100.0), 2.0, 1e-6);               // 1 / c_a far away
   EXPECT_NEAR(f.factor(0.5), 1.0 / (0.5 + 1.0), 1e-12);  // d c_b / c_c = 1
   EXPECT_LT(f.factor(0.2), f.factor(0.4));
   RangeCompensation off;

@@ -63,7 +63,6 @@ TEST(Doa, AttachAveragesEachPeaksOwnPhase) {
   EXPECT_NEAR(std::abs(peaks[0].doa_cross) / peaks[0].doa_cross_abs, 1.0, 1e-9);
 }
 
-
 // One sweep of a point target at `range_m` seen at direction cosine u_y (Rx2) and elevation el
 // (Rx3 above Rx1), as docs/frames-and-signs.md puts the phase conventions.
 RangeProfile three_receiver_sweep(double range_m, double u_y, double el, double bin_m) {

@@ -29,7 +29,9 @@ RangeLine line_at(double s, const std::vector<double>& ranges_m, const std::vect
   return line;
 }
 
-double range_to(const Vec2& target, double s) { return (target - Vec2(s, 0.0)).norm(); }
+double range_to(const Vec2& target, double s) {
+  return (target - Vec2(s, 0.0)).norm();
+}
 
 TEST(PeakGradient, FollowsTheGeometricCurveOfAPass) {
   const Vec2 target(1.5, 0.8);  // closest approach 0.8 m at s = 1.5 m
@@ -54,7 +56,7 @@ TEST(PeakGradient, FollowsTheGeometricCurveOfAPass) {
 DopplerOptions three_point_window() {
   DopplerOptions opt;
   opt.subbin_correction = false;  // the test peaks are exact Gaussians
-  opt.track_window_m = 0.04;  // 3 lines at 2 cm: a centred difference
+  opt.track_window_m = 0.04;      // 3 lines at 2 cm: a centred difference
   return opt;
 }
 
@@ -120,7 +122,6 @@ TEST(PeakGradient, StandingStillKeepsTheTracks) {
   EXPECT_NEAR(d[0].ratio, 0.5, 0.02);
 }
 
-
 TEST(PeakGradient, RatioJustAboveOneWithinTheFitsNoiseIsAlphaZeroNotMotion) {
   // A static reflector straight ahead: range falls by exactly 1 m per metre travelled; 1.5 mm
   // of range noise takes single fits above 1. They are the edge of the physical range (clamped
@@ -184,7 +185,8 @@ TEST(PeakGradient, RoughFitAlongATrackIsNotMapped) {
   opt.max_fit_rms_m = 0.0;  // off
   PeakGradientEstimator est(opt, RadarParams{});
   std::size_t n = 0;
-  for (std::size_t i = 0; i < jumpy.size(); ++i) n += est.push(line_at(0.02 * static_cast<double>(i), {jumpy[i]}, {1.0})).size();
+  for (std::size_t i = 0; i < jumpy.size(); ++i)
+    n += est.push(line_at(0.02 * static_cast<double>(i), {jumpy[i]}, {1.0})).size();
   EXPECT_EQ(n, 1u);
 }
 

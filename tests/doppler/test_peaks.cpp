@@ -8,8 +8,8 @@
 namespace omni {
 namespace {
 
-RangeLine line_with_gaussians(const std::vector<std::array<double, 3>>& peaks_abc, double floor,
-                              int n_bins = 200, double bin_m = 0.0214) {
+RangeLine line_with_gaussians(const std::vector<std::array<double, 3>>& peaks_abc, double floor, int n_bins = 200,
+                              double bin_m = 0.0214) {
   RangeLine line;
   line.bin_m = bin_m;
   line.magnitude.assign(static_cast<std::size_t>(n_bins), static_cast<float>(floor));

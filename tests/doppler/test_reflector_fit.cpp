@@ -62,7 +62,9 @@ TEST(ReflectorFitAxis, SidelobesDoNotPullTheFit) {
   EXPECT_NEAR((locate_reflector(sightings) - reflector).norm(), 0.0, 1e-6);
 }
 
-TEST(ReflectorFitAxis, NoSightingsIsAnError) { EXPECT_THROW(locate_reflector({}), std::invalid_argument); }
+TEST(ReflectorFitAxis, NoSightingsIsAnError) {
+  EXPECT_THROW(locate_reflector({}), std::invalid_argument);
+}
 
 }  // namespace
 }  // namespace omni

@@ -10,13 +10,13 @@
 #include <fstream>
 #include <map>
 
-#include "support/bag_test_support.hpp"
 #include "octo_server/config/loader.hpp"
 #include "octo_server/run/offline_run.hpp"
 #include "octo_server/run/source_factory.hpp"
 #include "radar_io/bag/source.hpp"
 #include "radar_io/bag/writer.hpp"
 #include "sim/source.hpp"
+#include "support/bag_test_support.hpp"
 
 namespace omni {
 namespace {
@@ -88,9 +88,9 @@ class PythonScene : public ::testing::Test {
                        {"short_echo_index", {7}},
                        {"undecodable_radar_at_s", {2.5}}};
     spec_["map_odom"]["leading_slash"] = true;  // tf1-era "/map": read as "map"
-    spec_["lidar_map"] = {{"resolution_m", 0.05}, {"width", 60}, {"height", 40}, {"origin_x_m", -0.5},
-                          {"origin_y_m", -0.5}, {"target_radius_m", 0.06}, {"known_y_min_m", -0.3},
-                          {"known_y_max_m", 1.45}};
+    spec_["lidar_map"] = {{"resolution_m", 0.05},  {"width", 60},          {"height", 40},
+                          {"origin_x_m", -0.5},    {"origin_y_m", -0.5},   {"target_radius_m", 0.06},
+                          {"known_y_min_m", -0.3}, {"known_y_max_m", 1.45}};
     const test::PythonBag bag = test::python_bag(spec_);
     bag_ = bag.path;
     summary_ = bag.summary;
@@ -190,7 +190,8 @@ TEST_F(PythonScene, RecordedRunMapsToTheIdenticalMap) {
 // the bag small (13 MB).
 TEST(BagMapping, RecordedRawSimulationMapsToTheIdenticalMap) {
   const std::string root = OMNI_SOURCE_DIR;
-  const AppConfig config = load_config(root + "/config/default.yaml", {"sim.level=raw", "radar.t_sweep_s=0.001", "sim.sweep_period_s=0.02"});
+  const AppConfig config =
+      load_config(root + "/config/default.yaml", {"sim.level=raw", "radar.t_sweep_s=0.001", "sim.sweep_period_s=0.02"});
   const std::string recorded = test::test_folder() + "/sim_raw.bag";
   RadarMap simulated(config.map);
   RunControls controls;
@@ -248,7 +249,10 @@ TEST_F(PythonScene, CliRecordsTheRunAsABag) {
   const std::string dir = test::test_folder();
   std::string log;
   ASSERT_EQ(run_server("--config " + kKobuki + " --source bag:" + bag_ + " --out " + dir + "/run --record " + dir +
-                           "/again.bag", &log), 0) << log;
+                           "/again.bag",
+                       &log),
+            0)
+      << log;
   EXPECT_TRUE(fs::exists(dir + "/again.bag"));
   EXPECT_FALSE(fs::exists(dir + "/again.bag.active"));
   EXPECT_NE(log.find("recorded " + dir + "/again.bag"), std::string::npos) << log;
@@ -311,18 +315,21 @@ TEST(BagMapping, RecordingAProfileLevelSimulationIsRefused) {
   EXPECT_FALSE(fs::exists(out + ".active"));
 }
 
-
 // Streaming: a bag four times longer (the robot shuttling over the same cans, so the map stays
 // the same size) is mapped with the same peak memory, far below the growth of the file.
 TEST(BagMapping, PeakMemoryDoesNotGrowWithTheBagsLength) {
   const std::string dir = test::test_folder();
   auto shuttle = [&](int passes) {
-    std::string yaml = "name: shuttle\nobjects:\n"
-                       "  - {type: cylinder, name: can_1, x: 1.0, y: 0.6, radius_m: 0.033, z_min_m: 0.0, z_max_m: 0.6, material: metal}\n"
-                       "  - {type: cylinder, name: can_2, x: 2.0, y: -0.6, radius_m: 0.033, z_min_m: 0.0, z_max_m: 0.6, material: metal}\n"
-                       "trajectory:\n  start: {x: 0.0, y: 0.0, yaw_deg: 0.0}\n  segments:\n";
+    std::string yaml =
+        "name: shuttle\nobjects:\n"
+        "  - {type: cylinder, name: can_1, x: 1.0, y: 0.6, radius_m: 0.033, z_min_m: 0.0, z_max_m: 0.6, material: "
+        "metal}\n"
+        "  - {type: cylinder, name: can_2, x: 2.0, y: -0.6, radius_m: 0.033, z_min_m: 0.0, z_max_m: 0.6, material: "
+        "metal}\n"
+        "trajectory:\n  start: {x: 0.0, y: 0.0, yaw_deg: 0.0}\n  segments:\n";
     for (int i = 0; i < passes; ++i)
-      yaml += "    - {type: straight, length_m: 3.0, speed_mps: 0.3}\n    - {type: turn, angle_deg: 180, rate_deg_s: 90}\n";
+      yaml +=
+          "    - {type: straight, length_m: 3.0, speed_mps: 0.3}\n    - {type: turn, angle_deg: 180, rate_deg_s: 90}\n";
     const std::string scene = dir + "/shuttle_" + std::to_string(passes) + ".yaml";
     std::ofstream(scene) << yaml;
     return scene;
@@ -337,7 +344,10 @@ TEST(BagMapping, PeakMemoryDoesNotGrowWithTheBagsLength) {
     const std::string out = dir + "/shuttle_" + std::to_string(passes);
     std::string log;
     EXPECT_EQ(run_server("--config " + config + " --source sim:" + shuttle(passes) + raw + " --out " + out +
-                             "_sim --record " + bag, &log), 0) << log;
+                             "_sim --record " + bag,
+                         &log),
+              0)
+        << log;
     EXPECT_EQ(run_server("--config " + config + " --source bag:" + bag + " --out " + out, &log), 0) << log;
     std::ifstream in(out + "_report.json");
     const nlohmann::json report = nlohmann::json::parse(in);

@@ -39,8 +39,9 @@ TEST_F(FigureFiles, ServerFiguresFlagAndRadarPlot) {
       << "objects:\n  - {type: cylinder, x: 0.6, y: 0.7, radius_m: 0.033, z_max_m: 0.6}\n"
       << "trajectory:\n  segments:\n    - {type: straight, length_m: 1.2, speed_mps: 0.2}\n";
   const std::string prefix = (dir_ / "cli").string();
-  const std::string args = " --config " + kRoot + "/config/default.yaml --source sim:" + (dir_ / "scene.yaml").string() +
-                           " --out " + prefix + " --figures";
+  const std::string args = " --config " + kRoot +
+                           "/config/default.yaml --source sim:" + (dir_ / "scene.yaml").string() + " --out " + prefix +
+                           " --figures";
   // Without gnuplot on PATH: exit 2 before mapping, nothing written.
   EXPECT_EQ(run("env PATH=" + (dir_ / "nobin").string() + " " + kServer + args), 2);
   EXPECT_FALSE(fs::exists(prefix + ".bt"));

@@ -14,6 +14,7 @@
 #include "radar_io/link/socket.hpp"
 #include "support/octree_compare.hpp"
 #include "support/process_helper.hpp"
+
 // Last: httplib.h pulls in <resolv.h>, whose _res macro breaks Eigen headers included after it.
 #include <httplib.h>
 
@@ -103,9 +104,9 @@ TEST_F(LiveE2e, ResumeContinuesASavedMap) {
   const std::string first = (dir_ / "first").string(), second = (dir_ / "second").string();
   test::ChildProcess a({kBin + "octo_server", "--config", kConfig, "--out", first}, log("a.log"));
   ASSERT_EQ(a.wait(300), 0) << a.log();
-  test::ChildProcess b({kBin + "octo_server", "--config", kConfig, "--out", second, "--resume", first + ".ot",
-                        "--set", "sim.seed=2"},
-                       log("b.log"));
+  test::ChildProcess b(
+      {kBin + "octo_server", "--config", kConfig, "--out", second, "--resume", first + ".ot", "--set", "sim.seed=2"},
+      log("b.log"));
   ASSERT_EQ(b.wait(300), 0) << b.log();
   // The same as mapping the second run on top of the first in one process.
   const AppConfig config = load_config(kConfig, {"sim.seed=2"});
@@ -137,7 +138,6 @@ TEST_F(LiveE2e, BadLiveOptionsAreUsageErrors) {
   EXPECT_NE(log4.find("live.queue_frames"), std::string::npos) << log4;
 }
 
-
 // Without --http, a tcp: source whose radar is not there blocks while it reconnects: SIGTERM
 // still ends the run promptly, with the maps written (nothing mapped yet, but nothing lost).
 TEST_F(LiveE2e, SigtermEndsAnOfflineRunOnADeadLink) {
@@ -147,9 +147,9 @@ TEST_F(LiveE2e, SigtermEndsAnOfflineRunOnADeadLink) {
     port = net::local_port(probe);
   }  // closed again: nothing listens there
   const std::string prefix = (dir_ / "dead").string();
-  test::ChildProcess server({kBin + "octo_server", "--config", kConfig, "--source",
-                             "tcp:127.0.0.1:" + std::to_string(port), "--out", prefix},
-                            log("dead.log"));
+  test::ChildProcess server(
+      {kBin + "octo_server", "--config", kConfig, "--source", "tcp:127.0.0.1:" + std::to_string(port), "--out", prefix},
+      log("dead.log"));
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));
   server.signal(SIGTERM);
   const auto t0 = std::chrono::steady_clock::now();
@@ -171,9 +171,9 @@ TEST_F(LiveE2e, EmulatorRunsWithoutAConfigFile) {
   const auto radar_port = emulator.wait_for_log(R"(listening on 127\.0\.0\.1:(\d+))", 60);
   ASSERT_TRUE(radar_port) << emulator.log();
   const std::string prefix = (dir_ / "noconfig").string();
-  test::ChildProcess server({kBin + "octo_server", "--config", kConfig, "--source", "tcp:127.0.0.1:" + *radar_port,
-                             "--out", prefix},
-                            log("noconfig_server.log"));
+  test::ChildProcess server(
+      {kBin + "octo_server", "--config", kConfig, "--source", "tcp:127.0.0.1:" + *radar_port, "--out", prefix},
+      log("noconfig_server.log"));
   EXPECT_EQ(emulator.wait(120), 0) << emulator.log();  // the stream ends with the scene
   server.signal(SIGTERM);
   EXPECT_EQ(server.wait(120), 0) << server.log();
@@ -188,8 +188,8 @@ TEST_F(LiveE2e, EmulatorRunsWithoutAConfigFile) {
 TEST_F(LiveE2e, ARunTimeFailureExitsOne) {
   net::Socket taken = net::listen_tcp(net::parse_endpoint("127.0.0.1:0"));
   const std::string port = std::to_string(net::local_port(taken));
-  std::vector<std::string> argv = {kBin + "octo_server", "--config", kConfig, "--out", (dir_ / "busy").string(),
-                                   "--http", "127.0.0.1:" + port};
+  std::vector<std::string> argv = {
+      kBin + "octo_server", "--config", kConfig, "--out", (dir_ / "busy").string(), "--http", "127.0.0.1:" + port};
   test::ChildProcess p(argv, log("busy.log"));
   const int rc = p.wait(120);
   EXPECT_EQ(rc, 1) << p.log();

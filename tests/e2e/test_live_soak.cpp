@@ -11,15 +11,16 @@
 #include <thread>
 
 #include "octo_server/config/loader.hpp"
+#include "octo_server/export/map_resume.hpp"
 #include "octo_server/live/http.hpp"
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
-#include "octo_server/export/map_resume.hpp"
 #include "octo_server/run/source_factory.hpp"
-#include "support/octree_compare.hpp"
 #include "radar_io/link/socket.hpp"
 #include "radar_io/link/wire.hpp"
+#include "support/octree_compare.hpp"
+
 // Last: httplib.h pulls in <resolv.h>, whose _res macro breaks Eigen headers included after it.
 #include <httplib.h>
 
@@ -30,14 +31,14 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 const std::string kRoot = OMNI_SOURCE_DIR;
 
-constexpr int kLoops = 3;                 // the 20 s scene three times: about 60 s of data
-constexpr double kDisconnectAtS = 30.0;   // data time of the one dropped connection
+constexpr int kLoops = 3;                // the 20 s scene three times: about 60 s of data
+constexpr double kDisconnectAtS = 30.0;  // data time of the one dropped connection
 
 struct LinkReport {
   long sweeps_sent = 0;  // intact sweep packets
   long corrupt_sent = 0;
   long connections = 0;
-  std::string error;     // why the link stopped early ("" when it streamed everything)
+  std::string error;  // why the link stopped early ("" when it streamed everything)
 };
 
 // Streams `frames` kLoops times at real time (stamps shifted per loop) with the faults above.
@@ -95,8 +96,8 @@ TEST(LiveSoak, AMinuteOfFaultsCrashesNothingLosesNothing) {
   fs::create_directories(dir);
   net::Socket listener = net::listen_tcp(net::parse_endpoint("127.0.0.1:0"));
   const std::string port = std::to_string(net::local_port(listener));
-  AppConfig config = load_config(kRoot + "/config/default.yaml",
-                                 {"output.prefix=" + (dir / "soak").string(), "live.autosave_s=5"});
+  AppConfig config =
+      load_config(kRoot + "/config/default.yaml", {"output.prefix=" + (dir / "soak").string(), "live.autosave_s=5"});
 
   std::vector<Frame> frames;
   {
@@ -116,7 +117,9 @@ TEST(LiveSoak, AMinuteOfFaultsCrashesNothingLosesNothing) {
   auto source = open_source("tcp:127.0.0.1:" + port, config);
   LiveMap map(std::make_unique<RadarMap>(config.map));
   LiveMapper mapper(config, *source, map, false);
-  MapSaver saver(config, map, [](const RadarMap& m, const SliceGrid&) { return nlohmann::json{{"updates", m.n_updates()}}; });
+  MapSaver saver(config, map, [](const RadarMap& m, const SliceGrid&) {
+    return nlohmann::json{{"updates", m.n_updates()}};
+  });
   LiveHttpServer http(mapper, map, saver, config.map);
   const std::uint16_t http_port = http.bind("127.0.0.1", 0);
   mapper.start();
@@ -163,7 +166,7 @@ TEST(LiveSoak, AMinuteOfFaultsCrashesNothingLosesNothing) {
   EXPECT_EQ(s.link->rejected, link.corrupt_sent);  // every corrupt packet, and nothing else
   EXPECT_GE(link.corrupt_sent, 50);
   EXPECT_EQ(s.link->sweeps_without_pose, 0);
-  EXPECT_EQ(s.received, link.sweeps_sent);        // every intact sweep arrived ...
+  EXPECT_EQ(s.received, link.sweeps_sent);         // every intact sweep arrived ...
   EXPECT_EQ(s.processed + s.dropped, s.received);  // ... and was mapped or dropped whole
   EXPECT_EQ(s.mapping_errors, 0);
   EXPECT_GT(answers.load(), 10);

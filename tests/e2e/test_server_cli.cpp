@@ -65,8 +65,8 @@ TEST_F(ServerCli, BadSceneNamesTheKey) {
   std::ofstream(scene) << "objects:\n  - {type: cylinder, x: 1, y: 1, radius_m: -0.1, z_max_m: 1}\n"
                        << "trajectory:\n  segments:\n    - {type: straight, length_m: 1, speed_mps: 0.2}\n";
   const std::string log = (dir_ / "log.txt").string();
-  const std::string cmd = kServer + " " + cfg() + " --out " + (dir_ / "x").string() + " --source sim:" +
-                          scene.string() + " 2>" + log;
+  const std::string cmd =
+      kServer + " " + cfg() + " --out " + (dir_ / "x").string() + " --source sim:" + scene.string() + " 2>" + log;
   const int status = std::system(cmd.c_str());
   EXPECT_EQ(WEXITSTATUS(status), 2);
   std::ifstream in(log);

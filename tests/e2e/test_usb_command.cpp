@@ -30,7 +30,9 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-double now_s() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
 
 // A UDP port nobody uses right now (bound and released).
 std::uint16_t free_udp_port() {
@@ -60,9 +62,20 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
   const std::uint16_t port = free_udp_port();
   const std::string poses = "udp:127.0.0.1:" + std::to_string(port);
   std::vector<std::string> args = {std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server",
-                                   "--config", "config/default.yaml", "--source", "usb:RDK00042", "--poses", poses,
-                                   "--out", (dir / "usb").string(), "--set", "radar.t_sweep_s=0.001",
-                                   "--set", "radar.usb.n_sweeps=2", "--set", "radar.usb.reset_hold_s=0.01"};
+                                   "--config",
+                                   "config/default.yaml",
+                                   "--source",
+                                   "usb:RDK00042",
+                                   "--poses",
+                                   poses,
+                                   "--out",
+                                   (dir / "usb").string(),
+                                   "--set",
+                                   "radar.t_sweep_s=0.001",
+                                   "--set",
+                                   "radar.usb.n_sweeps=2",
+                                   "--set",
+                                   "radar.usb.reset_hold_s=0.01"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -1,5 +1,5 @@
-// `usb[:SERIAL]` as octo_server opens it (octo_server/run/src/source_factory.cpp): the emulated kit (tests/support/usb_kit/)
-// decoded by the raw chain and matched to poses from a pose input; the configuration keys of
+// `usb[:SERIAL]` as octo_server opens it (octo_server/run/src/source_factory.cpp): the emulated kit
+// (tests/support/usb_kit/) decoded by the raw chain and matched to poses from a pose input; the configuration keys of
 // the kit; the errors the factory gives before touching USB.
 
 #include <arpa/inet.h>
@@ -24,7 +24,9 @@ namespace {
 using test::KitModel;
 using test::UmockdevKit;
 
-double now_s() { return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count(); }
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
 
 void send_udp(std::uint16_t port, const std::string& text) {
   const int fd = socket(AF_INET, SOCK_DGRAM, 0);

@@ -67,7 +67,8 @@ TEST(RawSim, EchoesMatchTheProfileLevelAmplitudeAndPhase) {
   const RangeProfile clean = render_clean_profile(echoes, params, sim);
   for (double range : {1.0, 2.2}) {
     const int k = static_cast<int>(std::lround(range / params.range_resolution_m()));
-    for (auto member : {&RangeProfile::rx1_up, &RangeProfile::rx2_up, &RangeProfile::rx1_down, &RangeProfile::rx2_down}) {
+    for (auto member :
+         {&RangeProfile::rx1_up, &RangeProfile::rx2_up, &RangeProfile::rx1_down, &RangeProfile::rx2_down}) {
       const cfloat a = (raw.*member)[static_cast<std::size_t>(k)], b = (clean.*member)[static_cast<std::size_t>(k)];
       EXPECT_NEAR(std::abs(a - b), 0.0, 0.02 * std::abs(b)) << range << " m: " << a << " vs " << b;
     }
@@ -135,7 +136,8 @@ TEST(RawSim, SimSourceRunsTheWholeChainAtTheRawLevel) {
       EXPECT_EQ(fa->profile.rx1_up, fb->profile.rx1_up);
       ++frames;
       // The can at ~0.8 m (beside the path) shows as a peak well above noise_v.
-      const auto pk = peak_near(fa->profile.rx1_up, fa->profile.rx2_up, (std::hypot(0.5 - fa->stamp_s * 0.2, 0.8) - 0.033) / params.range_resolution_m());
+      const auto pk = peak_near(fa->profile.rx1_up, fa->profile.rx2_up,
+                                (std::hypot(0.5 - fa->stamp_s * 0.2, 0.8) - 0.033) / params.range_resolution_m());
       ASSERT_TRUE(pk);
       EXPECT_GT(pk->height, 10.0 * sim.noise_v);
     }

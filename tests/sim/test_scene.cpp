@@ -76,33 +76,28 @@ TEST(Scene, RejectsBadValuesNamingTheKeyPath) {
   EXPECT_NE(error_of(replaced(kGood, "length_m: 1.0", "length_m: 0"))
                 .find("bad.yaml: trajectory.segments[0].length_m: must be > 0"),
             std::string::npos);
-  EXPECT_NE(error_of(replaced(kGood, "    - {type: straight, length_m: 1.0, speed_mps: 0.2}",
-                              "    []"))
+  EXPECT_NE(error_of(replaced(kGood, "    - {type: straight, length_m: 1.0, speed_mps: 0.2}", "    []"))
                 .find("bad.yaml: trajectory.segments: must be a non-empty list"),
             std::string::npos);
   EXPECT_NE(error_of(replaced(kGood, "z: 0.2, rcs_m2", "z: high, rcs_m2"))
                 .find("bad.yaml: objects[2].z: expected a finite number (got 'high')"),
             std::string::npos);
-  EXPECT_NE(error_of(replaced(kGood, "rcs_m2: 0.01", "radius_m: 0.01"))
-                .find("bad.yaml: objects[2].radius_m: unknown key"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(replaced(kGood, "rcs_m2: 0.01", "radius_m: 0.01")).find("bad.yaml: objects[2].radius_m: unknown key"),
+      std::string::npos);
   EXPECT_NE(error_of(replaced(kGood, "inverted: true", "inverted: sometimes"))
                 .find("bad.yaml: radar_mount.inverted: expected true or false"),
             std::string::npos);
-  EXPECT_NE(error_of(replaced(kGood, "type: wall", "type: window"))
-                .find("bad.yaml: objects[1].type: unknown object type"),
-            std::string::npos);
-  EXPECT_NE(error_of(replaced(kGood, "trajectory:", "trajectori:")).find("bad.yaml: trajectori"),
-            std::string::npos);
-  EXPECT_NE(error_of("objects: []\n").find("bad.yaml: trajectory: missing required key"),
-            std::string::npos);
-  EXPECT_NE(error_of("objects: [\n").find("bad.yaml: (root): YAML syntax error"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(replaced(kGood, "type: wall", "type: window")).find("bad.yaml: objects[1].type: unknown object type"),
+      std::string::npos);
+  EXPECT_NE(error_of(replaced(kGood, "trajectory:", "trajectori:")).find("bad.yaml: trajectori"), std::string::npos);
+  EXPECT_NE(error_of("objects: []\n").find("bad.yaml: trajectory: missing required key"), std::string::npos);
+  EXPECT_NE(error_of("objects: [\n").find("bad.yaml: (root): YAML syntax error"), std::string::npos);
 }
 
 TEST(Scene, LoadFileErrorsNameTheFile) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "omni_test_bad_scene.yaml").string();
+  const std::string path = (std::filesystem::temp_directory_path() / "omni_test_bad_scene.yaml").string();
   {
     std::ofstream out(path);
     out << replaced(kGood, "z_max_m: 0.6", "z_max_m: -1");
@@ -141,8 +136,7 @@ TEST(Scene, ShippedScenesLoadAndSimulate) {
       const Iso3& a = truth.radar_path[i - 1];
       const Iso3& b = truth.radar_path[i];
       EXPECT_LE((b.translation() - a.translation()).norm(), 0.01 + 1e-9);
-      EXPECT_LE(Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle(),
-                M_PI / 180.0 + 1e-9);
+      EXPECT_LE(Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle(), M_PI / 180.0 + 1e-9);
     }
     // Every seen point lies on some object's surface.
     for (const Vec2& p : truth.seen_surface_xy) {

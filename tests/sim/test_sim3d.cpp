@@ -32,7 +32,7 @@ TEST(Trajectory3d, ClimbingStraightKeepsItsDurationAndHeading) {
   EXPECT_NEAR((T.translation() - Vec3(1.0, 3.0, 1.2)).norm(), 0.0, 1e-12);
   EXPECT_NEAR((T.linear() * Vec3::UnitX() - Vec3::UnitY()).norm(), 0.0, 1e-12);  // heading 90
   EXPECT_NEAR((T.linear() * Vec3::UnitZ() - Vec3::UnitZ()).norm(), 0.0, 1e-12);  // level
-  EXPECT_NEAR(traj.z_at(99.0), 1.4, 1e-12);                                     // clamped
+  EXPECT_NEAR(traj.z_at(99.0), 1.4, 1e-12);                                      // clamped
   const Twist2 v = traj.velocity_at(1.0);
   EXPECT_NEAR(v.vx_mps, 0.0, 1e-12);
   EXPECT_NEAR(v.vy_mps, 0.5, 1e-12);
@@ -162,9 +162,9 @@ TEST(Scene3d, ErrorsNameTheKey) {
             std::string::npos);
   EXPECT_EQ(scene_error(replaced(kDroneScene, "radar_mounts:", "radar_mount: {}\nradar_mounts:")),
             "drone.yaml: radar_mounts: give radar_mount or radar_mounts, not both");
-  EXPECT_NE(scene_error(replaced(kDroneScene, "pitch_deg: 30", "tilt_deg: 30"))
-                .find("radar_mounts[1].tilt_deg: unknown key"),
-            std::string::npos);
+  EXPECT_NE(
+      scene_error(replaced(kDroneScene, "pitch_deg: 30", "tilt_deg: 30")).find("radar_mounts[1].tilt_deg: unknown key"),
+      std::string::npos);
   EXPECT_EQ(scene_error("objects: []\ntrajectory: {segments: [{type: hover, duration_s: 1}]}\n"
                         "radar_mounts: []\n"),
             "drone.yaml: radar_mounts: must be a non-empty list of mounts");

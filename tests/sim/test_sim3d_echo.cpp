@@ -53,8 +53,8 @@ TEST(EchoModel3d, PointsAboveAndBelowAreAttenuatedByTheElevationBeam) {
   const RadarParams params;
   const double range_m = 2.0;
   const Iso3 T_world_radar = radar_pose({0, 0, 1.0}, 0, 0);
-  const double boresight = object_echo(point_at(Vec3(range_m, 0, 1.0)), T_world_radar,
-                                       Vec3::Zero(), params, sim)->amplitude_v;
+  const double boresight =
+      object_echo(point_at(Vec3(range_m, 0, 1.0)), T_world_radar, Vec3::Zero(), params, sim)->amplitude_v;
   for (const double el_deg : {8.0, -8.0, 4.0, 12.0}) {
     SCOPED_TRACE(el_deg);
     const double el = el_deg * kDeg;
@@ -63,13 +63,11 @@ TEST(EchoModel3d, PointsAboveAndBelowAreAttenuatedByTheElevationBeam) {
     ASSERT_TRUE(e);
     EXPECT_NEAR(e->elevation_rad, el, 1e-12);  // positive above the radar
     EXPECT_NEAR(e->range_m, range_m, 1e-12);
-    EXPECT_NEAR(e->amplitude_v / boresight, std::pow(10.0, -3.0 / 20.0 * std::pow(el_deg / 8.0, 2)),
-                1e-12);
+    EXPECT_NEAR(e->amplitude_v / boresight, std::pow(10.0, -3.0 / 20.0 * std::pow(el_deg / 8.0, 2)), 1e-12);
   }
   // At the 3 dB elevation the two-way amplitude is down by exactly 3 dB.
   const Vec3 p8(range_m * std::cos(8 * kDeg), 0.0, 1.0 + range_m * std::sin(8 * kDeg));
-  const double at_3db =
-      object_echo(point_at(p8), T_world_radar, Vec3::Zero(), params, sim)->amplitude_v;
+  const double at_3db = object_echo(point_at(p8), T_world_radar, Vec3::Zero(), params, sim)->amplitude_v;
   EXPECT_NEAR(20 * std::log10(at_3db / boresight), -3.0, 1e-9);
 }
 
@@ -78,37 +76,34 @@ TEST(EchoModel3d, PitchedRadarSeesAPoleAtItsOwnHeight) {
   const RadarParams params;
   const SceneObject pole = pole_at(0.0, 2.0, 3.0);
   const Vec3 o(0.0, 0.0, 1.2);
-  const std::optional<Echo> level =
-      object_echo(pole, radar_pose(o, 90, 0), Vec3::Zero(), params, sim);
+  const std::optional<Echo> level = object_echo(pole, radar_pose(o, 90, 0), Vec3::Zero(), params, sim);
   ASSERT_TRUE(level);
   for (const double pitch_deg : {10.0, -6.0}) {
     SCOPED_TRACE(pitch_deg);
-    const std::optional<Echo> e =
-        object_echo(pole, radar_pose(o, 90, pitch_deg), Vec3::Zero(), params, sim);
+    const std::optional<Echo> e = object_echo(pole, radar_pose(o, 90, pitch_deg), Vec3::Zero(), params, sim);
     ASSERT_TRUE(e);
-    EXPECT_NEAR(e->surface_z_m, 1.2, 1e-12);                  // specular: horizontal ray
+    EXPECT_NEAR(e->surface_z_m, 1.2, 1e-12);  // specular: horizontal ray
     EXPECT_NEAR(e->range_m, level->range_m, 1e-12);
-    EXPECT_NEAR(e->elevation_rad, pitch_deg * kDeg, 1e-12);   // pitched down: seen above boresight
+    EXPECT_NEAR(e->elevation_rad, pitch_deg * kDeg, 1e-12);  // pitched down: seen above boresight
     EXPECT_NEAR(e->amplitude_v / level->amplitude_v, beam_gain(0.0, pitch_deg * kDeg, sim), 1e-12);
   }
   // Upside down: the sensor's +z points at the floor, so the elevation changes sign.
-  const std::optional<Echo> inv =
-      object_echo(pole, radar_pose(o, 90, 10, true), Vec3::Zero(), params, sim);
+  const std::optional<Echo> inv = object_echo(pole, radar_pose(o, 90, 10, true), Vec3::Zero(), params, sim);
   ASSERT_TRUE(inv);
   EXPECT_NEAR(inv->elevation_rad, -10.0 * kDeg, 1e-12);
 }
 
 TEST(EchoModel3d, RadarAboveAPoleSeesItsTopEdge) {
   const SimOptions sim;
-  const std::optional<Echo> e = object_echo(pole_at(0.0, 1.5, 1.0), radar_pose({0, 0, 1.6}, 90, 0),
-                                            Vec3::Zero(), RadarParams{}, sim);
+  const std::optional<Echo> e =
+      object_echo(pole_at(0.0, 1.5, 1.0), radar_pose({0, 0, 1.6}, 90, 0), Vec3::Zero(), RadarParams{}, sim);
   ASSERT_TRUE(e);
   EXPECT_NEAR(e->surface_z_m, 1.0, 1e-12);
   EXPECT_NEAR(e->range_m, std::hypot(1.46, 0.6), 1e-12);
   EXPECT_NEAR(e->elevation_rad, -std::atan2(0.6, 1.46), 1e-12);
   // Looking straight down, the edge lies 68 deg off the fan beam's plane: no usable echo.
-  const std::optional<Echo> down = object_echo(
-      pole_at(0.0, 1.5, 1.0), radar_pose({0, 0, 1.6}, 90, 90), Vec3::Zero(), RadarParams{}, sim);
+  const std::optional<Echo> down =
+      object_echo(pole_at(0.0, 1.5, 1.0), radar_pose({0, 0, 1.6}, 90, 90), Vec3::Zero(), RadarParams{}, sim);
   ASSERT_TRUE(down);
   EXPECT_NEAR(down->elevation_rad, std::atan2(1.46, 0.6), 1e-9);
   EXPECT_LT(down->amplitude_v, 1e-9 * e->amplitude_v);
@@ -132,10 +127,8 @@ TEST(Receivers, ThirdReceiverMeasuresElevation) {
     for (const double az_deg : {0.0, 30.0}) {
       SCOPED_TRACE(testing::Message() << "el " << el_deg << " az " << az_deg);
       const double el = el_deg * kDeg, az = az_deg * kDeg;
-      const Vec3 p =
-          1.8 * Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-      const std::vector<Echo> echoes =
-          scene_echoes({point_at(p, 0.5)}, Iso3::Identity(), Vec3::Zero(), params, sim);
+      const Vec3 p = 1.8 * Vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      const std::vector<Echo> echoes = scene_echoes({point_at(p, 0.5)}, Iso3::Identity(), Vec3::Zero(), params, sim);
       ASSERT_EQ(echoes.size(), 1u);
       // Noiseless: the tone kernel is real, so the phase at the peak is the DOA phase itself.
       const RangeProfile clean = render_clean_profile(echoes, params, sim);
@@ -145,8 +138,7 @@ TEST(Receivers, ThirdReceiverMeasuresElevation) {
       EXPECT_NEAR(phase_at_peak(clean.rx1_up, clean.rx3_up), el_phase, 1e-5);
       EXPECT_NEAR(phase_at_peak(clean.rx1_down, clean.rx3_down), el_phase, 1e-5);
       // Rx2 measures the direction cosine along +y: sin(az) cos(el).
-      EXPECT_NEAR(phase_at_peak(clean.rx1_up, clean.rx2_up),
-                  two_pi_d_over_lambda * std::sin(az) * std::cos(el), 1e-5);
+      EXPECT_NEAR(phase_at_peak(clean.rx1_up, clean.rx2_up), two_pi_d_over_lambda * std::sin(az) * std::cos(el), 1e-5);
       // With noise (the target is 19 dB down the elevation beam, about 20 dB above the noise)
       // the elevation phase keeps its sign: positive towards the sensor's +z.
       RangeProfile noisy = clean;
@@ -163,9 +155,8 @@ TEST(Receivers, TwoReceiverProfilesAreUnchangedByTheThird) {
   const RadarParams params;
   SimOptions two, three;
   three.receivers = 3;
-  const std::vector<Echo> echoes =
-      scene_echoes({point_at({1.2, 0.3, 0.2}), pole_at(2.0, -0.5, 1.0)}, Iso3::Identity(),
-                   Vec3(0.2, 0, 0), params, two);
+  const std::vector<Echo> echoes = scene_echoes({point_at({1.2, 0.3, 0.2}), pole_at(2.0, -0.5, 1.0)}, Iso3::Identity(),
+                                                Vec3(0.2, 0, 0), params, two);
   RangeProfile a = render_clean_profile(echoes, params, two);
   RangeProfile b = render_clean_profile(echoes, params, three);
   std::mt19937_64 rng_a(5), rng_b(5);

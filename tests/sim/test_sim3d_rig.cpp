@@ -32,7 +32,8 @@ trajectory:
 radar_mounts:
   - {y: 0.05, z: 0.2, yaw_deg: 90, pitch_deg: 5}
   - {y: 0.05, z: -0.2, yaw_deg: 90, pitch_deg: -5}
-)", "two.yaml");
+)",
+                          "two.yaml");
 }
 
 TEST(TwoSensors, FramesAlternateWithTheirOwnMounts) {
@@ -63,12 +64,11 @@ TEST(TwoSensors, FramesAlternateWithTheirOwnMounts) {
     EXPECT_DOUBLE_EQ(source.true_v_world_radar_mps(f->stamp_s, f->sensor_index).z(), 0.2);
     // The profile is that of this sensor's own true pose.
     const Iso3 T_world_radar = source.true_T_world_radar(f->stamp_s, f->sensor_index);
-    EXPECT_TRUE(T_world_radar.isApprox(
-        f->T_world_base * source.true_mount(f->sensor_index).T_base_radar(), 1e-12));
-    const RangeProfile expected = render_clean_profile(
-        scene_echoes(scene.objects, T_world_radar,
-                     source.true_v_world_radar_mps(f->stamp_s, f->sensor_index), params, sim),
-        params, sim);
+    EXPECT_TRUE(T_world_radar.isApprox(f->T_world_base * source.true_mount(f->sensor_index).T_base_radar(), 1e-12));
+    const RangeProfile expected =
+        render_clean_profile(scene_echoes(scene.objects, T_world_radar,
+                                          source.true_v_world_radar_mps(f->stamp_s, f->sensor_index), params, sim),
+                             params, sim);
     EXPECT_EQ(f->profile.rx1_up, expected.rx1_up) << "frame " << n;
     EXPECT_EQ(f->profile.rx2_down, expected.rx2_down) << "frame " << n;
     ++n;
@@ -101,8 +101,8 @@ TEST(TwoSensors, TruthCoversBothSensors) {
   ASSERT_FALSE(truth.seen_surface_xyz.empty());
   bool saw_point = false;
   for (const Vec3& p : truth.seen_surface_xyz) {
-    EXPECT_LT(std::min(distance_to_surface_xyz(truth.objects[0], p),
-                       distance_to_surface_xyz(truth.objects[1], p)), 1e-9);
+    EXPECT_LT(std::min(distance_to_surface_xyz(truth.objects[0], p), distance_to_surface_xyz(truth.objects[1], p)),
+              1e-9);
     if (distance_to_surface_xyz(truth.objects[0], p) < 1e-9) {
       EXPECT_GE(p.z(), 0.8 - 1e-9);  // lower radar at the start
       EXPECT_LE(p.z(), 1.6 + 1e-9);  // upper radar at the end
@@ -119,8 +119,7 @@ TEST(TwoSensors, MountOverridesAndMismatches) {
     SimSource(scene, RadarParams{}, RadarMount{}, SimOptions{});
     FAIL() << "no error";
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find(
-                  "two: radar_mounts: lists 2 radars but the configuration describes 1"),
+    EXPECT_NE(std::string(e.what()).find("two: radar_mounts: lists 2 radars but the configuration describes 1"),
               std::string::npos)
         << e.what();
   }
@@ -142,8 +141,7 @@ TEST(SensorRig, ThreeRadarsTakeTurns) {
   ASSERT_EQ(rig.frame_count(), 7);  // sensor 0 at 0, 0.01, 0.02; 1 and 2 twice each
   const double third = 0.01 / 3;
   const std::vector<std::pair<int, double>> expected{
-      {0, 0.0}, {1, third}, {2, 2 * third}, {0, 0.01}, {1, 0.01 + third}, {2, 0.01 + 2 * third},
-      {0, 0.02}};
+      {0, 0.0}, {1, third}, {2, 2 * third}, {0, 0.01}, {1, 0.01 + third}, {2, 0.01 + 2 * third}, {0, 0.02}};
   for (int j = 0; j < rig.frame_count(); ++j) {
     EXPECT_EQ(rig.slot(j).sensor_index, expected[static_cast<std::size_t>(j)].first);
     EXPECT_NEAR(rig.slot(j).t_s, expected[static_cast<std::size_t>(j)].second, 1e-15);
@@ -172,8 +170,7 @@ RenderDigest digest(const std::string& scene_name) {
   left.y = 0.10;
   left.z = 0.20;
   left.yaw_deg = 90.0;
-  SimSource sim(load_scene(source_path("config/scenes/" + scene_name + ".yaml")), RadarParams{},
-                left, SimOptions{});
+  SimSource sim(load_scene(source_path("config/scenes/" + scene_name + ".yaml")), RadarParams{}, left, SimOptions{});
   Fnv1a profile, rx1, pose;
   RenderDigest d;
   while (std::optional<Frame> f = sim.next()) {

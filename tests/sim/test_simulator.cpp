@@ -54,11 +54,11 @@ Iso3 radar_at(double x, double y, double yaw_deg, bool inverted = false) {
   return m.T_base_radar();
 }
 
-RangeProfile render(const std::vector<SceneObject>& objects, const Iso3& T_world_radar,
-                    const Vec3& v_mps, std::uint64_t seed = 7) {
+RangeProfile render(const std::vector<SceneObject>& objects, const Iso3& T_world_radar, const Vec3& v_mps,
+                    std::uint64_t seed = 7) {
   const SimOptions sim;
-  RangeProfile p = render_clean_profile(
-      scene_echoes(objects, T_world_radar, v_mps, RadarParams{}, sim), RadarParams{}, sim);
+  RangeProfile p =
+      render_clean_profile(scene_echoes(objects, T_world_radar, v_mps, RadarParams{}, sim), RadarParams{}, sim);
   std::mt19937_64 rng(seed);
   add_noise(p, sim.noise_v, rng);
   return p;
@@ -109,8 +109,7 @@ TEST(BlackmanKernel, MatchesCentredDftOfWindowedTone) {
 TEST(Simulator, PointPeakSitsAtItsRange) {
   const double bin_m = RadarParams{}.range_resolution_m();
   for (const double range_m : {0.7, 1.2345, 2.0, 3.3}) {
-    const RangeProfile p = render({point_at(range_m, 0.0, 0.0, 0.01)}, Iso3::Identity(),
-                                  Vec3::Zero());
+    const RangeProfile p = render({point_at(range_m, 0.0, 0.0, 0.01)}, Iso3::Identity(), Vec3::Zero());
     std::vector<cfloat> sum(p.rx1_up.size());
     for (std::size_t k = 0; k < sum.size(); ++k) {
       sum[k] = std::abs(p.rx1_up[k]) + std::abs(p.rx1_down[k]);
@@ -123,12 +122,10 @@ TEST(Simulator, DoaPhaseFollowsAzimuthAndInversion) {
   const RadarParams params;
   for (const double az_deg : {30.0, -30.0}) {
     const double az = az_deg * kDeg;
-    const std::vector<SceneObject> target{
-        point_at(1.5 * std::cos(az), 1.5 * std::sin(az), 0.0, 0.5)};
+    const std::vector<SceneObject> target{point_at(1.5 * std::cos(az), 1.5 * std::sin(az), 0.0, 0.5)};
     const double expected = 2 * M_PI * params.rx_spacing_m * std::sin(az) / params.wavelength_m();
     EXPECT_NEAR(doa_phase_at_peak(render(target, Iso3::Identity(), Vec3::Zero())), expected, 0.02);
-    EXPECT_NEAR(doa_phase_at_peak(render(target, radar_at(0, 0, 0, true), Vec3::Zero())),
-                -expected, 0.02);
+    EXPECT_NEAR(doa_phase_at_peak(render(target, radar_at(0, 0, 0, true), Vec3::Zero())), -expected, 0.02);
   }
 }
 
@@ -188,16 +185,13 @@ TEST(EchoModel, BeamRangeAndOcclusion) {
   EXPECT_NEAR(beam_gain(0.0, -8.0 * kDeg, sim), std::pow(10.0, -3.0 / 20.0), 1e-12);
   const RadarParams params;
   EXPECT_FALSE(object_echo(point_at(4.1, 0, 0, 1), Iso3::Identity(), Vec3::Zero(), params, sim));
-  const std::vector<SceneObject> behind_metal{cylinder_at(1.0, 0, 0.05, "metal"),
-                                              cylinder_at(2.0, 0, 0.05, "metal")};
+  const std::vector<SceneObject> behind_metal{cylinder_at(1.0, 0, 0.05, "metal"), cylinder_at(2.0, 0, 0.05, "metal")};
   EXPECT_EQ(scene_echoes(behind_metal, Iso3::Identity(), Vec3::Zero(), params, sim).size(), 1u);
   const std::vector<SceneObject> behind_glass{wall({1.0, -1.0}, {1.0, 1.0}, "glass"),
                                               cylinder_at(2.0, 0, 0.05, "metal")};
-  const std::vector<Echo> echoes =
-      scene_echoes(behind_glass, Iso3::Identity(), Vec3::Zero(), params, sim);
+  const std::vector<Echo> echoes = scene_echoes(behind_glass, Iso3::Identity(), Vec3::Zero(), params, sim);
   ASSERT_EQ(echoes.size(), 2u);
-  const double open = object_echo(behind_glass[1], Iso3::Identity(), Vec3::Zero(), params, sim)
-                          ->amplitude_v;
+  const double open = object_echo(behind_glass[1], Iso3::Identity(), Vec3::Zero(), params, sim)->amplitude_v;
   EXPECT_NEAR(20 * std::log10(echoes[1].amplitude_v / open), -11.0, 1e-9);
 }
 
@@ -212,8 +206,8 @@ TEST(EchoModel, SnrCalibrationAtOneMetre) {
   const double glass_1m = snr_db(wall({0, -2}, {0, 2}, "glass"), 1.0);
   const double glass = snr_db(wall({0, -2}, {0, 2}, "glass"), 1.5);
   const double bottle = snr_db(cylinder_at(0.04, 0, 0.04, "plastic"), 1.0);
-  std::cout << "SNR dB: can@1m " << can << ", glass@1m " << glass_1m << ", glass@1.5m " << glass
-            << ", bottle@1m " << bottle << "\n";
+  std::cout << "SNR dB: can@1m " << can << ", glass@1m " << glass_1m << ", glass@1.5m " << glass << ", bottle@1m "
+            << bottle << "\n";
   EXPECT_GT(can, 30.0);
   EXPECT_LT(can, 35.0);
   EXPECT_GT(glass, 20.0);
@@ -230,8 +224,7 @@ TEST(SimSource, SameSeedSameProfilesAndOdometryDrift) {
   left.yaw_deg = 90.0;
   SimOptions a, b;
   b.seed = 2;
-  SimSource s1(scene, RadarParams{}, left, a), s2(scene, RadarParams{}, left, a),
-      s3(scene, RadarParams{}, left, b);
+  SimSource s1(scene, RadarParams{}, left, a), s2(scene, RadarParams{}, left, a), s3(scene, RadarParams{}, left, b);
   double max_drift_m = 0.0;
   ASSERT_EQ(s1.sweep_count(), 501);  // t = 0, 0.01, ..., 5.0 s
   for (int i = 0; i < s1.sweep_count(); ++i) {

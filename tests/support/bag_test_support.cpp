@@ -26,14 +26,30 @@ nlohmann::json default_bag_spec() {
       {"frames", {{"map", "map"}, {"odom", "odom"}, {"base", "base_footprint"}}},
       {"trajectory", {{"x", 0.0}, {"y", 0.0}, {"yaw_deg", 0.0}, {"speed_mps", 0.25}}},
       {"mount", {{"x", 0.0}, {"y", 0.15}, {"z", 0.2}, {"yaw_deg", 90.0}}},
-      {"map_odom", {{"x", 0.4}, {"y", -0.3}, {"yaw_deg", 8.0}, {"dx_per_s", 0.005}, {"dy_per_s", -0.002},
-                    {"dyaw_deg_per_s", 0.1}, {"period_s", 0.2}}},
+      {"map_odom",
+       {{"x", 0.4},
+        {"y", -0.3},
+        {"yaw_deg", 8.0},
+        {"dx_per_s", 0.005},
+        {"dy_per_s", -0.002},
+        {"dyaw_deg_per_s", 0.1},
+        {"period_s", 0.2}}},
       {"odometry", {{"period_s", 0.02}, {"repeat_every", 5}, {"repeat_dt_s", 0.0005}}},
-      {"radar", {{"sample_rate_hz", 25.0e6}, {"bandwidth_hz", 7.0e9}, {"carrier_hz", 60.0e9},
-                 {"rx_spacing_m", 1.16e-3}, {"t_sweep_s", 0.0005}, {"n_sweeps", 2}, {"period_s", 0.08},
-                 {"offset_s", 0.013}, {"pad_words", 16}, {"max_range_m", 4.0}, {"beam_azimuth_3db_deg", 50.0},
-                 {"noise_v", 0.1}, {"seed", 1},
-                 {"ric_config", "06-FE-00-69-60-7A-C0-00-00-00-00-2C-00-00-00-00-01-DC-64"}}},
+      {"radar",
+       {{"sample_rate_hz", 25.0e6},
+        {"bandwidth_hz", 7.0e9},
+        {"carrier_hz", 60.0e9},
+        {"rx_spacing_m", 1.16e-3},
+        {"t_sweep_s", 0.0005},
+        {"n_sweeps", 2},
+        {"period_s", 0.08},
+        {"offset_s", 0.013},
+        {"pad_words", 16},
+        {"max_range_m", 4.0},
+        {"beam_azimuth_3db_deg", 50.0},
+        {"noise_v", 0.1},
+        {"seed", 1},
+        {"ric_config", "06-FE-00-69-60-7A-C0-00-00-00-00-2C-00-00-00-00-01-DC-64"}}},
       {"targets", nlohmann::json::array({{{"x", 0.7}, {"y", 0.9}, {"amplitude_v", 0.15}},
                                          {{"x", 1.4}, {"y", 1.15}, {"amplitude_v", 0.15}}})},
   };
@@ -61,8 +77,7 @@ PythonBag python_bag(nlohmann::json spec) {
     const std::string tmp = bag.path + ".tmp" + std::to_string(::getpid());
     spec["out"] = tmp;
     std::ofstream(tmp + ".spec.json") << spec.dump(2);
-    const std::string command =
-        "/usr/bin/python3 " + script + " '" + tmp + ".spec.json' > '" + tmp + ".summary.json'";
+    const std::string command = "/usr/bin/python3 " + script + " '" + tmp + ".spec.json' > '" + tmp + ".summary.json'";
     if (std::system(command.c_str()) != 0) {
       ADD_FAILURE() << "make_test_bag.py failed: " << command;
       return bag;

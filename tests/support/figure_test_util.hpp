@@ -22,7 +22,8 @@ struct Image {
   std::vector<std::uint8_t> rgb;  // row 0 = top
 
   Rgb at(int x, int y) const {
-    const std::size_t i = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+    const std::size_t i =
+        3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
     return {rgb[i], rgb[i + 1], rgb[i + 2]};
   }
 };
@@ -43,8 +44,7 @@ inline std::pair<int, int> png_header_size(const std::filesystem::path& path) {
 inline Image read_png(const std::filesystem::path& path) {
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&png, path.c_str()))
-    throw std::runtime_error(path.string() + ": " + png.message);
+  if (!png_image_begin_read_from_file(&png, path.c_str())) throw std::runtime_error(path.string() + ": " + png.message);
   png.format = PNG_FORMAT_RGB;
   Image img;
   img.width = static_cast<int>(png.width);
@@ -80,6 +80,8 @@ inline double distance_to_colour_map(const Rgb& c, const std::array<Rgb, 11>& ma
   return best;
 }
 
-inline double luminance(const Rgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+inline double luminance(const Rgb& c) {
+  return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+}
 
 }  // namespace omni::test

@@ -6,8 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <fcntl.h>
+#include <chrono>
 #include <fstream>
 #include <optional>
 #include <regex>
@@ -53,9 +53,12 @@ class ChildProcess {
     while (!status_) {
       int st = 0;
       const pid_t r = ::waitpid(pid_, &st, WNOHANG);
-      if (r == pid_) status_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-      else if (std::chrono::steady_clock::now() > end) return -1;
-      else std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (r == pid_)
+        status_ = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+      else if (std::chrono::steady_clock::now() > end)
+        return -1;
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
     return *status_;
   }

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "doppler/peaks.hpp"
-#include "sim/echo_model.hpp"
 #include "radar_io/signal/range_processor.hpp"
+#include "sim/echo_model.hpp"
 #include "sim/raw_sim.hpp"
 
 namespace omni::testing_raw {
@@ -52,7 +52,8 @@ inline std::optional<FittedPeak> peak_near(const std::vector<cfloat>& s1, const 
                                            double expected_bin) {
   const int n = static_cast<int>(s1.size());
   int best = -1;
-  for (int k = std::max(1, static_cast<int>(std::floor(expected_bin - 2))); k <= std::min(n - 2, static_cast<int>(std::ceil(expected_bin + 2))); ++k) {
+  for (int k = std::max(1, static_cast<int>(std::floor(expected_bin - 2)));
+       k <= std::min(n - 2, static_cast<int>(std::ceil(expected_bin + 2))); ++k) {
     const float m = std::abs(s1[static_cast<std::size_t>(k)]);
     if (m >= std::abs(s1[static_cast<std::size_t>(k - 1)]) && m >= std::abs(s1[static_cast<std::size_t>(k + 1)]) &&
         (best < 0 || m > std::abs(s1[static_cast<std::size_t>(best)])))
@@ -65,6 +66,8 @@ inline std::optional<FittedPeak> peak_near(const std::vector<cfloat>& s1, const 
   return FittedPeak{best + fit->offset_bins, fit->height, std::arg(s1[b] * std::conj(s2[b]))};
 }
 
-inline double wrap_rad(double a) { return std::remainder(a, 2.0 * M_PI); }
+inline double wrap_rad(double a) {
+  return std::remainder(a, 2.0 * M_PI);
+}
 
 }  // namespace omni::testing_raw

@@ -24,8 +24,8 @@ std::vector<CircleApproach> closest_approaches(const Circle3& a, const Circle3& 
 
 // Candidate common points of two circles and how close they come.
 struct CircleMeeting {
-  double gap_m = 0.0;               // smallest distance between the circles
-  std::vector<Vec3> points_world;   // 0, 1 or 2 candidates (empty when gap_m > tolerance)
+  double gap_m = 0.0;              // smallest distance between the circles
+  std::vector<Vec3> points_world;  // 0, 1 or 2 candidates (empty when gap_m > tolerance)
 };
 
 // Candidate common points when the circles come within gap_tolerance_m.

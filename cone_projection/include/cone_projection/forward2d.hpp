@@ -14,7 +14,7 @@ namespace omni {
 struct Forward2dResult {
   std::vector<WeightedPoint> points;  // weights sum to 1 when mapped
   ProjectionReject reject = ProjectionReject::None;
-  bool spread = false;                // the points spread a too uncertain angle over its arc
+  bool spread = false;  // the points spread a too uncertain angle over its arc
 };
 
 // A known side gives project_planar's point with weight 1. An unknown side gives nothing

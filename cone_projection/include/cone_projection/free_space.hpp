@@ -23,10 +23,10 @@ enum class FreeSpaceShape {
 struct FreeSpaceStencil {
   FreeSpaceShape shape = FreeSpaceShape::Arc2d;
   double resolution_m = 0.0;
-  double bin_m = 0.0;        // bin k lies at range k * bin_m (RangeLine)
-  int first_bin = 0;         // first observed bin (ranges below min_range_m are muted)
-  int n_bins = 0;            // bins first_bin .. n_bins - 1 have samples
-  SensorWindow window;       // the field of view (Arc2d: only its azimuth limits are used)
+  double bin_m = 0.0;   // bin k lies at range k * bin_m (RangeLine)
+  int first_bin = 0;    // first observed bin (ranges below min_range_m are muted)
+  int n_bins = 0;       // bins first_bin .. n_bins - 1 have samples
+  SensorWindow window;  // the field of view (Arc2d: only its azimuth limits are used)
   // Unit sample directions: in the sensor frame (Shell3d) or in the horizontal frame of the
   // boresight (Arc2d: x = the boresight projected onto the ground plane, z = up, z component 0).
   std::vector<Eigen::Vector3f> directions;

@@ -65,12 +65,12 @@ struct ProjectionOptions {
   // Free space, the thesis's backward mapping (free_space.hpp): range bins in the field of view
   // without a peak are miss evidence on their arc (2D) or shell part (3D).
   bool free_space = false;
-  double free_space_weight = 0.2;          // weight of the miss update of one voxel per scan
+  double free_space_weight = 0.2;  // weight of the miss update of one voxel per scan
   FreeSpaceExtent free_space_extent = FreeSpaceExtent::FirstPeak;
   // Free space is claimed only inside this fraction of the field of view's half-angles: towards
   // the FOV edge the antenna gain falls and a weak reflector can go undetected.
   double free_space_fov_scale = 1.0;
-  double free_space_peak_margin_m = 0.03;  // bins within a peak's FWHM / 2 + this are not free
+  double free_space_peak_margin_m = 0.03;     // bins within a peak's FWHM / 2 + this are not free
   double free_space_arc_step_voxels = 0.5;    // 2D stencil sample spacing along the arc (voxels)
   double free_space_shell_step_voxels = 4.0;  // 3D spacing on the shell (voxels; moving scans fill in)
   // forward2d: unknown side -> both mirror positions with half weight each (Split), or none.

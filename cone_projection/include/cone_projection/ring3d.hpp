@@ -39,8 +39,8 @@ Iso3 detection_pose(const Detection& detection);
 std::vector<AngleInterval> clip_arc(const Circle3& circle, const Iso3& T_world_radar, const SensorWindow& window);
 
 // clip_arc with the field of view: half-angles in degrees about the boresight.
-std::vector<AngleInterval> clip_arc_to_fov(const Circle3& circle, const Iso3& T_world_radar,
-                                           double fov_azimuth_deg, double fov_elevation_deg);
+std::vector<AngleInterval> clip_arc_to_fov(const Circle3& circle, const Iso3& T_world_radar, double fov_azimuth_deg,
+                                           double fov_elevation_deg);
 
 // The distinct voxels the arcs cross, sorted by key, each with the share of the arc length
 // inside it (the weights sum to 1). Exact traversal: the crossings of the circle with every
@@ -51,8 +51,8 @@ std::vector<WeightedVoxel> arc_voxels(const Circle3& circle, const std::vector<A
                                       double resolution_m);
 
 struct Ring3dResult {
-  std::vector<WeightedVoxel> voxels;  // weights sum to 1 when mapped
-  double arc_length_m = 0.0;          // length of the visible (clipped) arc
+  std::vector<WeightedVoxel> voxels;                 // weights sum to 1 when mapped
+  double arc_length_m = 0.0;                         // length of the visible (clipped) arc
   ProjectionReject reject = ProjectionReject::None;  // OutsideFov when no part of the arc is visible
 };
 

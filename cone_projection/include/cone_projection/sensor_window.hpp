@@ -10,8 +10,8 @@
 namespace omni {
 
 struct SensorWindow {
-  double az_min_rad = -M_PI, az_max_rad = M_PI;            // within [-pi, pi]
-  double el_min_rad = -M_PI / 2, el_max_rad = M_PI / 2;    // within [-pi/2, pi/2]
+  double az_min_rad = -M_PI, az_max_rad = M_PI;          // within [-pi, pi]
+  double el_min_rad = -M_PI / 2, el_max_rad = M_PI / 2;  // within [-pi/2, pi/2]
 
   // True when the window has no azimuth limit (covers the whole circle).
   bool full_azimuth() const { return az_min_rad <= -M_PI && az_max_rad >= M_PI; }

@@ -26,15 +26,14 @@ enum class ProjectionReject {
 double cross_range_sigma_m(double range_m, double ratio, double ratio_sigma);
 
 struct Side2dResult {
-  std::optional<Vec3> p_world;          // mapped point (at the radar's height)
+  std::optional<Vec3> p_world;  // mapped point (at the radar's height)
   ProjectionReject reject = ProjectionReject::None;
 };
 
 // Side of the path the radar looks to: +1 left of its velocity, -1 right, 0 when the boresight
 // lies within `min_side_angle_deg` of the velocity line (forward or backward looking).
 // side2d and free space use kMinSideAngleDeg.
-int looking_side(const Vec3& v_dir_world, const Eigen::Quaterniond& q_world_radar,
-                 double min_side_angle_deg);
+int looking_side(const Vec3& v_dir_world, const Eigen::Quaterniond& q_world_radar, double min_side_angle_deg);
 
 // Maps one detection in the horizontal plane of the radar at +alpha from the radar's horizontal
 // velocity (side = +1, left of the path) or -alpha (side = -1, right). Points outside the

@@ -1,5 +1,6 @@
 #pragma once
-// Left or right of the path from the direction of arrival (thesis 3.3, 4.7.1; docs/frames-and-signs.md#direction-of-arrival).
+// Left or right of the path from the direction of arrival (thesis 3.3, 4.7.1;
+// docs/frames-and-signs.md#direction-of-arrival).
 
 #include <optional>
 

@@ -31,7 +31,7 @@ enum class TwoSensorReject {
 struct TwoSensorResult {
   std::vector<WeightedPoint> points;  // 1 point of weight 1, or 2 mirror points of weight 0.5
   TwoSensorReject reject = TwoSensorReject::None;
-  double gap_m = 0.0;                 // smallest distance between the two circles
+  double gap_m = 0.0;  // smallest distance between the two circles
   bool ambiguous() const { return points.size() > 1; }
 };
 

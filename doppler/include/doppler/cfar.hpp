@@ -12,10 +12,10 @@ enum class CfarKind { CellAveraging, OrderedStatistic };
 
 struct CfarOptions {
   CfarKind kind = CfarKind::CellAveraging;
-  int guard_cells = 2;        // per side, excluded around the cell under test
-  int training_cells = 12;    // per side
-  double pfa = 1e-4;          // false-alarm probability per cell
-  double os_rank = 0.75;      // OS-CFAR: rank k = os_rank * N of the sorted training powers
+  int guard_cells = 2;      // per side, excluded around the cell under test
+  int training_cells = 12;  // per side
+  double pfa = 1e-4;        // false-alarm probability per cell
+  double os_rank = 0.75;    // OS-CFAR: rank k = os_rank * N of the sorted training powers
 };
 
 // CA-CFAR factor for N training cells: alpha = N (Pfa^(-1/N) - 1).

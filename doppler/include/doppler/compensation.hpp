@@ -35,9 +35,9 @@ struct CalibrationSample {
 };
 
 // The f_a table from a turn on the spot past a reflector (thesis 4.7.5): the samples are binned
-// over n_bins orientations (bins centred on multiples of 360 / n_bins deg); the orientation of the strongest response is taken as the boresight
-// (azimuth 0); per bin f_a = (m / s_rx1 + m / s_rx2) / 2 with m the largest bin mean of either
-// receiver. Bins without samples are left out of the table.
+// over n_bins orientations (bins centred on multiples of 360 / n_bins deg); the orientation of the strongest response
+// is taken as the boresight (azimuth 0); per bin f_a = (m / s_rx1 + m / s_rx2) / 2 with m the largest bin mean of
+// either receiver. Bins without samples are left out of the table.
 AngleCompensation calibrate_angle_table(const std::vector<CalibrationSample>& samples, int n_bins);
 
 }  // namespace omni

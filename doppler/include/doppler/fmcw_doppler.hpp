@@ -16,9 +16,9 @@
 namespace omni {
 
 struct FmcwDopplerParams {
-  double bandwidth_hz = 7.0e9;     // B, per half sweep
-  double t_half_s = 2.5e-3;        // T_d = t_sweep / 2
-  double wavelength_m = 0.0049965; // lambda
+  double bandwidth_hz = 7.0e9;         // B, per half sweep
+  double t_half_s = 2.5e-3;            // T_d = t_sweep / 2
+  double wavelength_m = 0.0049965;     // lambda
   double max_closing_speed_mps = 2.0;  // |v_r| beyond this does not pair
 
   static FmcwDopplerParams from(const RadarParams& radar, double max_closing_speed_mps);

@@ -10,8 +10,8 @@
 namespace omni {
 
 struct InterferenceOptions {
-  double jump_db = 10.0;   // floor above the running median that flags a sweep (dB)
-  int history_sweeps = 50; // sweeps in the running median
+  double jump_db = 10.0;    // floor above the running median that flags a sweep (dB)
+  int history_sweeps = 50;  // sweeps in the running median
 };
 
 class InterferenceGuard {

@@ -19,17 +19,17 @@ struct DopplerOptions {
   double min_peak_height = 0.0;           // absolute floor on peak height (volts), 0 = off
   double min_peak_snr_db = 12.0;          // peak height above the line's median, in dB
   ThresholdKind threshold = ThresholdKind::MedianSnr;
-  CfarOptions cfar;                       // used when threshold == Cfar
-  double value_search_area_per_m = 500.0; // ValueSearchArea: |ln(I_k/I_k-1)| per metre travelled (5 /cm)
-  double loc_search_area = 2.0;           // LocSearchArea: |range change| per metre travelled (2 v_R)
-  bool subbin_correction = true;          // undo the Gaussian fit's S-bias (subbin_bias.hpp)
-  double min_line_travel_m = 1e-4;        // lines closer than this in mileage are not compared
+  CfarOptions cfar;                        // used when threshold == Cfar
+  double value_search_area_per_m = 500.0;  // ValueSearchArea: |ln(I_k/I_k-1)| per metre travelled (5 /cm)
+  double loc_search_area = 2.0;            // LocSearchArea: |range change| per metre travelled (2 v_R)
+  bool subbin_correction = true;           // undo the Gaussian fit's S-bias (subbin_bias.hpp)
+  double min_line_travel_m = 1e-4;         // lines closer than this in mileage are not compared
   // Peaks matched line to line form tracks; v_D / v_R is the slope of a straight-line fit of
   // range over mileage across this much radar travel, centred on the reported point. A track
   // shorter than the window yields nothing (noise rarely forms one). The window holds an odd
   // number of lines, at least 3 (a centred difference over two line spacings).
   double track_window_m = 0.10;
-  int max_track_gap_lines = 2;            // lines a track may miss before it ends
+  int max_track_gap_lines = 2;  // lines a track may miss before it ends
   // A static reflector's range is a smooth curve of mileage: over one fit window it is a
   // straight line to well under a millimetre. A fit whose RMS residual exceeds this took peaks
   // of two reflectors (tracks that crossed or swapped) and is not mapped. 0 = off.
@@ -48,10 +48,10 @@ struct DopplerOptions {
   // motion. It is clamped to +-1, mapped like any other fit, and counted (edge_ratio).
   double dynamic_sigma = 3.0;
   double dynamic_ratio_margin = 0.02;
-  InterferenceOptions interference;       // sweeps with a jumping noise floor are skipped
-  bool skip_first_peak = false;           // SkipFirstPeak: ignore each line's first peak
-  RangeCompensation range_compensation;   // f_r applied to each line before peak detection
-  AngleCompensation angle_compensation;   // f_a applied to mapped intensities (empty: off)
+  InterferenceOptions interference;      // sweeps with a jumping noise floor are skipped
+  bool skip_first_peak = false;          // SkipFirstPeak: ignore each line's first peak
+  RangeCompensation range_compensation;  // f_r applied to each line before peak detection
+  AngleCompensation angle_compensation;  // f_a applied to mapped intensities (empty: off)
 };
 
 }  // namespace omni

@@ -15,15 +15,15 @@ namespace omni {
 struct PeakGradientStats {
   long lines = 0;
   long peaks = 0;
-  long matched = 0;          // peaks that continued a track
-  long tracks = 0;           // tracks started
-  long rejected_ratio = 0;   // |v_D / v_R| > 1 beyond the fit's noise: impossible in a static scene
-  long edge_ratio = 0;       // |v_D / v_R| > 1 within the fit's noise: clamped to +-1 (alpha = 0) and kept
-  long rejected_fit = 0;     // range fit along the track too rough (doppler.max_fit_rms_m)
-  long dynamic_tracks = 0;   // tracks marked as moving by themselves
+  long matched = 0;             // peaks that continued a track
+  long tracks = 0;              // tracks started
+  long rejected_ratio = 0;      // |v_D / v_R| > 1 beyond the fit's noise: impossible in a static scene
+  long edge_ratio = 0;          // |v_D / v_R| > 1 within the fit's noise: clamped to +-1 (alpha = 0) and kept
+  long rejected_fit = 0;        // range fit along the track too rough (doppler.max_fit_rms_m)
+  long dynamic_tracks = 0;      // tracks marked as moving by themselves
   long suppressed_dynamic = 0;  // fits of dynamic tracks kept out of the map
-  long doa_known = 0;        // detections with a DOA estimate
-  long skipped_still = 0;    // lines with too little travel since the previous one
+  long doa_known = 0;           // detections with a DOA estimate
+  long skipped_still = 0;       // lines with too little travel since the previous one
 };
 
 // True when a fit's |v_D / v_R| exceeds 1 by more than its noise allows for a static reflector

@@ -24,10 +24,10 @@ struct Track {
   long length = 0;                // points ever added
   int missed_lines = 0;           // consecutive lines without a match
   double last_mileage_m = 0.0;
-  int over_speed_fits = 0;        // consecutive fits with |v_D / v_R| significantly > 1
-  double ratio_var_sum = 0.0;     // sum of the squared standard errors of the track's smooth fits
-  long fits = 0;                  // smooth fits (fit_rms_m within max_fit_rms_m) along the track
-  bool dynamic = false;           // moving by itself: never mapped while tracked
+  int over_speed_fits = 0;     // consecutive fits with |v_D / v_R| significantly > 1
+  double ratio_var_sum = 0.0;  // sum of the squared standard errors of the track's smooth fits
+  long fits = 0;               // smooth fits (fit_rms_m within max_fit_rms_m) along the track
+  bool dynamic = false;        // moving by itself: never mapped while tracked
 };
 
 // Number of line points a fit window spans: the odd number closest to

@@ -27,7 +27,10 @@ namespace {
 namespace fs = std::filesystem;
 
 // The member of AppConfig a key or rule reads (works on const and non-const configs).
-#define OMNI_APP(member) [](auto& c) -> auto& { return c.member; }
+#define OMNI_APP(member) \
+  [](auto& c) -> auto& { \
+    return c.member;     \
+  }
 
 // `sim:` / `bag:` + relative path: resolved against base (the config file's directory).
 std::string resolve_source(const std::string& uri, const fs::path& base) {
@@ -46,10 +49,15 @@ void add_app_keys(OptionKeys<AppConfig>& t) {
       "source.uri", "string",
       [](AppConfig& c, const std::string& text, const fs::path& base) { c.source_uri = resolve_source(text, base); },
       [](const AppConfig& c) { return "\"" + c.source_uri + "\""; },
-      "sim:SCENE.yaml | bag:FILE.bag | usb[:SERIAL] | tcp:HOST:PORT; relative paths from the file are taken from its directory"));
-  t.push_back(keys::text<AppConfig>("output.prefix", OMNI_APP(out_prefix), "output path prefix, relative to the current directory"));
-  t.push_back(keys::number<AppConfig>("output.progress_interval_s", OMNI_APP(progress_interval_s), key_range::above(0), "period of the progress line (s)"));
-  t.push_back(keys::text<AppConfig>("source.poses", OMNI_APP(poses_uri), "pose input of a pose-less radar (usb): tcp:HOST:PORT (connect) | udp:HOST:PORT (bind); lines 'stamp frame x y z qx qy qz qw [vx vy vz wx wy wz]'"));
+      "sim:SCENE.yaml | bag:FILE.bag | usb[:SERIAL] | tcp:HOST:PORT; relative paths from the file are taken from its "
+      "directory"));
+  t.push_back(keys::text<AppConfig>("output.prefix", OMNI_APP(out_prefix),
+                                    "output path prefix, relative to the current directory"));
+  t.push_back(keys::number<AppConfig>("output.progress_interval_s", OMNI_APP(progress_interval_s), key_range::above(0),
+                                      "period of the progress line (s)"));
+  t.push_back(keys::text<AppConfig>("source.poses", OMNI_APP(poses_uri),
+                                    "pose input of a pose-less radar (usb): tcp:HOST:PORT (connect) | udp:HOST:PORT "
+                                    "(bind); lines 'stamp frame x y z qx qy qz qw [vx vy vz wx wy wz]'"));
 }
 
 // Every key, in help order: each module's table under its section, the application's keys.
@@ -59,8 +67,8 @@ const OptionKeys<AppConfig>& app_keys() {
     keys::nest(t, "radar.", radar_params_option_keys(), OMNI_APP(radar));
     keys::nest(t, "radar.", range_fft_option_keys(), OMNI_APP(range_fft));
     keys::nest(t, "radar.mount.", radar_mount_option_keys(), OMNI_APP(mount), "", {{"inverted", "radar.inverted"}});
-    keys::nest(t, "radar.mount2.", radar_mount_option_keys(), OMNI_APP(mount2), "two_sensor3d: sensor 1: ",
-               {{"inverted", "radar.inverted2"}});
+    keys::nest(t, "radar.mount2.", radar_mount_option_keys(), OMNI_APP(mount2),
+               "two_sensor3d: sensor 1: ", {{"inverted", "radar.inverted2"}});
     keys::nest(t, "sim.", sim_option_keys(), OMNI_APP(sim));
     keys::nest(t, "doppler.", doppler_option_keys(), OMNI_APP(doppler));
     keys::nest(t, "geometry.", projection_option_keys(), OMNI_APP(geometry));
@@ -86,8 +94,8 @@ OptionRule<AppConfig> for_sim_sources(OptionRule<AppConfig> r) {
 const OptionRules<AppConfig>& app_rules() {
   static const OptionRules<AppConfig> table = [] {
     OptionRules<AppConfig> t;
-    t.push_back(for_sim_sources(keys::ordered<AppConfig>("radar.t_sweep_s", OMNI_APP(radar.t_sweep_s), "<=",
-                                                         "sim.sweep_period_s", OMNI_APP(sim.sweep_period_s))));
+    t.push_back(for_sim_sources(keys::ordered<AppConfig>("radar.t_sweep_s", OMNI_APP(radar.t_sweep_s),
+                                                         "<=", "sim.sweep_period_s", OMNI_APP(sim.sweep_period_s))));
     keys::nest(t, "radar.", radar_params_option_rules(), OMNI_APP(radar));
     t.push_back(keys::ordered<AppConfig>("doppler.d_mute_m", OMNI_APP(doppler.d_mute_m), "<", "radar.max_range_m",
                                          OMNI_APP(radar.max_range_m)));

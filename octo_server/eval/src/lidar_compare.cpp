@@ -21,9 +21,12 @@ void check_grid(const OccupancyGrid& g) {
 
 int8_t slice_value(LidarCell c) {
   switch (c) {
-    case LidarCell::Occupied: return SliceGrid::kOccupied;
-    case LidarCell::Free: return SliceGrid::kFree;
-    case LidarCell::Unknown: break;
+    case LidarCell::Occupied:
+      return SliceGrid::kOccupied;
+    case LidarCell::Free:
+      return SliceGrid::kFree;
+    case LidarCell::Unknown:
+      break;
   }
   return SliceGrid::kUnknown;
 }
@@ -66,16 +69,23 @@ LidarComparison compare_with_lidar(const SliceGrid& radar, const OccupancyGrid& 
   g.cells.resize(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height));
   for (int iy = 0; iy < g.height; ++iy)
     for (int ix = 0; ix < g.width; ++ix)
-      g.cells[static_cast<std::size_t>(iy) * g.width + ix] = slice_value(lidar_cell_at(lidar, g.center(ix, iy), options));
+      g.cells[static_cast<std::size_t>(iy) * g.width + ix] =
+          slice_value(lidar_cell_at(lidar, g.center(ix, iy), options));
 
   for (int iy = 0; iy < radar.height; ++iy)
     for (int ix = 0; ix < radar.width; ++ix) {
       if (radar.at(ix, iy) != SliceGrid::kOccupied) continue;
       ++out.radar_occupied;
       switch (lidar_cell_at(lidar, radar.center(ix, iy), options)) {
-        case LidarCell::Occupied: ++out.on_lidar_occupied; break;
-        case LidarCell::Free: ++out.on_lidar_free; break;
-        case LidarCell::Unknown: ++out.on_lidar_unknown; break;
+        case LidarCell::Occupied:
+          ++out.on_lidar_occupied;
+          break;
+        case LidarCell::Free:
+          ++out.on_lidar_free;
+          break;
+        case LidarCell::Unknown:
+          ++out.on_lidar_unknown;
+          break;
       }
     }
   return out;
@@ -88,8 +98,12 @@ nlohmann::json LidarComparison::to_json() const {
           {"on_lidar_occupied", on_lidar_occupied},
           {"on_lidar_free", on_lidar_free},
           {"on_lidar_unknown", on_lidar_unknown},
-          {"lidar", {{"resolution_m", lidar.resolution_m}, {"width", lidar.width}, {"height", lidar.height},
-                     {"occupied_cells", occupied}, {"free_cells", free}}}};
+          {"lidar",
+           {{"resolution_m", lidar.resolution_m},
+            {"width", lidar.width},
+            {"height", lidar.height},
+            {"occupied_cells", occupied},
+            {"free_cells", free}}}};
 }
 
 void export_lidar_comparison(const LidarComparison& comparison, const SliceGrid& radar, const MapOptions& options,

@@ -10,8 +10,8 @@
 #include <memory>
 #include <vector>
 
-#include "octo_server/export/atomic_file.hpp"
 #include "octo_server/eval/lidar_compare.hpp"
+#include "octo_server/export/atomic_file.hpp"
 
 namespace omni {
 

@@ -7,13 +7,11 @@
 namespace omni {
 
 std::int64_t pack_index(long ix, long iy) {
-  return static_cast<std::int64_t>(
-      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
-      static_cast<std::uint32_t>(iy));
+  return static_cast<std::int64_t>((static_cast<std::uint64_t>(static_cast<std::uint32_t>(ix)) << 32) |
+                                   static_cast<std::uint32_t>(iy));
 }
 
-NearestPoints::NearestPoints(const std::vector<Vec2>& points, double bucket_m)
-    : bucket_m_(bucket_m) {
+NearestPoints::NearestPoints(const std::vector<Vec2>& points, double bucket_m) : bucket_m_(bucket_m) {
   bool first = true;
   for (const Vec2& p : points) {
     const auto bx = static_cast<long>(std::floor(p.x() / bucket_m_));
@@ -33,11 +31,10 @@ double NearestPoints::distance(const Vec2& p) const {
   if (empty()) return best;
   const auto bx = static_cast<long>(std::floor(p.x() / bucket_m_));
   const auto by = static_cast<long>(std::floor(p.y() / bucket_m_));
-  const long r_max = std::max({std::labs(bx - bx_min_), std::labs(bx - bx_max_),
-                               std::labs(by - by_min_), std::labs(by - by_max_)});
+  const long r_max =
+      std::max({std::labs(bx - bx_min_), std::labs(bx - bx_max_), std::labs(by - by_min_), std::labs(by - by_max_)});
   for (long r = 0; r <= r_max; ++r) {
-    if (static_cast<double>(2 * r + 1) * static_cast<double>(2 * r + 1) >
-        static_cast<double>(n_points_)) {
+    if (static_cast<double>(2 * r + 1) * static_cast<double>(2 * r + 1) > static_cast<double>(n_points_)) {
       // The ring search would visit more buckets than there are points: scan them all instead.
       for (const auto& entry : buckets_) {
         for (const Vec2& q : entry.second) best = std::min(best, (q - p).norm());

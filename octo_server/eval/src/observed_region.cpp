@@ -8,8 +8,7 @@
 
 namespace omni {
 
-ObservedRegion::ObservedRegion(const std::vector<Iso3>& radar_path, double max_range_m,
-                               double fov_azimuth_deg)
+ObservedRegion::ObservedRegion(const std::vector<Iso3>& radar_path, double max_range_m, double fov_azimuth_deg)
     : max_range_m_(max_range_m),
       cos_fov_(std::cos(std::clamp(fov_azimuth_deg, 0.0, 180.0) * std::numbers::pi / 180.0)) {
   for (const Iso3& T : radar_path) {

@@ -43,8 +43,7 @@ MappedCells find_mapped(const SliceGrid& g, const ObservedRegion& region) {
   for (int iy = 0; iy < g.height; ++iy) {
     for (int ix = 0; ix < g.width; ++ix) {
       if (g.at(ix, iy) != SliceGrid::kOccupied || !region.contains(g.center(ix, iy))) continue;
-      m.mask[static_cast<std::size_t>(iy) * static_cast<std::size_t>(g.width) +
-             static_cast<std::size_t>(ix)] = 1;
+      m.mask[static_cast<std::size_t>(iy) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(ix)] = 1;
       m.centres.push_back(g.center(ix, iy));
     }
   }
@@ -70,8 +69,7 @@ std::size_t nearest_object(const GroundTruth& truth, const Vec2& p) {
   return best;
 }
 
-std::vector<TruthCell> find_truth(const SliceGrid& g, const GroundTruth& truth,
-                                  const ObservedRegion& region) {
+std::vector<TruthCell> find_truth(const SliceGrid& g, const GroundTruth& truth, const ObservedRegion& region) {
   std::vector<TruthCell> cells;
   std::unordered_map<std::int64_t, long> index;  // lattice cell -> cells index, -1 = not observed
   for (const Vec2& p : truth.seen_surface_xy) {
@@ -128,8 +126,8 @@ ObjectQuality compact_object(const TruthObject& o, const SliceGrid& g, const Map
 }
 
 // Recall over the wall's truth cells, found, and mean surface distance of nearby mapped cells.
-ObjectQuality wall_object(std::size_t index, const TruthObject& o, const SliceGrid& g,
-                          const MappedCells& m, const std::vector<TruthCell>& truth) {
+ObjectQuality wall_object(std::size_t index, const TruthObject& o, const SliceGrid& g, const MappedCells& m,
+                          const std::vector<TruthCell>& truth) {
   ObjectQuality q{o.name, o.kind, false, -1.0, -1.0};
   int n_seen = 0, n_recalled = 0;
   for (const TruthCell& t : truth) {
@@ -172,10 +170,8 @@ const char* kind_name(ObjectKind kind) {
 nlohmann::json Quality::to_json() const {
   nlohmann::json objs = nlohmann::json::array();
   for (const ObjectQuality& o : objects) {
-    nlohmann::json j = {{"name", o.name},
-                        {"kind", kind_name(o.kind)},
-                        {"found", o.found},
-                        {"position_error_m", o.position_error_m}};
+    nlohmann::json j = {
+        {"name", o.name}, {"kind", kind_name(o.kind)}, {"found", o.found}, {"position_error_m", o.position_error_m}};
     if (o.kind == ObjectKind::Wall) j["wall_recall"] = o.wall_recall;
     objs.push_back(std::move(j));
   }
@@ -189,8 +185,7 @@ nlohmann::json Quality::to_json() const {
           {"objects", std::move(objs)}};
 }
 
-Quality evaluate_quality(const SliceGrid& grid, const GroundTruth& truth, double max_range_m,
-                         double fov_azimuth_deg) {
+Quality evaluate_quality(const SliceGrid& grid, const GroundTruth& truth, double max_range_m, double fov_azimuth_deg) {
   if (!(grid.resolution_m > 0.0) || !(max_range_m > 0.0) || !(fov_azimuth_deg >= 0.0)) {
     throw std::invalid_argument(
         "evaluate_quality needs a slice resolution > 0, max_range_m > 0 and fov_azimuth_deg >= 0");
@@ -206,9 +201,9 @@ Quality evaluate_quality(const SliceGrid& grid, const GroundTruth& truth, double
 
   int true_positives = 0;
   for (const Vec2& c : mapped.centres) {
-    const bool near = std::any_of(
-        truth.objects.begin(), truth.objects.end(),
-        [&](const TruthObject& o) { return distance_to_surface_xy(o, c) <= 1.5 * res + kSlack_m; });
+    const bool near = std::any_of(truth.objects.begin(), truth.objects.end(), [&](const TruthObject& o) {
+      return distance_to_surface_xy(o, c) <= 1.5 * res + kSlack_m;
+    });
     if (near) ++true_positives;
   }
   int recalled = 0;
@@ -230,8 +225,7 @@ Quality evaluate_quality(const SliceGrid& grid, const GroundTruth& truth, double
   if (!mapped.centres.empty() && !truth_centres.empty()) {
     const NearestPoints truth_index(truth_centres, 4.0 * res);
     const NearestPoints mapped_index(mapped.centres, 4.0 * res);
-    q.chamfer_m = 0.5 * (mean_distance(mapped.centres, truth_index) +
-                         mean_distance(truth_centres, mapped_index));
+    q.chamfer_m = 0.5 * (mean_distance(mapped.centres, truth_index) + mean_distance(truth_centres, mapped_index));
   }
   for (std::size_t i = 0; i < truth.objects.size(); ++i) {
     const TruthObject& o = truth.objects[i];

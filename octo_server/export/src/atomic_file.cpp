@@ -13,15 +13,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 // Flushes file (or directory) contents to disk. Filesystems without fsync support are accepted.
 void sync_path(const fs::path& p, bool directory) {
   const int fd = ::open(p.c_str(), directory ? (O_RDONLY | O_DIRECTORY) : O_RDONLY);
   if (fd < 0) {
     if (directory) return;  // best effort for the directory entry
-    throw std::runtime_error("cannot reopen temporary file " + quoted(p) + ": " +
-                             std::strerror(errno));
+    throw std::runtime_error("cannot reopen temporary file " + quoted(p) + ": " + std::strerror(errno));
   }
   const int rc = ::fsync(fd);
   const int err = errno;
@@ -43,8 +44,7 @@ void require_writable_directory(const fs::path& dir) {
     throw ExportError("output directory " + quoted(d) + " is not a directory");
   }
   if (::access(d.c_str(), W_OK | X_OK) != 0) {
-    throw ExportError("output directory " + quoted(d) +
-                      " is not writable: " + std::strerror(errno));
+    throw ExportError("output directory " + quoted(d) + " is not writable: " + std::strerror(errno));
   }
 }
 
@@ -72,10 +72,11 @@ fs::path write_temp_file(const fs::path& path, const std::function<void(const fs
   return tmp;
 }
 
-void sync_directory(const fs::path& dir) { sync_path(dir.empty() ? fs::path(".") : dir, true); }
+void sync_directory(const fs::path& dir) {
+  sync_path(dir.empty() ? fs::path(".") : dir, true);
+}
 
-void write_file_atomically(const fs::path& path,
-                           const std::function<void(const fs::path& tmp)>& writer) {
+void write_file_atomically(const fs::path& path, const std::function<void(const fs::path& tmp)>& writer) {
   try {
     require_writable_directory(path.parent_path());
   } catch (const ExportError& e) {

@@ -51,7 +51,9 @@ std::optional<fs::path> keep_old(const fs::path& path) {
 
 }  // namespace
 
-AtomicFileSet::~AtomicFileSet() { discard(); }
+AtomicFileSet::~AtomicFileSet() {
+  discard();
+}
 
 void AtomicFileSet::discard() noexcept {
   for (const Staged& s : staged_) {
@@ -113,8 +115,10 @@ void AtomicFileSet::commit() {
     for (std::size_t i = backups.size(); i-- > 0;) {
       const fs::path& target = staged_[i].path;
       std::error_code uec;
-      if (backups[i]) fs::rename(*backups[i], target, uec);
-      else fs::remove(target, uec);
+      if (backups[i])
+        fs::rename(*backups[i], target, uec);
+      else
+        fs::remove(target, uec);
       if (uec) undo += "; could not restore " + quoted(target) + ": " + uec.message();
     }
     const fs::path failed = s.path;  // s goes with the set

@@ -42,7 +42,8 @@ SaveManifest export_all(const RadarMap& map, const SliceGrid& grid, const MapOpt
                         std::optional<unsigned long> map_version) {
   check_slice_thresholds(options);
   check_slice_grid(grid);
-  if (!report.is_null() && !report.is_object()) throw std::invalid_argument("export_all: the report must be a JSON object");
+  if (!report.is_null() && !report.is_object())
+    throw std::invalid_argument("export_all: the report must be a JSON object");
   const fs::path first = prefix + ".bt";
   try {
     require_writable_directory(first.parent_path());

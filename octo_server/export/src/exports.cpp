@@ -37,8 +37,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // Atomically writes path through an output stream; body returns false on a library failure.
-void write_stream(const fs::path& path, const char* what,
-                  const std::function<bool(std::ostream&)>& body) {
+void write_stream(const fs::path& path, const char* what, const std::function<bool(std::ostream&)>& body) {
   write_file_atomically(path, [&](const fs::path& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot open " + tmp.string() + ": " + std::strerror(errno));
@@ -72,8 +71,8 @@ std::string pgm_bytes(const SliceGrid& grid) {
   out.resize(header + static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
   for (int row = 0; row < h; ++row) {
     for (int ix = 0; ix < w; ++ix) {
-      out[header + static_cast<std::size_t>(row) * static_cast<std::size_t>(w) +
-          static_cast<std::size_t>(ix)] = static_cast<char>(pgm_value(grid.at(ix, h - 1 - row)));
+      out[header + static_cast<std::size_t>(row) * static_cast<std::size_t>(w) + static_cast<std::size_t>(ix)] =
+          static_cast<char>(pgm_value(grid.at(ix, h - 1 - row)));
     }
   }
   return out;
@@ -81,9 +80,9 @@ std::string pgm_bytes(const SliceGrid& grid) {
 
 std::string slice_yaml(const SliceGrid& grid, const fs::path& pgm_path, const MapOptions& o) {
   return "image: " + nlohmann::json(pgm_path.filename().string()).dump() + "\n" +
-         "resolution: " + yaml_number(grid.resolution_m) + "\n" + "origin: [" +
-         yaml_number(grid.origin_x_m) + ", " + yaml_number(grid.origin_y_m) + ", 0.0]\n" +
-         "negate: 0\n" + "occupied_thresh: " + yaml_number(o.slice_occupied_thresh) + "\n" +
+         "resolution: " + yaml_number(grid.resolution_m) + "\n" + "origin: [" + yaml_number(grid.origin_x_m) + ", " +
+         yaml_number(grid.origin_y_m) + ", 0.0]\n" + "negate: 0\n" +
+         "occupied_thresh: " + yaml_number(o.slice_occupied_thresh) + "\n" +
          "free_thresh: " + yaml_number(o.slice_free_thresh) + "\n" + "mode: trinary\n";
 }
 
@@ -91,8 +90,7 @@ pcl::PointCloud<detail::PcdVoxelPoint> occupied_voxels(const RadarMap& map) {
   const octomap::OcTree& tree = map.tree();
   const unsigned depth = tree.getTreeDepth();
   pcl::PointCloud<detail::PcdVoxelPoint> cloud;
-  for (auto it = tree.begin_leafs(static_cast<unsigned char>(depth)); it != tree.end_leafs();
-       ++it) {
+  for (auto it = tree.begin_leafs(static_cast<unsigned char>(depth)); it != tree.end_leafs(); ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
     const octomap::OcTreeKey k0 = it.getIndexKey();
     const int n = 1 << (depth - it.getDepth());
@@ -103,8 +101,7 @@ pcl::PointCloud<detail::PcdVoxelPoint> occupied_voxels(const RadarMap& map) {
           const octomap::OcTreeKey k(static_cast<octomap::key_type>(k0[0] + dx),
                                      static_cast<octomap::key_type>(k0[1] + dy),
                                      static_cast<octomap::key_type>(k0[2] + dz));
-          cloud.push_back({static_cast<float>(tree.keyToCoord(k[0])),
-                           static_cast<float>(tree.keyToCoord(k[1])),
+          cloud.push_back({static_cast<float>(tree.keyToCoord(k[0])), static_cast<float>(tree.keyToCoord(k[1])),
                            static_cast<float>(tree.keyToCoord(k[2])), occupancy,
                            static_cast<float>(map.intensity_at(k))});
         }
@@ -125,15 +122,13 @@ void check_slice_thresholds(const MapOptions& o) {
                                 "205 as occupancy 0.196 and would call it free");
   }
   if (!(o.slice_occupied_thresh >= unknown_occ && o.slice_occupied_thresh < 1.0)) {
-    throw std::invalid_argument(
-        "map.slice_occupied_thresh = " + yaml_number(o.slice_occupied_thresh) +
-        " must lie in [50/255 = 0.196, 1)");
+    throw std::invalid_argument("map.slice_occupied_thresh = " + yaml_number(o.slice_occupied_thresh) +
+                                " must lie in [50/255 = 0.196, 1)");
   }
 }
 
 void export_bt(const octomap::OcTree& tree, const fs::path& path) {
-  write_stream(path, "octomap writeBinaryConst",
-               [&tree](std::ostream& out) { return tree.writeBinaryConst(out); });
+  write_stream(path, "octomap writeBinaryConst", [&tree](std::ostream& out) { return tree.writeBinaryConst(out); });
 }
 
 void export_ot(const octomap::OcTree& tree, const fs::path& path) {
@@ -150,9 +145,8 @@ void export_pcd(const RadarMap& map, const fs::path& path) {
 }
 
 void check_slice_grid(const SliceGrid& grid) {
-  if (!(grid.resolution_m > 0.0) ||
-      grid.cells.size() != static_cast<std::size_t>(std::max(grid.width, 0)) *
-                               static_cast<std::size_t>(std::max(grid.height, 0))) {
+  if (!(grid.resolution_m > 0.0) || grid.cells.size() != static_cast<std::size_t>(std::max(grid.width, 0)) *
+                                                             static_cast<std::size_t>(std::max(grid.height, 0))) {
     throw std::invalid_argument("slice grid has no resolution or cells do not match its size");
   }
 }
@@ -207,7 +201,9 @@ std::string pcd_bytes(const RadarMap& map) {
   return out;
 }
 
-std::string slice_pgm_bytes(const SliceGrid& grid) { return pgm_bytes(grid); }
+std::string slice_pgm_bytes(const SliceGrid& grid) {
+  return pgm_bytes(grid);
+}
 
 std::string slice_yaml_text(const SliceGrid& grid, const std::string& image_name, const MapOptions& options) {
   check_slice_thresholds(options);

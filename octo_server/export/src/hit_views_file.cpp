@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <cstdint>
 #include <cstring>
+#include <tuple>
 #include <vector>
 
 namespace omni {

@@ -34,7 +34,8 @@ std::unique_ptr<RadarMap> load_map_ot(const std::filesystem::path& ot_path, cons
   if (std::filesystem::is_regular_file(views_path, ec)) {
     std::ifstream vin(views_path, std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(vin)), std::istreambuf_iterator<char>());
-    if (!vin.good() && !vin.eof()) throw MapLoadError("--resume " + views_path.string() + ": cannot read: " + std::strerror(errno));
+    if (!vin.good() && !vin.eof())
+      throw MapLoadError("--resume " + views_path.string() + ": cannot read: " + std::strerror(errno));
     try {
       load_hit_views(bytes, "--resume " + views_path.string(), *map);
     } catch (const HitViewsError& e) {

@@ -50,10 +50,14 @@ std::vector<T> from_le_bytes(const json::binary_t& bytes, const std::string& whe
 
 const char* kind_name(ObjectKind kind) {
   switch (kind) {
-    case ObjectKind::Cylinder: return "cylinder";
-    case ObjectKind::Bar: return "bar";
-    case ObjectKind::Wall: return "wall";
-    case ObjectKind::Point: return "point";
+    case ObjectKind::Cylinder:
+      return "cylinder";
+    case ObjectKind::Bar:
+      return "bar";
+    case ObjectKind::Wall:
+      return "wall";
+    case ObjectKind::Point:
+      return "point";
   }
   return "point";
 }
@@ -61,10 +65,15 @@ const char* kind_name(ObjectKind kind) {
 json truth_to_json(const std::vector<TruthObject>& objects) {
   json arr = json::array();
   for (const TruthObject& o : objects) {
-    arr.push_back({{"name", o.name}, {"kind", kind_name(o.kind)}, {"material", o.material},
-                   {"center", {o.center_xy.x(), o.center_xy.y()}}, {"radius_m", o.radius_m},
-                   {"a", {o.a_xy.x(), o.a_xy.y()}}, {"b", {o.b_xy.x(), o.b_xy.y()}},
-                   {"z_min_m", o.z_min_m}, {"z_max_m", o.z_max_m}});
+    arr.push_back({{"name", o.name},
+                   {"kind", kind_name(o.kind)},
+                   {"material", o.material},
+                   {"center", {o.center_xy.x(), o.center_xy.y()}},
+                   {"radius_m", o.radius_m},
+                   {"a", {o.a_xy.x(), o.a_xy.y()}},
+                   {"b", {o.b_xy.x(), o.b_xy.y()}},
+                   {"z_min_m", o.z_min_m},
+                   {"z_max_m", o.z_max_m}});
   }
   return arr;
 }
@@ -112,7 +121,9 @@ ObjectKind parse_kind(const std::string& s, const std::string& where) {
 
 }  // namespace
 
-fs::path figure_data_path(const std::string& prefix) { return fs::path(prefix + "_figdata.cbor"); }
+fs::path figure_data_path(const std::string& prefix) {
+  return fs::path(prefix + "_figdata.cbor");
+}
 
 void validate_figure_data(const FigureData& d, const std::string& what_for) {
   auto fail = [&](const std::string& msg) { throw FigureDataError(what_for + ": " + msg); };
@@ -150,22 +161,32 @@ void save_figure_data(const FigureData& d, const fs::path& path) {
     occ_value.push_back(c.intensity_v);
   }
   const json j = {
-      {"format", kFormat}, {"version", kVersion}, {"run_name", d.run_name}, {"source", d.source},
+      {"format", kFormat},
+      {"version", kVersion},
+      {"run_name", d.run_name},
+      {"source", d.source},
       {"d_mute_m", d.d_mute_m},
-      {"grid", {{"n_rows", d.grid.n_rows}, {"n_bins", d.grid.n_bins}, {"row_m", d.grid.row_m},
-                {"bin_m", d.grid.bin_m}}},
-      {"energy_v", json::binary(to_le_bytes(d.energy_v))}, {"range_compensated", d.range_compensated},
+      {"grid",
+       {{"n_rows", d.grid.n_rows}, {"n_bins", d.grid.n_bins}, {"row_m", d.grid.row_m}, {"bin_m", d.grid.bin_m}}},
+      {"energy_v", json::binary(to_le_bytes(d.energy_v))},
+      {"range_compensated", d.range_compensated},
       {"ratio", json::binary(to_le_bytes(d.ratio))},
       {"doa_deg", json::binary(to_le_bytes(d.doa_deg))},
       {"path_xy", json::binary(to_le_bytes(path_xy))},
-      {"slice", {{"resolution_m", d.slice.resolution_m}, {"origin_x_m", d.slice.origin_x_m},
-                 {"origin_y_m", d.slice.origin_y_m}, {"width", d.slice.width}, {"height", d.slice.height}}},
+      {"slice",
+       {{"resolution_m", d.slice.resolution_m},
+        {"origin_x_m", d.slice.origin_x_m},
+        {"origin_y_m", d.slice.origin_y_m},
+        {"width", d.slice.width},
+        {"height", d.slice.height}}},
       {"slice_cells", json::binary(to_le_bytes(d.slice.cells))},
       {"occupied_ixy", json::binary(to_le_bytes(occ_index))},
       {"occupied_v", json::binary(to_le_bytes(occ_value))},
       {"truth", d.truth ? truth_to_json(*d.truth) : json(nullptr)},
-      {"lidar", d.lidar ? json{{"resolution_m", d.lidar->resolution_m}, {"origin_x_m", d.lidar->origin_x_m},
-                               {"origin_y_m", d.lidar->origin_y_m}, {"width", d.lidar->width},
+      {"lidar", d.lidar ? json{{"resolution_m", d.lidar->resolution_m},
+                               {"origin_x_m", d.lidar->origin_x_m},
+                               {"origin_y_m", d.lidar->origin_y_m},
+                               {"width", d.lidar->width},
                                {"height", d.lidar->height}}
                         : json(nullptr)},
       {"lidar_cells", json::binary(d.lidar ? to_le_bytes(d.lidar->cells) : std::vector<std::uint8_t>{})}};
@@ -184,7 +205,8 @@ FigureData load_figure_data(const fs::path& path) {
     throw FigureDataError(path.string() + ": not a figure data file: " + e.what());
   }
   const Reader r(path.string());
-  if (r.get<std::string>(j, "format") != kFormat) throw FigureDataError(path.string() + ": key 'format' is not omni-figdata");
+  if (r.get<std::string>(j, "format") != kFormat)
+    throw FigureDataError(path.string() + ": key 'format' is not omni-figdata");
   if (const int v = r.get<int>(j, "version"); v != kVersion)
     throw FigureDataError(path.string() + ": key 'version': " + std::to_string(v) + " is not supported (expected 1)");
   FigureData d;
@@ -212,7 +234,8 @@ FigureData load_figure_data(const fs::path& path) {
   const auto occ_value = r.array<float>(j, "occupied_v");
   if (occ_index.size() != 2 * occ_value.size())
     throw FigureDataError(path.string() + ": keys 'occupied_ixy' and 'occupied_v' differ in length");
-  for (std::size_t i = 0; i < occ_value.size(); ++i) d.occupied.push_back({occ_index[2 * i], occ_index[2 * i + 1], occ_value[i]});
+  for (std::size_t i = 0; i < occ_value.size(); ++i)
+    d.occupied.push_back({occ_index[2 * i], occ_index[2 * i + 1], occ_value[i]});
   const json& t = r.at(j, "truth", "");
   if (!t.is_null()) {
     if (!t.is_array()) throw FigureDataError(path.string() + ": key 'truth' must be null or an array");

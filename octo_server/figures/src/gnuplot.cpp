@@ -108,9 +108,12 @@ void run_gnuplot(const fs::path& gnuplot, const PlotWorkspace& workspace, const 
 std::string gnuplot_quote(const std::string& text) {
   std::string out = "'";
   for (char c : text) {
-    if (c == '\'') out += "''";
-    else if (c == '\n') out += ' ';
-    else out += c;
+    if (c == '\'')
+      out += "''";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
   }
   return out + "'";
 }

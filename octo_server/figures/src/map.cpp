@@ -102,9 +102,10 @@ std::string map_script(const FigureData& d, const PlotWorkspace& ws, const std::
   const FigureLayout layout = map_layout(d, overlay);
   std::ostringstream s = script_stream();
   const std::string what = overlay ? ": radar slice over the lidar map" : ": reprojection map (2D slice)";
-  s << gnuplot_frame(layout, out_path, d.run_name + what + "  (" + d.source + ")",
-                     "x (m, map frame)", "y (m, map frame)", "echo magnitude of occupied cells (dBV)")
-    << gnuplot_palette(kViridis) << gnuplot_background(kMapUnknown)
+  s << gnuplot_frame(layout, out_path, d.run_name + what + "  (" + d.source + ")", "x (m, map frame)",
+                     "y (m, map frame)", "echo magnitude of occupied cells (dBV)")
+    << gnuplot_palette(kViridis)
+    << gnuplot_background(kMapUnknown)
     // The key sits in the top margin, left above the plot, so it hides no map cell.
     << "set key at screen " << layout.left() << ", screen " << layout.top() + 4.0 / layout.height_px
     << " left bottom horizontal Left reverse nobox samplen 2 width 2\n"
@@ -157,7 +158,8 @@ std::string map_script(const FigureData& d, const PlotWorkspace& ws, const std::
       std::copy(c.begin(), c.end(), rgb.begin() + static_cast<std::ptrdiff_t>(3 * i));
     }
     for (const OccupiedCell& c : d.occupied) {
-      const std::size_t i = static_cast<std::size_t>(c.iy) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(c.ix);
+      const std::size_t i =
+          static_cast<std::size_t>(c.iy) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(c.ix);
       occupied_db[i] = c.intensity_v > 0.0f ? static_cast<float>(20.0 * std::log10(static_cast<double>(c.intensity_v)))
                                             : static_cast<float>(lo);
     }

@@ -54,24 +54,26 @@ std::string energy_script(const FigureData& d, const PlotWorkspace& ws, const st
   for (std::size_t i = 0; i < db.size(); ++i)
     if (d.energy_v[i] > 0.0f) db[i] = 20.0f * std::log10(d.energy_v[i]);
   const auto [lo, hi] = energy_colour_range_db(d);
-  std::string s = gnuplot_frame(raster_layout(d), out, title_of(d, "input energy"), kRangeLabel, kMileageLabel,
-                                d.range_compensated ? "echo magnitude x f_r (dB, range-compensated)"
-                                                    : "echo magnitude (dBV)");
+  std::string s =
+      gnuplot_frame(raster_layout(d), out, title_of(d, "input energy"), kRangeLabel, kMileageLabel,
+                    d.range_compensated ? "echo magnitude x f_r (dB, range-compensated)" : "echo magnitude (dBV)");
   s += gnuplot_palette(kViridis) + gnuplot_background(kEnergyNoData);
   s += "set cbrange [" + number(lo) + ":" + number(hi) + "]\n";
   if (d.d_mute_m > 0.0 && d.d_mute_m < raster_layout(d).x_max) {
     s += "set arrow 1 from " + number(d.d_mute_m) + ", graph 0 to " + number(d.d_mute_m) +
          ", graph 1 nohead front lc rgb '#ffffff' dt 2 lw 1\n";
-    s += "set label 1 'd_mute' at " + number(d.d_mute_m) + ", graph 0.975 left offset 0.5,0 front textcolor rgb '#ffffff'\n";
+    s += "set label 1 'd_mute' at " + number(d.d_mute_m) +
+         ", graph 0.975 left offset 0.5,0 front textcolor rgb '#ffffff'\n";
   }
   return s + raster_plot(d, db, ws, "energy.bin");
 }
 
 std::string detection_script(const FigureData& d, const PlotWorkspace& ws, const std::string& out, bool doa) {
-  std::string s = doa ? gnuplot_frame(raster_layout(d), out, title_of(d, "direction of arrival over the detected peaks"),
-                                      kRangeLabel, kMileageLabel, "DOA (deg, positive towards the sensor's +y)")
-                      : gnuplot_frame(raster_layout(d), out, title_of(d, "Doppler estimation (peak gradient)"),
-                                      kRangeLabel, kMileageLabel, "v_D / v_R (positive: closing)");
+  std::string s =
+      doa ? gnuplot_frame(raster_layout(d), out, title_of(d, "direction of arrival over the detected peaks"),
+                          kRangeLabel, kMileageLabel, "DOA (deg, positive towards the sensor's +y)")
+          : gnuplot_frame(raster_layout(d), out, title_of(d, "Doppler estimation (peak gradient)"), kRangeLabel,
+                          kMileageLabel, "v_D / v_R (positive: closing)");
   s += gnuplot_palette(kPiYG) + gnuplot_background(kDetectionBackground);
   s += doa ? "set cbrange [-60:60]\nset cbtics 20\n" : "set cbrange [-1:1]\nset cbtics 0.25\n";
   return s + raster_plot(d, doa ? d.doa_deg : d.ratio, ws, doa ? "doa.bin" : "ratio.bin");
@@ -81,11 +83,16 @@ std::string detection_script(const FigureData& d, const PlotWorkspace& ws, const
 
 const char* figure_name(FigureKind kind) {
   switch (kind) {
-    case FigureKind::Energy: return "energy";
-    case FigureKind::Doppler: return "doppler";
-    case FigureKind::Doa: return "doa";
-    case FigureKind::Map: return "map";
-    case FigureKind::Overlay: return "overlay";
+    case FigureKind::Energy:
+      return "energy";
+    case FigureKind::Doppler:
+      return "doppler";
+    case FigureKind::Doa:
+      return "doa";
+    case FigureKind::Map:
+      return "map";
+    case FigureKind::Overlay:
+      return "overlay";
   }
   return "figure";
 }
@@ -122,10 +129,18 @@ void draw_figure(FigureKind kind, const FigureData& data, const fs::path& path, 
     const PlotWorkspace ws;
     std::string script;
     switch (kind) {
-      case FigureKind::Energy: script = energy_script(data, ws, tmp.string()); break;
-      case FigureKind::Doppler: script = detection_script(data, ws, tmp.string(), false); break;
-      case FigureKind::Doa: script = detection_script(data, ws, tmp.string(), true); break;
-      case FigureKind::Map: script = detail::map_script(data, ws, tmp.string()); break;
+      case FigureKind::Energy:
+        script = energy_script(data, ws, tmp.string());
+        break;
+      case FigureKind::Doppler:
+        script = detection_script(data, ws, tmp.string(), false);
+        break;
+      case FigureKind::Doa:
+        script = detection_script(data, ws, tmp.string(), true);
+        break;
+      case FigureKind::Map:
+        script = detail::map_script(data, ws, tmp.string());
+        break;
       case FigureKind::Overlay:
         if (!data.lidar) throw std::invalid_argument("the overlay figure needs a lidar map");
         script = detail::map_script(data, ws, tmp.string(), true);

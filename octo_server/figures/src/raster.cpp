@@ -38,11 +38,12 @@ int MileageRaster::row_of(double mileage_m) {
 }
 
 void MileageRaster::add(int layer, int row, int bin, float value) {
-  if (layer < 0 || layer >= static_cast<int>(layers_.size()) || row < 0 || row >= rows_ || bin < 0 ||
-      bin >= n_bins_ || !std::isfinite(value))
+  if (layer < 0 || layer >= static_cast<int>(layers_.size()) || row < 0 || row >= rows_ || bin < 0 || bin >= n_bins_ ||
+      !std::isfinite(value))
     return;
   Layer& l = layers_[static_cast<std::size_t>(layer)];
-  const std::size_t i = static_cast<std::size_t>(row) * static_cast<std::size_t>(n_bins_) + static_cast<std::size_t>(bin);
+  const std::size_t i =
+      static_cast<std::size_t>(row) * static_cast<std::size_t>(n_bins_) + static_cast<std::size_t>(bin);
   if (l.count[i] >= kMaxCount) return;
   l.sum[i] += value;
   ++l.count[i];

@@ -13,7 +13,8 @@
 namespace omni {
 namespace {
 
-const std::set<std::string> kGetPaths = {"/status", "/map.bt", "/map.ot", "/map.pcd", "/slice.pgm", "/slice.yaml", "/occupancy"};
+const std::set<std::string> kGetPaths = {"/status",    "/map.bt",     "/map.ot",   "/map.pcd",
+                                         "/slice.pgm", "/slice.yaml", "/occupancy"};
 const std::set<std::string> kPostPaths = {"/save", "/reset", "/clear_bbox"};
 
 // Adapts a route (which returns its reply or throws HttpError) to an httplib handler.
@@ -40,8 +41,9 @@ void unmatched(const httplib::Request& req, httplib::Response& res, const std::s
   if (other_method.count(req.path)) {
     res.status = 405;
     res.set_header("Allow", allow);
-    res.set_content(nlohmann::json{{"error", req.method + " is not allowed on " + req.path + " (use " + allow + ")"}}.dump(),
-                    "application/json");
+    res.set_content(
+        nlohmann::json{{"error", req.method + " is not allowed on " + req.path + " (use " + allow + ")"}}.dump(),
+        "application/json");
   } else {
     res.status = 404;
     res.set_content(nlohmann::json{{"error", "no such resource: " + req.path}}.dump(), "application/json");
@@ -68,12 +70,15 @@ class LiveHttpServer::Impl {
     svr_.Post("/save", handler([this](const HttpRequest& r) { return routes_.save(r); }));
     svr_.Post("/reset", handler([this](const HttpRequest& r) { return routes_.reset(r); }));
     svr_.Post("/clear_bbox", handler([this](const HttpRequest& r) { return routes_.clear_bbox(r); }));
-    svr_.Get(".*", [](const httplib::Request& req, httplib::Response& res) { unmatched(req, res, kPostPaths, "POST"); });
+    svr_.Get(".*",
+             [](const httplib::Request& req, httplib::Response& res) { unmatched(req, res, kPostPaths, "POST"); });
     svr_.Post(".*", [](const httplib::Request& req, httplib::Response& res) { unmatched(req, res, kGetPaths, "GET"); });
     // Other methods: 405 naming the one a known path takes, 404 for an unknown path.
     const auto other = [](const httplib::Request& req, httplib::Response& res) {
-      if (kGetPaths.count(req.path)) unmatched(req, res, kGetPaths, "GET");
-      else unmatched(req, res, kPostPaths, "POST");
+      if (kGetPaths.count(req.path))
+        unmatched(req, res, kGetPaths, "GET");
+      else
+        unmatched(req, res, kPostPaths, "POST");
     };
     svr_.Put(".*", other);
     svr_.Delete(".*", other);
@@ -102,7 +107,9 @@ class LiveHttpServer::Impl {
 
   std::uint16_t bind(const std::string& host, std::uint16_t port) {
     const int bound = port == 0 ? svr_.bind_to_any_port(host) : (svr_.bind_to_port(host, port) ? port : -1);
-    if (bound <= 0) throw std::runtime_error("--http " + host + ":" + std::to_string(port) + ": cannot bind (address in use or not local?)");
+    if (bound <= 0)
+      throw std::runtime_error("--http " + host + ":" + std::to_string(port) +
+                               ": cannot bind (address in use or not local?)");
     bound_ = true;
     return static_cast<std::uint16_t>(bound);
   }
@@ -137,10 +144,18 @@ class LiveHttpServer::Impl {
 LiveHttpServer::LiveHttpServer(LiveMapper& mapper, LiveMap& map, MapSaver& saver, const MapOptions& options)
     : impl_(std::make_unique<Impl>(mapper, map, saver, options)) {}
 
-LiveHttpServer::~LiveHttpServer() { stop(); }
+LiveHttpServer::~LiveHttpServer() {
+  stop();
+}
 
-std::uint16_t LiveHttpServer::bind(const std::string& host, std::uint16_t port) { return impl_->bind(host, port); }
-void LiveHttpServer::start() { impl_->start(); }
-void LiveHttpServer::stop() { impl_->stop(); }
+std::uint16_t LiveHttpServer::bind(const std::string& host, std::uint16_t port) {
+  return impl_->bind(host, port);
+}
+void LiveHttpServer::start() {
+  impl_->start();
+}
+void LiveHttpServer::stop() {
+  impl_->stop();
+}
 
 }  // namespace omni

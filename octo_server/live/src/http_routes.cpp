@@ -42,18 +42,23 @@ Vec3 point_of(const nlohmann::json& j, const char* name) {
   if (!v.is_array() || v.size() != 3) throw HttpError(400, std::string("'") + name + "' must be [x, y, z]");
   Vec3 p;
   for (int i = 0; i < 3; ++i) {
-    if (!v[static_cast<std::size_t>(i)].is_number()) throw HttpError(400, std::string("'") + name + "' must hold numbers");
+    if (!v[static_cast<std::size_t>(i)].is_number())
+      throw HttpError(400, std::string("'") + name + "' must hold numbers");
     p[i] = v[static_cast<std::size_t>(i)].get<double>();
   }
   if (!p.allFinite()) throw HttpError(400, std::string("'") + name + "' must be finite");
   return p;
 }
 
-HttpReply bytes_reply(std::string body, const char* type) { return {200, type, std::move(body)}; }
+HttpReply bytes_reply(std::string body, const char* type) {
+  return {200, type, std::move(body)};
+}
 
 }  // namespace
 
-HttpReply json_reply(int status, const nlohmann::json& body) { return {status, "application/json", body.dump()}; }
+HttpReply json_reply(int status, const nlohmann::json& body) {
+  return {status, "application/json", body.dump()};
+}
 
 LiveRoutes::LiveRoutes(LiveMapper& mapper, LiveMap& map, MapSaver& saver, const MapOptions& options)
     : mapper_(mapper), map_(map), saver_(saver), options_(options) {}
@@ -79,11 +84,15 @@ HttpReply LiveRoutes::map_file(const HttpRequest&, MapFile file) {
   const MapSnapshot snap = map_.shared_snapshot();
   const auto body = exports_.body(snap, file, [&](const RadarMap& m) {
     switch (file) {
-      case MapFile::Bt: return bt_bytes(m.tree());
-      case MapFile::Ot: return ot_bytes(m.tree());
-      case MapFile::Pcd: return pcd_bytes(m);
+      case MapFile::Bt:
+        return bt_bytes(m.tree());
+      case MapFile::Ot:
+        return ot_bytes(m.tree());
+      case MapFile::Pcd:
+        return pcd_bytes(m);
       case MapFile::SlicePgm:
-      case MapFile::SliceYaml: break;
+      case MapFile::SliceYaml:
+        break;
     }
     const SliceGrid grid = make_slice(m.tree(), options_.slice_z_min_m, options_.slice_z_max_m);
     if (file == MapFile::SlicePgm) return slice_pgm_bytes(grid);
@@ -103,7 +112,9 @@ HttpReply LiveRoutes::occupancy(const HttpRequest& r) {
     const octomap::OcTree& tree = m.tree();
     octomap::OcTreeKey key;
     if (!tree.coordToKeyChecked(p.x(), p.y(), p.z(), key)) throw HttpError(400, "point lies outside the map's range");
-    nlohmann::json j = {{"x", p.x()}, {"y", p.y()}, {"z", p.z()},
+    nlohmann::json j = {{"x", p.x()},
+                        {"y", p.y()},
+                        {"z", p.z()},
                         {"voxel_center", {tree.keyToCoord(key[0]), tree.keyToCoord(key[1]), tree.keyToCoord(key[2])}}};
     const octomap::OcTreeNode* node = tree.search(key);
     if (!node) {
@@ -138,10 +149,14 @@ HttpReply LiveRoutes::save(const HttpRequest& r) {
     throw HttpError(500, e.what());
   }
   nlohmann::json files = nlohmann::json::array();
-  for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"}) files.push_back(prefix + suffix);
-  return json_reply(200, {{"prefix", prefix},           {"files", files},
-                          {"save_id", s.save_id},        {"map_version", s.map_version},
-                          {"snapshot_ms", s.snapshot_ms}, {"total_ms", s.total_ms}});
+  for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"})
+    files.push_back(prefix + suffix);
+  return json_reply(200, {{"prefix", prefix},
+                          {"files", files},
+                          {"save_id", s.save_id},
+                          {"map_version", s.map_version},
+                          {"snapshot_ms", s.snapshot_ms},
+                          {"total_ms", s.total_ms}});
 }
 
 HttpReply LiveRoutes::reset(const HttpRequest& r) {

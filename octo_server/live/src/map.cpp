@@ -30,6 +30,8 @@ MapSnapshot LiveMap::shared_snapshot() const {
   return {std::move(copy), version, ms};
 }
 
-SnapshotCounts LiveMap::snapshot_counts() const { return {copies_.load(), reuses_.load()}; }
+SnapshotCounts LiveMap::snapshot_counts() const {
+  return {copies_.load(), reuses_.load()};
+}
 
 }  // namespace omni

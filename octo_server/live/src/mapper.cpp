@@ -1,5 +1,5 @@
-#include "octo_server/config/app_config.hpp"
 #include "octo_server/live/mapper.hpp"
+#include "octo_server/config/app_config.hpp"
 
 #include <stdexcept>
 
@@ -12,10 +12,14 @@ using Clock = std::chrono::steady_clock;
 
 const char* to_string(SourceState state) {
   switch (state) {
-    case SourceState::Running: return "running";
-    case SourceState::Ended: return "ended";
-    case SourceState::Failed: return "failed";
-    case SourceState::Stopped: return "stopped";
+    case SourceState::Running:
+      return "running";
+    case SourceState::Ended:
+      return "ended";
+    case SourceState::Failed:
+      return "failed";
+    case SourceState::Stopped:
+      return "stopped";
   }
   return "?";
 }
@@ -27,12 +31,15 @@ LiveMapper::LiveMapper(const AppConfig& config, Source& source, LiveMap& map, bo
       map_(map),
       realtime_(realtime),
       pipeline_(pipeline_options(config), map.unguarded()),
-      queue_(static_cast<std::size_t>(config.live.queue_frames), static_cast<std::size_t>(config.live.wake_batch_frames),
+      queue_(static_cast<std::size_t>(config.live.queue_frames),
+             static_cast<std::size_t>(config.live.wake_batch_frames),
              std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                  std::chrono::duration<double, std::milli>(config.live.wake_hold_ms))),
       created_(Clock::now()) {}
 
-LiveMapper::~LiveMapper() { stop(); }
+LiveMapper::~LiveMapper() {
+  stop();
+}
 
 void LiveMapper::start() {
   std::lock_guard lock(mutex_);

@@ -3,12 +3,12 @@
 #include <chrono>
 #include <thread>
 
+#include "octo_server/eval/quality.hpp"
 #include "octo_server/live/http.hpp"
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
 #include "octo_server/live/status.hpp"
-#include "octo_server/eval/quality.hpp"
 #include "octo_server/run/report.hpp"
 
 namespace omni {
@@ -31,8 +31,11 @@ int run_live(const AppConfig& config, Source& source, std::unique_ptr<RadarMap> 
       quality = evaluate_quality(slice, *source.truth(), config.radar.max_range_m, config.geometry.fov_azimuth_deg);
     nlohmann::json j = make_report(source.describe(), o.config_file, config, m.pipeline, snapshot,
                                    RunTiming{m.data_s, m.uptime_s}, quality);
-    j["live"] = {{"received", m.received}, {"processed", m.processed}, {"dropped", m.dropped},
-                 {"source_state", to_string(m.source_state)}, {"latency_ms_p50", m.latency.p50_ms},
+    j["live"] = {{"received", m.received},
+                 {"processed", m.processed},
+                 {"dropped", m.dropped},
+                 {"source_state", to_string(m.source_state)},
+                 {"latency_ms_p50", m.latency.p50_ms},
                  {"latency_ms_p99", m.latency.p99_ms}};
     return j;
   };
@@ -55,8 +58,10 @@ int run_live(const AppConfig& config, Source& source, std::unique_ptr<RadarMap> 
     if (m.source_state != SourceState::Running && m.mapping_done) {
       told_end = true;
       if (o.progress) o.progress->done(m.data_s, elapsed_s, m.pipeline.mapped);
-      if (m.source_state == SourceState::Failed) say(o.warn, "source failed: " + m.source_error + " (still serving the map)");
-      else say(o.info, "source ended after " + std::to_string(m.received) + " frames; serving the map until stopped");
+      if (m.source_state == SourceState::Failed)
+        say(o.warn, "source failed: " + m.source_error + " (still serving the map)");
+      else
+        say(o.info, "source ended after " + std::to_string(m.received) + " frames; serving the map until stopped");
     }
   }
 

@@ -23,7 +23,9 @@ MapSaver::MapSaver(const AppConfig& config, LiveMap& map, ReportFn report)
   if (folder_.empty()) folder_ = ".";
 }
 
-MapSaver::~MapSaver() { stop_autosave(); }
+MapSaver::~MapSaver() {
+  stop_autosave();
+}
 
 SaveResult MapSaver::save(const std::string& prefix) {
   std::lock_guard save_lock(save_mutex_);
@@ -63,7 +65,8 @@ std::string MapSaver::confined_prefix(const std::string& name) const {
     const std::size_t slash = std::min(name.find('/', start), name.size());
     const std::string part = name.substr(start, slash - start);
     if (part.empty()) throw SaveNameError("prefix '" + name + "' has an empty path part");
-    if (part == "." || part == "..") throw SaveNameError("prefix '" + name + "' has a '" + part + "' part; it must stay inside the map folder");
+    if (part == "." || part == "..")
+      throw SaveNameError("prefix '" + name + "' has a '" + part + "' part; it must stay inside the map folder");
     for (const char c : part)
       if (!allowed_char(c)) throw SaveNameError("prefix '" + name + "' has a character other than A-Z a-z 0-9 . _ - /");
     start = slash + 1;
@@ -75,7 +78,8 @@ std::string MapSaver::confined_prefix(const std::string& name) const {
   const fs::path root = fs::canonical(folder_, ec);
   if (ec) throw SaveNameError("the map folder " + folder_.string() + " does not exist");
   const auto [end, _] = std::mismatch(root.begin(), root.end(), dir.begin(), dir.end());
-  if (end != root.end()) throw SaveNameError("prefix '" + name + "' resolves outside the map folder " + folder_.string());
+  if (end != root.end())
+    throw SaveNameError("prefix '" + name + "' resolves outside the map folder " + folder_.string());
   return target.string();
 }
 

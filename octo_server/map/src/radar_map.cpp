@@ -20,8 +20,7 @@ const MapOptions& validated(const MapOptions& o) {
 
 }  // namespace
 
-RadarMap::RadarMap(const MapOptions& options)
-    : options_(validated(options)), tree_(options.resolution_m) {
+RadarMap::RadarMap(const MapOptions& options) : options_(validated(options)), tree_(options.resolution_m) {
   configure_tree();
 }
 

@@ -35,8 +35,7 @@ long first_key_at_or_above(const octomap::OcTree& tree, double z) {
 
 int8_t SliceGrid::at(int ix, int iy) const {
   if (ix < 0 || iy < 0 || ix >= width || iy >= height) return kUnknown;
-  return cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width) +
-               static_cast<std::size_t>(ix)];
+  return cells[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width) + static_cast<std::size_t>(ix)];
 }
 
 Vec2 SliceGrid::center(int ix, int iy) const {
@@ -53,8 +52,7 @@ SliceGrid make_slice(const octomap::OcTree& tree, double z_min_m, double z_max_m
 
   long x_lo = std::numeric_limits<long>::max(), y_lo = x_lo;
   long x_hi = std::numeric_limits<long>::min(), y_hi = x_hi;
-  for (auto it = tree.begin_leafs(static_cast<unsigned char>(depth)); it != tree.end_leafs();
-       ++it) {
+  for (auto it = tree.begin_leafs(static_cast<unsigned char>(depth)); it != tree.end_leafs(); ++it) {
     const Footprint f = footprint(it, depth);
     x_lo = std::min(x_lo, f.x0);
     y_lo = std::min(y_lo, f.y0);
@@ -65,8 +63,8 @@ SliceGrid make_slice(const octomap::OcTree& tree, double z_min_m, double z_max_m
 
   const long width = x_hi - x_lo + 1, height = y_hi - y_lo + 1;
   if (width * height > kMaxCells) {
-    throw std::invalid_argument("slice of " + std::to_string(width) + " x " +
-                                std::to_string(height) + " cells is too large");
+    throw std::invalid_argument("slice of " + std::to_string(width) + " x " + std::to_string(height) +
+                                " cells is too large");
   }
   grid.width = static_cast<int>(width);
   grid.height = static_cast<int>(height);
@@ -76,8 +74,7 @@ SliceGrid make_slice(const octomap::OcTree& tree, double z_min_m, double z_max_m
 
   const long z_lo = first_key_at_or_above(tree, z_min_m);
   const long z_hi = first_key_at_or_above(tree, std::nextafter(z_max_m, HUGE_VAL)) - 1;
-  for (auto it = tree.begin_leafs(static_cast<unsigned char>(depth)); it != tree.end_leafs();
-       ++it) {
+  for (auto it = tree.begin_leafs(static_cast<unsigned char>(depth)); it != tree.end_leafs(); ++it) {
     const Footprint f = footprint(it, depth);
     if (f.z0 > z_hi || f.z0 + f.n - 1 < z_lo) continue;
     const bool occupied = tree.isNodeOccupied(*it);

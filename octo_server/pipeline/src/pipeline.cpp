@@ -49,7 +49,9 @@ DoaObservation doa_of(const Detection& d) {
   return o;
 }
 
-bool is_3d(GeometryMode mode) { return mode == GeometryMode::Ring3d || mode == GeometryMode::TwoSensor3d; }
+bool is_3d(GeometryMode mode) {
+  return mode == GeometryMode::Ring3d || mode == GeometryMode::TwoSensor3d;
+}
 
 }  // namespace
 
@@ -73,9 +75,8 @@ void MappingPipeline::process(const Frame& frame) {
   ++stats_.frames;
   const std::size_t sensor = static_cast<std::size_t>(frame.sensor_index);
   SensorChain& chain = chains_[sensor];
-  const int first_bin = frame.profile.bin_m > 0.0
-                            ? static_cast<int>(std::ceil(options_.doppler.d_mute_m / frame.profile.bin_m))
-                            : 0;
+  const int first_bin =
+      frame.profile.bin_m > 0.0 ? static_cast<int>(std::ceil(options_.doppler.d_mute_m / frame.profile.bin_m)) : 0;
   if (chain.interference.flag(frame.profile, first_bin)) {
     ++stats_.interfered_sweeps;
     return;
@@ -109,11 +110,20 @@ double MappingPipeline::angle_factor(const Detection& d, const Vec3& p_world) co
 
 void MappingPipeline::count_reject(ProjectionReject reject) {
   switch (reject) {
-    case ProjectionReject::OutsideFov: ++stats_.rejected_fov; break;
-    case ProjectionReject::AmbiguousSide: ++stats_.rejected_side; break;
-    case ProjectionReject::NoMotion: ++stats_.rejected_motion; break;
-    case ProjectionReject::Uncertain: ++stats_.rejected_uncertain; break;
-    case ProjectionReject::None: break;
+    case ProjectionReject::OutsideFov:
+      ++stats_.rejected_fov;
+      break;
+    case ProjectionReject::AmbiguousSide:
+      ++stats_.rejected_side;
+      break;
+    case ProjectionReject::NoMotion:
+      ++stats_.rejected_motion;
+      break;
+    case ProjectionReject::Uncertain:
+      ++stats_.rejected_uncertain;
+      break;
+    case ProjectionReject::None:
+      break;
   }
 }
 
@@ -142,7 +152,8 @@ std::vector<WeightedPoint> MappingPipeline::project_planar_mode(const Detection&
 
 void MappingPipeline::add_points(const Detection& d, const std::vector<WeightedPoint>& points,
                                  const std::optional<Vec3>& also_seen_from) {
-  if (observer_) observer_->on_detection(d, points.empty() ? std::nullopt : std::optional<Vec3>(points.front().p_world));
+  if (observer_)
+    observer_->on_detection(d, points.empty() ? std::nullopt : std::optional<Vec3>(points.front().p_world));
   if (points.empty()) return;
   ++stats_.mapped;
   const double resolution_m = options_.map.resolution_m;
@@ -298,11 +309,11 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
   const double resolution_m = options_.map.resolution_m;
   if (!chain.stencil || chain.stencil->bin_m != line.bin_m || chain.stencil->n_bins != n_bins) {
     const bool shell = is_3d(g.mode);
-    chain.stencil = build_free_space_stencil(shell ? FreeSpaceShape::Shell3d : FreeSpaceShape::Arc2d, resolution_m,
-                                             line.bin_m, n_bins, options_.doppler.d_mute_m,
-                                             g.free_space_fov_scale * g.fov_azimuth_deg,
-                                             g.free_space_fov_scale * g.fov_elevation_deg,
-                                             shell ? g.free_space_shell_step_voxels : g.free_space_arc_step_voxels);
+    chain.stencil =
+        build_free_space_stencil(shell ? FreeSpaceShape::Shell3d : FreeSpaceShape::Arc2d, resolution_m, line.bin_m,
+                                 n_bins, options_.doppler.d_mute_m, g.free_space_fov_scale * g.fov_azimuth_deg,
+                                 g.free_space_fov_scale * g.fov_elevation_deg,
+                                 shell ? g.free_space_shell_step_voxels : g.free_space_arc_step_voxels);
   }
   std::optional<Vec3> keep_normal;
   if (g.mode == GeometryMode::Side2d) {
@@ -322,7 +333,8 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
   Iso3 T_world_radar = Iso3::Identity();
   T_world_radar.linear() = line.q_world_radar.toRotationMatrix();
   T_world_radar.translation() = line.p_world_radar;
-  for (const WeightedVoxel& v : free_space_misses(*chain.stencil, T_world_radar, occupied, g.free_space_weight, keep_normal)) {
+  for (const WeightedVoxel& v :
+       free_space_misses(*chain.stencil, T_world_radar, occupied, g.free_space_weight, keep_normal)) {
     const Vec3 c = voxel_centre(v.key, resolution_m);
     if (map_.add_miss(c, v.weight, c - line.p_world_radar))
       ++stats_.free_space_updates;

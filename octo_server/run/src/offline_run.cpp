@@ -4,8 +4,8 @@
 #include <thread>
 
 #include "octo_server/run/report.hpp"
-#include "radar_io/core/live_source.hpp"
 #include "octo_server/run/source_report.hpp"
+#include "radar_io/core/live_source.hpp"
 
 namespace omni {
 
@@ -62,8 +62,8 @@ RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, co
     result.quality = evaluate_quality(result.slice, *truth, config.radar.max_range_m, config.geometry.fov_azimuth_deg);
   const RunTiming timing{source.data_seconds(), elapsed_s()};
   if (controls.progress) controls.progress->done(timing.data_s, timing.processing_s, pipeline.stats().mapped);
-  result.report = make_report(source.describe(), controls.config_file, config, pipeline.stats(), map, timing,
-                              result.quality);
+  result.report =
+      make_report(source.describe(), controls.config_file, config, pipeline.stats(), map, timing, result.quality);
   result.report["interrupted"] = result.interrupted;
   add_source_report(source, result.report);
   if (const OccupancyGrid* lidar = source.reference_map()) {

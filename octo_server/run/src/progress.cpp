@@ -22,8 +22,10 @@ std::string bar_of(double fraction) {
 
 std::string rate_of(double data_s, double elapsed_s) {
   char buf[64];
-  if (elapsed_s > 0.0) std::snprintf(buf, sizeof buf, "%.1fx real time", data_s / elapsed_s);
-  else std::snprintf(buf, sizeof buf, "-x real time");
+  if (elapsed_s > 0.0)
+    std::snprintf(buf, sizeof buf, "%.1fx real time", data_s / elapsed_s);
+  else
+    std::snprintf(buf, sizeof buf, "-x real time");
   return buf;
 }
 
@@ -41,10 +43,14 @@ std::string ProgressLine::format_duration(double seconds) {
   if (!std::isfinite(seconds)) return "?";
   const long s = std::lround(std::max(seconds, 0.0));
   char buf[48];
-  if (seconds < 9.95) std::snprintf(buf, sizeof buf, "%.1f s", std::max(seconds, 0.0));
-  else if (s < 60) std::snprintf(buf, sizeof buf, "%ld s", s);
-  else if (s < 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
-  else std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  if (seconds < 9.95)
+    std::snprintf(buf, sizeof buf, "%.1f s", std::max(seconds, 0.0));
+  else if (s < 60)
+    std::snprintf(buf, sizeof buf, "%ld s", s);
+  else if (s < 3600)
+    std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
   return buf;
 }
 
@@ -56,9 +62,9 @@ void ProgressLine::update(double fraction, double data_s, double elapsed_s, long
   if (fraction >= 0.0) {
     // Time left at the mean rate so far; unknown until some progress was made.
     const double left_s = fraction > 0.0 ? elapsed_s * (1.0 - fraction) / fraction : NAN;
-    std::snprintf(buf, sizeof buf, "%s %3.0f%% | %.1f s of data | %s | %ld mapped | %s left",
-                  bar_of(fraction).c_str(), 100.0 * std::clamp(fraction, 0.0, 1.0), data_s,
-                  rate_of(data_s, elapsed_s).c_str(), mapped, format_duration(left_s).c_str());
+    std::snprintf(buf, sizeof buf, "%s %3.0f%% | %.1f s of data | %s | %ld mapped | %s left", bar_of(fraction).c_str(),
+                  100.0 * std::clamp(fraction, 0.0, 1.0), data_s, rate_of(data_s, elapsed_s).c_str(), mapped,
+                  format_duration(left_s).c_str());
   } else {
     std::snprintf(buf, sizeof buf, "%.1f s of data | %s | %ld mapped | elapsed %s", data_s,
                   rate_of(data_s, elapsed_s).c_str(), mapped, format_duration(elapsed_s).c_str());

@@ -60,9 +60,7 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"two_sensor_unpaired", stats.two_sensor_unpaired},
                       {"two_sensor_rejected", stats.two_sensor_rejected}};
   const double factor = timing.processing_s > 0.0 ? timing.data_s / timing.processing_s : 0.0;
-  report["timing"] = {{"data_s", timing.data_s},
-                      {"processing_s", timing.processing_s},
-                      {"realtime_factor", factor}};
+  report["timing"] = {{"data_s", timing.data_s}, {"processing_s", timing.processing_s}, {"realtime_factor", factor}};
   report["memory"] = {{"peak_rss_mib", peak_rss_mib()}};
   if (quality) report["quality"] = quality->to_json();
   return report;

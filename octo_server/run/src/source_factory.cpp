@@ -3,12 +3,12 @@
 #include <stdexcept>
 
 #include "radar_io/bag/source.hpp"
-#include "sim/scene.hpp"
-#include "sim/source.hpp"
-#include "radar_io/link/tcp_source.hpp"
 #include "radar_io/link/posed_source.hpp"
+#include "radar_io/link/tcp_source.hpp"
 #include "radar_io/usb/feed.hpp"
 #include "radar_io/usb/vco.hpp"
+#include "sim/scene.hpp"
+#include "sim/source.hpp"
 
 namespace omni {
 namespace {
@@ -56,7 +56,8 @@ std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& con
   }
   if (scheme == "usb") {
     if (config.poses_uri.empty())
-      throw SourceError("source '" + uri + "': the kit measures no motion: give its poses with --poses tcp:HOST:PORT "
+      throw SourceError("source '" + uri +
+                        "': the kit measures no motion: give its poses with --poses tcp:HOST:PORT "
                         "or udp:HOST:PORT (source.poses)");
     UsbKitOptions usb = config.usb;
     usb.serial = rest;

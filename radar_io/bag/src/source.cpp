@@ -26,15 +26,15 @@ bool require_topic(const BagReader& reader, const std::string& topic, const char
   for (const BagTopicInfo& t : reader.topics()) {
     if (t.topic != topic) continue;
     if (t.datatype == want.datatype && t.md5sum == want.md5sum && t.messages > 0) return true;
-    found += (found.empty() ? "" : ", ") + t.datatype + " [" + t.md5sum + "] (" + std::to_string(t.messages) +
-             " messages)";
+    found +=
+        (found.empty() ? "" : ", ") + t.datatype + " [" + t.md5sum + "] (" + std::to_string(t.messages) + " messages)";
   }
   if (!required) return false;
-  const std::string what = found.empty() ? "has no topic " + topic
-                                         : "topic " + topic + " holds " + found + ", not " + want.datatype + " [" +
-                                               want.md5sum + "]";
-  throw BagError(reader.path() + ": " + what + " (configuration key " + key + "); the bag's topics: " +
-                 topic_list(reader.topics()));
+  const std::string what =
+      found.empty() ? "has no topic " + topic
+                    : "topic " + topic + " holds " + found + ", not " + want.datatype + " [" + want.md5sum + "]";
+  throw BagError(reader.path() + ": " + what + " (configuration key " + key +
+                 "); the bag's topics: " + topic_list(reader.topics()));
 }
 
 bool valid_grid(const OccupancyGrid& g) {
@@ -79,10 +79,18 @@ std::optional<Frame> BagSource::next() {
 
 void BagSource::handle(const BagMessage& message) {
   switch (message.kind) {
-    case BagTopicKind::Radar: handle_echo(message.echo, message.record_time_s); break;
-    case BagTopicKind::Odometry: handle_odometry(message.odometry); break;
-    case BagTopicKind::Tf: handle_tf(message.transforms); break;
-    case BagTopicKind::Map: handle_map(message.grid); break;
+    case BagTopicKind::Radar:
+      handle_echo(message.echo, message.record_time_s);
+      break;
+    case BagTopicKind::Odometry:
+      handle_odometry(message.odometry);
+      break;
+    case BagTopicKind::Tf:
+      handle_tf(message.transforms);
+      break;
+    case BagTopicKind::Map:
+      handle_map(message.grid);
+      break;
   }
 }
 
@@ -132,8 +140,10 @@ void BagSource::handle_tf(const std::vector<TransformRecord>& transforms) {
 void BagSource::handle_map(const OccupancyGrid& grid) {
   ++stats_.map_messages;
   if (sink_) sink_->on_map(grid);
-  if (valid_grid(grid)) lidar_ = grid;
-  else ++stats_.maps_invalid;
+  if (valid_grid(grid))
+    lidar_ = grid;
+  else
+    ++stats_.maps_invalid;
 }
 
 void BagSource::release(double now_s) {

@@ -8,7 +8,9 @@ namespace omni {
 
 namespace {
 
-std::string count_text(long n, const char* what) { return std::to_string(n) + " " + what; }
+std::string count_text(long n, const char* what) {
+  return std::to_string(n) + " " + what;
+}
 
 }  // namespace
 
@@ -67,32 +69,38 @@ std::vector<std::string> BagSource::warnings() const {
     w.push_back(file + count_text(read.wrong_type, "messages") + " on bag topics with another type or MD5 skipped " +
                 "(expected " + ros_message_type(BagTopicKind::Radar).datatype + " [" +
                 ros_message_type(BagTopicKind::Radar).md5sum + "] on " + options_.radar_topic + ")");
-  if (read.undecodable > 0) w.push_back(file + count_text(read.undecodable, "messages") + " do not deserialize: skipped");
+  if (read.undecodable > 0)
+    w.push_back(file + count_text(read.undecodable, "messages") + " do not deserialize: skipped");
   if (echo.rejected_total() > 0)
-    w.push_back(file + count_text(echo.rejected_total(), "radar messages") + " rejected by the decoder (last: " +
-                last_echo_rejection_ + ")");
-  if (odom.invalid > 0) w.push_back(file + count_text(odom.invalid, "odometry messages") + " with NaN/inf or a broken quaternion skipped");
+    w.push_back(file + count_text(echo.rejected_total(), "radar messages") +
+                " rejected by the decoder (last: " + last_echo_rejection_ + ")");
+  if (odom.invalid > 0)
+    w.push_back(file + count_text(odom.invalid, "odometry messages") + " with NaN/inf or a broken quaternion skipped");
   if (odom.not_increasing > 0)
-    w.push_back(file + count_text(odom.not_increasing, "odometry messages") + " stamped at or before the previous one skipped");
+    w.push_back(file + count_text(odom.not_increasing, "odometry messages") +
+                " stamped at or before the previous one skipped");
   if (stats_.odometry_other_frame > 0)
     w.push_back(file + count_text(stats_.odometry_other_frame, "odometry messages") + " in frame '" + odom_frame_seen_ +
                 "', not bag.odom_frame '" + options_.odom_frame + "' (used as odom)");
   if (tf.invalid + tf.not_increasing > 0)
-    w.push_back(file + count_text(tf.invalid + tf.not_increasing, "map -> odom transforms") + " broken or out of order skipped");
+    w.push_back(file + count_text(tf.invalid + tf.not_increasing, "map -> odom transforms") +
+                " broken or out of order skipped");
   if (stats_.tf_without_map_odom > 0)
     w.push_back(file + count_text(stats_.tf_without_map_odom, "/tf messages") + " without " + options_.map_frame +
                 " -> " + options_.odom_frame + " skipped");
   if (bag_has_tf_ && tf.accepted == 0 && finished_)
-    w.push_back(file + "no " + options_.map_frame + " -> " + options_.odom_frame +
-                " correction in " + options_.tf_topic + ": odometry used uncorrected");
+    w.push_back(file + "no " + options_.map_frame + " -> " + options_.odom_frame + " correction in " +
+                options_.tf_topic + ": odometry used uncorrected");
   const long unposed = stats_.sweeps_before_first_pose + stats_.sweeps_after_last_pose;
   if (unposed > 0)
     w.push_back(file + count_text(unposed, "sweeps") + " outside the odometry's time span skipped (" +
                 std::to_string(stats_.sweeps_before_first_pose) + " before the first pose, " +
                 std::to_string(stats_.sweeps_after_last_pose) + " after the last)");
   if (stats_.sweeps_out_of_order > 0)
-    w.push_back(file + count_text(stats_.sweeps_out_of_order, "sweeps") + " stamped before sweeps already mapped skipped");
-  if (stats_.maps_invalid > 0) w.push_back(file + count_text(stats_.maps_invalid, "/map messages") + " malformed: ignored");
+    w.push_back(file + count_text(stats_.sweeps_out_of_order, "sweeps") +
+                " stamped before sweeps already mapped skipped");
+  if (stats_.maps_invalid > 0)
+    w.push_back(file + count_text(stats_.maps_invalid, "/map messages") + " malformed: ignored");
   return w;
 }
 

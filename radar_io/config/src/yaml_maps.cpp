@@ -36,7 +36,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row.back();
 }
 
-std::string last_segment(const std::string& path) { return path.substr(path.rfind('.') + 1); }
+std::string last_segment(const std::string& path) {
+  return path.substr(path.rfind('.') + 1);
+}
 
 // The nearest known key (or section) to `path` when it is close or ends alike, or "".
 std::string nearest(const KeySet& keys, const std::string& path, bool with_sections) {
@@ -67,7 +69,8 @@ KeyError unknown_key(const KeySet& keys, const std::string& path, const KeySourc
 
 YAML::Node read_yaml_file(const std::filesystem::path& file, const std::string& name) {
   std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) throw KeyError(name, "", "cannot read the configuration: is a directory");
+  if (std::filesystem::is_directory(file, ec))
+    throw KeyError(name, "", "cannot read the configuration: is a directory");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw KeyError(name, "", std::string("cannot read the configuration: ") + std::strerror(errno));
   std::stringstream text;
@@ -76,8 +79,9 @@ YAML::Node read_yaml_file(const std::filesystem::path& file, const std::string& 
   try {
     root = YAML::Load(text.str());
   } catch (const YAML::Exception& e) {
-    throw KeyError(name, "", "line " + std::to_string(e.mark.line + 1) + ", column " +
-                                 std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    throw KeyError(name, "",
+                   "line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1) +
+                       ": YAML syntax error: " + e.msg);
   }
   if (!root.IsNull() && !root.IsMap())
     throw KeyError(name, "", "expected a map of sections at the top level, got " + shown(root));
@@ -95,8 +99,10 @@ void flatten_at(const YAML::Node& map, const std::string& prefix, const KeySet& 
       if (!out.emplace(path, Entry{kv.second, false, base_dir}).second)
         throw KeyError(source.file, source.full(path), "duplicate key");
     } else if (keys.is_section(path)) {
-      if (kv.second.IsMap()) flatten_at(kv.second, path, keys, source, base_dir, out);
-      else if (source.syntax == Syntax::Yaml) throw KeyError(source.file, source.full(path), "must be a map of keys");
+      if (kv.second.IsMap())
+        flatten_at(kv.second, path, keys, source, base_dir, out);
+      else if (source.syntax == Syntax::Yaml)
+        throw KeyError(source.file, source.full(path), "must be a map of keys");
       else if (!kv.second.IsNull())
         throw KeyError(source.file, source.full(path), "expected a section (a map of keys), got " + shown(kv.second));
     } else {

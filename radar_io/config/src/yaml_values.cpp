@@ -46,7 +46,8 @@ double number(const At& x) {
   if (!x.plain()) {
     double v = 0.0;
     if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
-      x.fail("expected a finite number (got '" + (n.IsScalar() ? n.Scalar() : "a " + std::string(n.IsMap() ? "map" : "sequence")) + "')");
+      x.fail("expected a finite number (got '" +
+             (n.IsScalar() ? n.Scalar() : "a " + std::string(n.IsMap() ? "map" : "sequence")) + "')");
     return v;
   }
   const std::string& s = plain_scalar(x, "a number");
@@ -54,7 +55,8 @@ double number(const At& x) {
   if (t.starts_with('+') && !t.starts_with("+-")) t.remove_prefix(1);
   double v = 0.0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-  if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v)) x.fail("expected a number, got '" + s + "'");
+  if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v))
+    x.fail("expected a number, got '" + s + "'");
   return v;
 }
 
@@ -69,7 +71,10 @@ double ranged_number(const At& x, const KeyRange& r, bool in_list) {
 std::vector<double> number_list(const At& x, const KeyInfo& k) {
   const YAML::Node& n = x.entry.node;
   const bool shape_ok = n.IsSequence() && (k.list_size == 0 || n.size() == k.list_size);
-  if (!shape_ok) x.fail(x.plain() ? "expected a list of numbers, got " + shown(n) : k.list_size == 2 ? "expected [x, y]" : "expected a list of numbers");
+  if (!shape_ok)
+    x.fail(x.plain()          ? "expected a list of numbers, got " + shown(n)
+           : k.list_size == 2 ? "expected [x, y]"
+                              : "expected a list of numbers");
   std::vector<double> values;
   for (std::size_t i = 0; i < n.size(); ++i) {
     const Entry item{n[i], x.entry.from_override, x.entry.base_dir};
@@ -128,14 +133,17 @@ long long choice(const At& x, const KeyInfo& k) {
 KeyValue parse_value(const KeyInfo& key, const Entry& entry, const KeySource& source) {
   const At x{source, source.full(key.path), entry};
   switch (key.kind) {
-    case KeyKind::Number: return ranged_number(x, key.range, false);
+    case KeyKind::Number:
+      return ranged_number(x, key.range, false);
     case KeyKind::Integer: {
       const long long v = integer<int>(x, "an integer");
       if (!key.range.contains(static_cast<double>(v))) x.fail(key.range.violation(entry.node.Scalar()));
       return v;
     }
-    case KeyKind::Count: return integer<std::uint64_t>(x, "a non-negative integer");
-    case KeyKind::Flag: return flag(x);
+    case KeyKind::Count:
+      return integer<std::uint64_t>(x, "a non-negative integer");
+    case KeyKind::Flag:
+      return flag(x);
     case KeyKind::Text: {
       std::string s = text(x);
       if (x.plain() && s.empty()) x.fail("must not be empty");
@@ -146,10 +154,14 @@ KeyValue parse_value(const KeyInfo& key, const Entry& entry, const KeySource& so
       const bool keep = p.empty() || p.is_absolute() || entry.base_dir.empty();
       return keep ? p.string() : (entry.base_dir / p).lexically_normal().string();
     }
-    case KeyKind::Choice: return choice(x, key);
-    case KeyKind::NumberList: return number_list(x, key);
-    case KeyKind::Custom: return text(x);
-    case KeyKind::Node: return std::monostate{};
+    case KeyKind::Choice:
+      return choice(x, key);
+    case KeyKind::NumberList:
+      return number_list(x, key);
+    case KeyKind::Custom:
+      return text(x);
+    case KeyKind::Node:
+      return std::monostate{};
   }
   return std::monostate{};
 }

@@ -10,8 +10,8 @@
 namespace omni {
 namespace {
 
-constexpr double kPollS = 0.1;          // the reader checks for stop this often
-constexpr double kBackoffMinS = 0.1;    // first wait before reconnecting; doubles per failure
+constexpr double kPollS = 0.1;        // the reader checks for stop this often
+constexpr double kBackoffMinS = 0.1;  // first wait before reconnecting; doubles per failure
 constexpr double kBackoffMaxS = 2.0;
 constexpr std::size_t kMaxLineBytes = 4096;
 

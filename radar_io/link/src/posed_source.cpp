@@ -99,7 +99,9 @@ double PosedSource::data_seconds() const {
   return any_ ? last_stamp_s_ - first_stamp_s_ : 0.0;
 }
 
-std::string PosedSource::describe() const { return feed_->describe() + " + poses " + input_->uri(); }
+std::string PosedSource::describe() const {
+  return feed_->describe() + " + poses " + input_->uri();
+}
 
 void PosedSource::interrupt() {
   stop_ = true;

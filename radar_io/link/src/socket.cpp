@@ -23,7 +23,9 @@ int poll_ms(double timeout_s) {
   return static_cast<int>(std::min(std::ceil(timeout_s * 1000.0), 2.0e9));
 }
 
-std::string errno_text(int err) { return std::strerror(err); }
+std::string errno_text(int err) {
+  return std::strerror(err);
+}
 
 // Addresses of an endpoint (numeric or resolved), or nullptr with `error` set.
 std::unique_ptr<addrinfo, void (*)(addrinfo*)> resolve(const Endpoint& e, int socktype, bool passive,
@@ -161,7 +163,9 @@ Socket listen_tcp(const Endpoint& at, int backlog) {
   return s;
 }
 
-Socket bind_udp(const Endpoint& at) { return bind_socket(at, SOCK_DGRAM); }
+Socket bind_udp(const Endpoint& at) {
+  return bind_socket(at, SOCK_DGRAM);
+}
 
 std::uint16_t local_port(const Socket& socket) {
   sockaddr_storage addr{};
@@ -180,8 +184,8 @@ Socket accept_tcp(const Socket& listener, double timeout_s) {
   return s;
 }
 
-IoStatus receive_some(const Socket& socket, std::span<std::uint8_t> buffer, double timeout_s,
-                      std::size_t& n, std::string& error) {
+IoStatus receive_some(const Socket& socket, std::span<std::uint8_t> buffer, double timeout_s, std::size_t& n,
+                      std::string& error) {
   pollfd p{socket.fd(), POLLIN, 0};
   const int rc = ::poll(&p, 1, poll_ms(timeout_s));
   if (rc == 0) return IoStatus::Timeout;
@@ -202,8 +206,7 @@ IoStatus receive_some(const Socket& socket, std::span<std::uint8_t> buffer, doub
   return IoStatus::Error;
 }
 
-bool send_all(const Socket& socket, std::span<const std::uint8_t> bytes, double timeout_s,
-              std::string& error) {
+bool send_all(const Socket& socket, std::span<const std::uint8_t> bytes, double timeout_s, std::string& error) {
   std::size_t sent = 0;
   while (sent < bytes.size()) {
     pollfd p{socket.fd(), POLLOUT, 0};

@@ -35,7 +35,8 @@ bool TcpStreamer::wait_for_client(const std::atomic<bool>* stop, const std::func
   return false;
 }
 
-bool TcpStreamer::send_packet(const std::vector<std::uint8_t>& bytes, const std::function<void(const std::string&)>& log) {
+bool TcpStreamer::send_packet(const std::vector<std::uint8_t>& bytes,
+                              const std::function<void(const std::string&)>& log) {
   std::string error;
   if (net::send_all(client_, bytes, options_.send_timeout_s, error)) {
     ++stats_.packets;

@@ -133,7 +133,8 @@ void TcpSource::drop_pending(long& counter) {
 }
 
 void TcpSource::resolve_pending(bool final) {
-  const auto wait = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.pose_match.wait_s));
+  const auto wait =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.pose_match.wait_s));
   while (!pending_.empty()) {
     Pending& p = pending_.front();
     Frame frame;
@@ -182,7 +183,8 @@ LinkStatus TcpSource::link_status() const {
   s.counters["sweeps_pose_timeout"] = timed_out_;
   s.counters["sweeps_pending_overflow"] = overflow_;
   s.sweeps_without_pose = before_first_ + in_gap_ + timed_out_ + overflow_;
-  if (!decoder_stats_.last_reject.empty() && s.last_error.empty()) s.last_error = "rejected packet at " + decoder_stats_.last_reject;
+  if (!decoder_stats_.last_reject.empty() && s.last_error.empty())
+    s.last_error = "rejected packet at " + decoder_stats_.last_reject;
   return s;
 }
 

@@ -72,7 +72,9 @@ PacketType type_of(const Packet& p) {
 }
 
 using Result = PayloadResult;
-Result fail(std::string why) { return {EndOfStream{}, std::move(why)}; }
+Result fail(std::string why) {
+  return {EndOfStream{}, std::move(why)};
+}
 
 Result parse_sweep(Reader& r) {
   SweepPacket s;
@@ -84,12 +86,13 @@ Result parse_sweep(Reader& r) {
   if (!r.ok()) return fail("sweep: payload shorter than its 24-byte head");
   if (!std::isfinite(s.stamp_s)) return fail("sweep: stamp is not finite");
   if (!(std::isfinite(s.profile.bin_m) && s.profile.bin_m > 0.0)) return fail("sweep: bin_m must be finite and > 0");
-  if (n_channels != 4 && n_channels != 6) return fail("sweep: " + std::to_string(n_channels) + " channels (4 or 6 expected)");
+  if (n_channels != 4 && n_channels != 6)
+    return fail("sweep: " + std::to_string(n_channels) + " channels (4 or 6 expected)");
   if (n_bins == 0 || n_bins > kMaxBins) return fail("sweep: " + std::to_string(n_bins) + " bins (1 .. 2^20 expected)");
   if (r.remaining() != std::size_t{n_channels} * n_bins * 8)
-    return fail("sweep: payload length does not match " + std::to_string(n_channels) + " x " +
-                std::to_string(n_bins) + " complex floats");
-  std::vector<cfloat>* out[] = {&s.profile.rx1_up, &s.profile.rx2_up, &s.profile.rx1_down,
+    return fail("sweep: payload length does not match " + std::to_string(n_channels) + " x " + std::to_string(n_bins) +
+                " complex floats");
+  std::vector<cfloat>* out[] = {&s.profile.rx1_up,   &s.profile.rx2_up, &s.profile.rx1_down,
                                 &s.profile.rx2_down, &s.profile.rx3_up, &s.profile.rx3_down};
   for (int c = 0; c < n_channels; ++c) {
     out[c]->resize(n_bins);
@@ -132,7 +135,8 @@ Result parse_pose(Reader& r) {
   const std::uint8_t frame_bytes = r.u8();
   if (!r.ok()) return fail("pose: payload shorter than its 66-byte head");
   if (flags > 1) return fail("pose: unknown flag bits " + std::to_string(flags));
-  if (r.remaining() != (flags ? 48u : 0u) + frame_bytes) return fail("pose: payload length does not match its flags and frame id");
+  if (r.remaining() != (flags ? 48u : 0u) + frame_bytes)
+    return fail("pose: payload length does not match its flags and frame id");
   if (flags) {
     BaseTwist t;
     for (int i = 0; i < 3; ++i) t.v_base_mps[i] = r.f64();
@@ -198,18 +202,23 @@ HeaderResult parse_header(std::span<const std::uint8_t> bytes) {
   if (h.version != kVersion) return {{}, "header: unsupported version " + std::to_string(h.version)};
   if (type < 1 || type > 4) return {{}, "header: unknown packet type " + std::to_string(type)};
   h.type = static_cast<PacketType>(type);
-  if (h.payload_bytes > kMaxPayloadBytes) return {{}, "header: payload of " + std::to_string(h.payload_bytes) + " bytes is over 16 MiB"};
+  if (h.payload_bytes > kMaxPayloadBytes)
+    return {{}, "header: payload of " + std::to_string(h.payload_bytes) + " bytes is over 16 MiB"};
   return {h, ""};
 }
 
 PayloadResult parse_payload(const Header& header, std::span<const std::uint8_t> payload) {
   if (payload.size() != header.payload_bytes) return fail("payload: length differs from the header's");
-  if (crc32_of(payload) != header.payload_crc) return fail(std::string(type_name(header.type)) + ": payload CRC mismatch");
+  if (crc32_of(payload) != header.payload_crc)
+    return fail(std::string(type_name(header.type)) + ": payload CRC mismatch");
   Reader r(payload);
   switch (header.type) {
-    case PacketType::Sweep: return parse_sweep(r);
-    case PacketType::Echo: return parse_echo(r);
-    case PacketType::Pose: return parse_pose(r);
+    case PacketType::Sweep:
+      return parse_sweep(r);
+    case PacketType::Echo:
+      return parse_echo(r);
+    case PacketType::Pose:
+      return parse_pose(r);
     case PacketType::End:
       if (!payload.empty()) return fail("end: payload must be empty");
       return {EndOfStream{}, ""};
@@ -219,10 +228,14 @@ PayloadResult parse_payload(const Header& header, std::span<const std::uint8_t> 
 
 const char* type_name(PacketType type) {
   switch (type) {
-    case PacketType::Sweep: return "sweep";
-    case PacketType::Echo: return "echo";
-    case PacketType::Pose: return "pose";
-    case PacketType::End: return "end";
+    case PacketType::Sweep:
+      return "sweep";
+    case PacketType::Echo:
+      return "echo";
+    case PacketType::Pose:
+      return "pose";
+    case PacketType::End:
+      return "end";
   }
   return "?";
 }

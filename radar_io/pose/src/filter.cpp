@@ -15,8 +15,8 @@ PoseVerdict PoseFilter::check(const StampedTransform& record, Iso3& T_out) {
     return PoseVerdict::Invalid;
   }
   if (has_last_) {
-    const bool same_values = record.position == last_.position &&
-                             record.orientation.coeffs() == last_.orientation.coeffs();
+    const bool same_values =
+        record.position == last_.position && record.orientation.coeffs() == last_.orientation.coeffs();
     if (same_values && std::abs(record.stamp_s - last_.stamp_s) <= repeat_window_s_) {
       ++counts_.repeats;
       return PoseVerdict::Repeat;

@@ -41,12 +41,14 @@ PoseLineResult parse_pose_line(std::string_view line) {
   const std::vector<std::string_view> f = split_fields(line);
   if (f.empty() || f[0].starts_with('#')) return {};
   if (f.size() != 9 && f.size() != 15)
-    return {std::nullopt, std::to_string(f.size()) + " fields (9: stamp frame x y z qx qy qz qw, or 15 with the twist)"};
+    return {std::nullopt,
+            std::to_string(f.size()) + " fields (9: stamp frame x y z qx qy qz qw, or 15 with the twist)"};
   double v[15] = {};
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (i == 1) continue;
     if (!to_double(f[i], v[i]))
-      return {std::nullopt, std::string("field ") + kFieldNames[i] + ": '" + std::string(f[i]) + "' is not a finite number"};
+      return {std::nullopt,
+              std::string("field ") + kFieldNames[i] + ": '" + std::string(f[i]) + "' is not a finite number"};
   }
   PoseSample p;
   p.stamp_s = v[0];

@@ -36,10 +36,15 @@ bool PoseStream::add(const PoseSample& pose) {
     }
     Iso3 T;
     switch (filter_.check(record_of(pose), T)) {
-      case PoseVerdict::Repeat: ++stats_.duplicates; return false;
+      case PoseVerdict::Repeat:
+        ++stats_.duplicates;
+        return false;
       case PoseVerdict::Invalid:
-      case PoseVerdict::NotIncreasing: ++stats_.out_of_order; return false;
-      case PoseVerdict::Accepted: break;
+      case PoseVerdict::NotIncreasing:
+        ++stats_.out_of_order;
+        return false;
+      case PoseVerdict::Accepted:
+        break;
     }
     track_.push(pose.stamp_s, T);
     stamps_s_.push_back(pose.stamp_s);
@@ -71,8 +76,8 @@ PoseMatch PoseStream::lookup(double t_s, Iso3& T_frame_base) const {
 
 PoseMatch PoseStream::wait_for(double t_s, Iso3& T_frame_base, const std::atomic<bool>* stop) {
   using Clock = std::chrono::steady_clock;
-  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                           std::chrono::duration<double>(options_.wait_s));
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(options_.wait_s));
   std::unique_lock lock(mutex_);
   while (true) {
     const PoseMatch m = lookup_locked(t_s, T_frame_base);

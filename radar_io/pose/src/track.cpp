@@ -24,8 +24,8 @@ bool PoseTrack::push(double stamp_s, const Iso3& T) {
 std::optional<Iso3> PoseTrack::at(double t_s) const {
   if (poses_.empty() || !(t_s >= poses_.front().stamp_s) || !(t_s <= poses_.back().stamp_s)) return std::nullopt;
   // First sample stamped after t_s; the one before it is at or before t_s.
-  const auto next = std::upper_bound(poses_.begin(), poses_.end(), t_s,
-                                     [](double t, const StampedPose& p) { return t < p.stamp_s; });
+  const auto next =
+      std::upper_bound(poses_.begin(), poses_.end(), t_s, [](double t, const StampedPose& p) { return t < p.stamp_s; });
   const StampedPose& before = *std::prev(next);
   if (next == poses_.end() || before.stamp_s == t_s) return before.T;
   const double u = (t_s - before.stamp_s) / (next->stamp_s - before.stamp_s);

@@ -14,15 +14,15 @@ constexpr std::uint32_t kM55 = 0x55555555u, kM33 = 0x33333333u, kM0F = 0x0F0F0F0
 // per byte lane. With m0 = popcount, m1 = sum k bit_k, A = m0 + m1 and B = 8 m0 - A = 7 m0 - m1:
 // y_i = A(byte i-1) + B(byte i), each lane in [0, 64].
 inline void weighted_counts(std::uint32_t w, std::uint32_t& a, std::uint32_t& b) {
-  const std::uint32_t pairs = w - ((w >> 1) & kM55);          // 2-bit counts of bit pairs
-  const std::uint32_t low_pairs = pairs & kM33;                // pairs at k = 2,3 and 6,7
+  const std::uint32_t pairs = w - ((w >> 1) & kM55);  // 2-bit counts of bit pairs
+  const std::uint32_t low_pairs = pairs & kM33;       // pairs at k = 2,3 and 6,7
   const std::uint32_t nibbles = low_pairs + ((pairs >> 2) & kM33);
   const std::uint32_t m0 = (nibbles + (nibbles >> 4)) & kM0F;
-  const std::uint32_t odd = w & kM55;                          // bits at odd k
+  const std::uint32_t odd = w & kM55;  // bits at odd k
   const std::uint32_t odd2 = (odd & kM33) + ((odd >> 2) & kM33);
-  const std::uint32_t n_odd = (odd2 + (odd2 >> 4)) & kM0F;     // sum over k of (k & 1)
+  const std::uint32_t n_odd = (odd2 + (odd2 >> 4)) & kM0F;            // sum over k of (k & 1)
   const std::uint32_t n_two = (low_pairs + (low_pairs >> 4)) & kM0F;  // of (k & 2) / 2
-  const std::uint32_t n_four = nibbles & kM0F;                 // of (k & 4) / 4 (low nibble)
+  const std::uint32_t n_four = nibbles & kM0F;                        // of (k & 4) / 4 (low nibble)
   a = m0 + n_odd + 2 * n_two + 4 * n_four;
   b = 8 * m0 - a;  // >= 0 per lane: m1 <= 7 m0, so no borrow crosses lanes
 }
@@ -77,7 +77,9 @@ void decimate_swar(std::span<const std::uint32_t> words, long total_samples, lon
   }
 }
 
-long floor_div(long a, long b) { return a / b - ((a % b != 0) && ((a < 0) != (b < 0))); }
+long floor_div(long a, long b) {
+  return a / b - ((a % b != 0) && ((a < 0) != (b < 0)));
+}
 
 // z_g of a J-byte window, per channel from the tables. J is a template parameter so that the
 // window's loop unrolls.
@@ -147,7 +149,9 @@ BitDecimator::Window BitDecimator::window(int factor_samples, int order) {
   return w;
 }
 
-double BitDecimator::centre_offset(int factor_samples, int order) { return window(factor_samples, order).gamma; }
+double BitDecimator::centre_offset(int factor_samples, int order) {
+  return window(factor_samples, order).gamma;
+}
 
 std::uint64_t BitDecimator::zero_volt() const {
   return 0x0001000100010001ull * static_cast<std::uint64_t>(weight_ / 4);
@@ -177,19 +181,32 @@ void BitDecimator::decimate_by_tables(const std::uint32_t* words, long total_sam
   const std::uint32_t* first = words + step * (first_output + lo) - window_lead_;
   const std::uint16_t* t = tables_.data();
   switch (window_bytes_) {
-    case 1: return table_outputs<1>(first, step, hi - lo, t, out + lo);
-    case 2: return table_outputs<2>(first, step, hi - lo, t, out + lo);
-    case 3: return table_outputs<3>(first, step, hi - lo, t, out + lo);
-    case 4: return table_outputs<4>(first, step, hi - lo, t, out + lo);
-    case 5: return table_outputs<5>(first, step, hi - lo, t, out + lo);
-    case 6: return table_outputs<6>(first, step, hi - lo, t, out + lo);
-    case 7: return table_outputs<7>(first, step, hi - lo, t, out + lo);
-    case 8: return table_outputs<8>(first, step, hi - lo, t, out + lo);
-    case 9: return table_outputs<9>(first, step, hi - lo, t, out + lo);
-    case 10: return table_outputs<10>(first, step, hi - lo, t, out + lo);
-    case 11: return table_outputs<11>(first, step, hi - lo, t, out + lo);
-    case 12: return table_outputs<12>(first, step, hi - lo, t, out + lo);
-    default: throw std::logic_error("BitDecimator: window of " + std::to_string(window_bytes_) + " bytes");
+    case 1:
+      return table_outputs<1>(first, step, hi - lo, t, out + lo);
+    case 2:
+      return table_outputs<2>(first, step, hi - lo, t, out + lo);
+    case 3:
+      return table_outputs<3>(first, step, hi - lo, t, out + lo);
+    case 4:
+      return table_outputs<4>(first, step, hi - lo, t, out + lo);
+    case 5:
+      return table_outputs<5>(first, step, hi - lo, t, out + lo);
+    case 6:
+      return table_outputs<6>(first, step, hi - lo, t, out + lo);
+    case 7:
+      return table_outputs<7>(first, step, hi - lo, t, out + lo);
+    case 8:
+      return table_outputs<8>(first, step, hi - lo, t, out + lo);
+    case 9:
+      return table_outputs<9>(first, step, hi - lo, t, out + lo);
+    case 10:
+      return table_outputs<10>(first, step, hi - lo, t, out + lo);
+    case 11:
+      return table_outputs<11>(first, step, hi - lo, t, out + lo);
+    case 12:
+      return table_outputs<12>(first, step, hi - lo, t, out + lo);
+    default:
+      throw std::logic_error("BitDecimator: window of " + std::to_string(window_bytes_) + " bytes");
   }
 }
 

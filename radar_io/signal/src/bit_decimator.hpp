@@ -47,14 +47,14 @@ class BitDecimator {
   int weight() const { return weight_; }           // W = D^p
   double centre_offset() const { return gamma_; }  // gamma: z_g is centred at sample D g + gamma
   static double centre_offset(int factor_samples, int order);
-  std::uint64_t zero_volt() const;                 // W / 4 in every lane: 0 V
+  std::uint64_t zero_volt() const;  // W / 4 in every lane: 0 V
 
  private:
   struct Window {
-    int length = 0;     // taps of h
-    int bytes = 0;      // J
-    int lead_in = 0;    // window samples before h's first tap
-    long lead = 0;      // z_g's window starts at byte (D / 8) g - lead
+    int length = 0;   // taps of h
+    int bytes = 0;    // J
+    int lead_in = 0;  // window samples before h's first tap
+    long lead = 0;    // z_g's window starts at byte (D / 8) g - lead
     double gamma = 0.0;
   };
   static Window window(int factor_samples, int order);

@@ -21,16 +21,22 @@ const ByteVolts& byte_volts() {
   return table;
 }
 
-std::string fmt_ms(double t_s) { return std::to_string(t_s * 1e3) + " ms"; }
+std::string fmt_ms(double t_s) {
+  return std::to_string(t_s * 1e3) + " ms";
+}
 
 }  // namespace
 
 const char* echo_reject_name(EchoReject reason) {
   switch (reason) {
-    case EchoReject::SweepCount: return "sweep_count";
-    case EchoReject::SweepTime: return "sweep_time";
-    case EchoReject::TooFewWords: return "too_few_words";
-    case EchoReject::BadStamp: return "bad_stamp";
+    case EchoReject::SweepCount:
+      return "sweep_count";
+    case EchoReject::SweepTime:
+      return "sweep_time";
+    case EchoReject::TooFewWords:
+      return "too_few_words";
+    case EchoReject::BadStamp:
+      return "bad_stamp";
   }
   return "?";
 }
@@ -63,10 +69,9 @@ EchoCheck check_echo(const RadarEcho& echo, double sample_rate_hz) {
   layout.samples_per_half = layout.samples_per_sweep / 2;
   layout.words_needed = static_cast<std::size_t>((layout.total_samples() + 7) / 8);
   if (echo.packed_echo.size() < layout.words_needed)
-    return reject(EchoReject::TooFewWords,
-                  "packed_echo has " + std::to_string(echo.packed_echo.size()) + " words, " +
-                      std::to_string(echo.n_sweeps) + " sweeps of " + fmt_ms(echo.t_sweep_s) + " need " +
-                      std::to_string(layout.words_needed));
+    return reject(EchoReject::TooFewWords, "packed_echo has " + std::to_string(echo.packed_echo.size()) + " words, " +
+                                               std::to_string(echo.n_sweeps) + " sweeps of " + fmt_ms(echo.t_sweep_s) +
+                                               " need " + std::to_string(layout.words_needed));
   check.layout = layout;
   return check;
 }
@@ -84,8 +89,7 @@ std::optional<EchoLayout> EchoDecoder::accept(const RadarEcho& echo) {
 
 void decode_sweep(const RadarEcho& echo, const EchoLayout& layout, int sweep, SweepSamples& out) {
   if (sweep < 0 || sweep >= layout.n_sweeps)
-    throw std::out_of_range("decode_sweep: sweep " + std::to_string(sweep) + " of " +
-                            std::to_string(layout.n_sweeps));
+    throw std::out_of_range("decode_sweep: sweep " + std::to_string(sweep) + " of " + std::to_string(layout.n_sweeps));
   const long n = 2 * layout.samples_per_half;
   const long first = layout.sweep_start(sweep);
   out.samples_per_half = layout.samples_per_half;

@@ -9,7 +9,9 @@ namespace omni {
 
 const OptionKeys<RangeFftOptions>& range_fft_option_keys() {
   static const OptionKeys<RangeFftOptions> table = {
-      keys::choice<RangeFftOptions, RangeFftMode>("range_fft", OMNI_KEY_FIELD(mode), {{"fast", RangeFftMode::Fast}, {"full", RangeFftMode::Full}}, "packed echoes -> range profiles: fast (decimate the bits, short FFT) or full (reference: full-length FFT)"),
+      keys::choice<RangeFftOptions, RangeFftMode>(
+          "range_fft", OMNI_KEY_FIELD(mode), {{"fast", RangeFftMode::Fast}, {"full", RangeFftMode::Full}},
+          "packed echoes -> range profiles: fast (decimate the bits, short FFT) or full (reference: full-length FFT)"),
   };
   return table;
 }
@@ -19,6 +21,8 @@ const OptionRules<RangeFftOptions>& range_fft_option_rules() {
   return rules;
 }
 
-void validate(const RangeFftOptions& options) { keys::check_options(options, range_fft_option_keys(), range_fft_option_rules(), "radar."); }
+void validate(const RangeFftOptions& options) {
+  keys::check_options(options, range_fft_option_keys(), range_fft_option_rules(), "radar.");
+}
 
 }  // namespace omni

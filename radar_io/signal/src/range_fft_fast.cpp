@@ -35,7 +35,9 @@ constexpr double kModulatorErrorRmsV = 4.8 / 3.4641016151377544;  // 4.8 / sqrt(
 constexpr double kBlackmanEnbwBins = 1.7268;
 constexpr int kMaxTapTable = 16384;  // floats
 
-double sinc(double x) { return std::abs(x) < 1e-12 ? 1.0 : std::sin(M_PI * x) / (M_PI * x); }
+double sinc(double x) {
+  return std::abs(x) < 1e-12 ? 1.0 : std::sin(M_PI * x) / (M_PI * x);
+}
 
 // Centred B-spline of order k (degree k - 1): support [-k/2, k/2], unit integral.
 double bspline(int k, double x) {
@@ -55,7 +57,9 @@ bool only_small_factors(int n) {
   return n == 1;
 }
 
-int spline_taps(double decimation, int factor) { return static_cast<int>(kSplineOrder * decimation / factor) + 2; }
+int spline_taps(double decimation, int factor) {
+  return static_cast<int>(kSplineOrder * decimation / factor) + 2;
+}
 
 // Steps per sample of the grid the output times t_m = (m + 0.5) D - 0.5 (D = n_half / L) and
 // stage 1's centre offset gamma (a multiple of 1/2) lie on: the smallest P with every t_m P and
@@ -72,7 +76,9 @@ int time_steps(long n_half, int fft_size, double gamma, int max_steps) {
 }
 
 // The largest time grid the tap table [D1 P phases][taps] may take.
-int max_time_steps(int factor, int taps) { return std::max(1, kMaxTapTable / (factor * taps)); }
+int max_time_steps(int factor, int taps) {
+  return std::max(1, kMaxTapTable / (factor * taps));
+}
 
 // FFT size L and its stage 3: among the 2^a 3^b 5^c in [l_min, 2 l_min] with at least 2 D1
 // samples per output, the one with the coarsest time grid P (1 or 2 when L divides n_half),
@@ -205,7 +211,8 @@ FastRangeFft::FastRangeFft(long samples_per_half, int n_bins) : n_(samples_per_h
   shift_.resize(static_cast<std::size_t>(n_box_));
   for (long b = 0; b < n_box_; ++b) {
     const double phase = -2.0 * M_PI * fc * static_cast<double>(box_ * b);
-    shift_[static_cast<std::size_t>(b)] = cfloat(static_cast<float>(std::cos(phase)), static_cast<float>(std::sin(phase)));
+    shift_[static_cast<std::size_t>(b)] =
+        cfloat(static_cast<float>(std::cos(phase)), static_cast<float>(std::sin(phase)));
   }
   correction_.resize(static_cast<std::size_t>(n_bins_));
   for (int k = 0; k < n_bins_; ++k) {
@@ -213,7 +220,8 @@ FastRangeFft::FastRangeFft(long samples_per_half, int n_bins) : n_(samples_per_h
     const double droop = stage1_->response(static_cast<double>(k) / static_cast<double>(n_)) *
                          std::pow(sinc(q * D / static_cast<double>(n_)), kSplineOrder);
     const double phase = M_PI * q * (L - 1.0) / L - 2.0 * M_PI * q * mean_delay / static_cast<double>(n_);
-    correction_[static_cast<std::size_t>(k)] = std::polar(static_cast<float>(1.0 / (weight_sum * droop)), static_cast<float>(phase));
+    correction_[static_cast<std::size_t>(k)] =
+        std::polar(static_cast<float>(1.0 / (weight_sum * droop)), static_cast<float>(phase));
   }
   groups_.resize(static_cast<std::size_t>(2 * n_ / box_ + 2 * box_margin_ + 8));
   shifted_.resize(static_cast<std::size_t>(n_box_));
@@ -244,7 +252,7 @@ void FastRangeFft::half(long half_start, bool falling, RangeProfile& out) {
   }
   // Stage 3: B-spline FIR at each output time, Blackman-weighted.
   const long steps = box_ * design_.time_steps;
-  const long start_index = (half_start >> box_shift_) - i0;               // = box_margin_
+  const long start_index = (half_start >> box_shift_) - i0;  // = box_margin_
   const long start_phase = (half_start & (box_ - 1)) * design_.time_steps;
   for (int m = 0; m < L; ++m) {
     const long raw_phase = start_phase + phase_[static_cast<std::size_t>(m)];
@@ -276,7 +284,7 @@ void FastRangeFft::half(long half_start, bool falling, RangeProfile& out) {
     const int q = falling ? design_.centre_bin - k : k - design_.centre_bin;
     const auto idx = static_cast<std::size_t>((q + L) % L);
     const cfloat corr = rephase * (falling ? std::conj(correction_[static_cast<std::size_t>(k)])
-                                         : correction_[static_cast<std::size_t>(k)]);
+                                           : correction_[static_cast<std::size_t>(k)]);
     o1[static_cast<std::size_t>(k)] = spectrum1_[idx] * corr;
     o2[static_cast<std::size_t>(k)] = spectrum2_[idx] * corr;
   }

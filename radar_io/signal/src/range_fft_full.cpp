@@ -21,7 +21,8 @@ FullRangeFft::FullRangeFft(long samples_per_half, int n_bins) : n_(samples_per_h
   centre_.resize(static_cast<std::size_t>(n_bins_));
   for (int k = 0; k < n_bins_; ++k) {
     const double phase = M_PI * k * static_cast<double>(n_ - 1) / static_cast<double>(n_);
-    centre_[static_cast<std::size_t>(k)] = cfloat(static_cast<float>(std::cos(phase)), static_cast<float>(std::sin(phase)));
+    centre_[static_cast<std::size_t>(k)] =
+        cfloat(static_cast<float>(std::cos(phase)), static_cast<float>(std::sin(phase)));
   }
   in_.resize(static_cast<std::size_t>(n_));
   spectrum_.resize(static_cast<std::size_t>(n_));

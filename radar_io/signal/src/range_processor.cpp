@@ -36,8 +36,10 @@ RangeProcessor::Plan& RangeProcessor::plan_for(const EchoLayout& layout) {
   std::unique_ptr<Plan>& plan = plans_[{n_half, n_bins}];
   if (!plan) {
     plan = std::make_unique<Plan>();
-    if (mode_for(n_half, n_bins) == RangeFftMode::Fast) plan->fast.emplace(n_half, n_bins);
-    else plan->full.emplace(n_half, n_bins);
+    if (mode_for(n_half, n_bins) == RangeFftMode::Fast)
+      plan->fast.emplace(n_half, n_bins);
+    else
+      plan->full.emplace(n_half, n_bins);
   }
   plan->bin_m = bin_m;  // t_sweep may differ in the last digits between messages of one N_r
   return *plan;

@@ -19,8 +19,7 @@ void place_sweep(const std::vector<std::uint8_t>& data, std::size_t k, std::size
                  std::vector<std::uint32_t>& words) {
   if (n_s % 8 == 0) {  // whole words: a plain little-endian copy
     const std::size_t first = k * n_s / 8;
-    for (std::size_t w = 0; w < n_s / 8; ++w)
-      words[first + w] = 4 * w + 3 < data.size() ? load_le32(data, 4 * w) : 0u;
+    for (std::size_t w = 0; w < n_s / 8; ++w) words[first + w] = 4 * w + 3 < data.size() ? load_le32(data, 4 * w) : 0u;
     return;
   }
   for (std::size_t s = 0; s < n_s; ++s) {

@@ -13,9 +13,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kPulseMs = 50;       // acquisition-clock reset pulse and bit-mode settle time
-constexpr int kPollReadMs = 100;   // one bulk read while waiting for data
-constexpr int kDrainReadMs = 20;   // one bulk read while draining
+constexpr int kPulseMs = 50;      // acquisition-clock reset pulse and bit-mode settle time
+constexpr int kPollReadMs = 100;  // one bulk read while waiting for data
+constexpr int kDrainReadMs = 20;  // one bulk read while draining
 constexpr int kMaxDrainReads = 200;
 
 void sleep_ms(double ms) {
@@ -68,13 +68,14 @@ std::uint32_t Ric60aKit::read_register(std::uint32_t address) {
   const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s_);
   while (rx_.size() < kReplyBytes) {
     if (Clock::now() > deadline)
-      throw UsbError(UsbFailure::Timeout, "usb: no reply to the read of register " + hex(address) + " from " + usb_.describe());
+      throw UsbError(UsbFailure::Timeout,
+                     "usb: no reply to the read of register " + hex(address) + " from " + usb_.describe());
     read_fifo(rx_, kPollReadMs);
   }
   const auto value = parse_register_reply(std::span(rx_).first(kReplyBytes));
   if (!value)
-    throw UsbError(UsbFailure::Protocol, "usb: the reply to the read of register " + hex(address) + " does not start with 00 00 00 FF (got " +
-                                             hex(load_le32(rx_, 0)) + ")");
+    throw UsbError(UsbFailure::Protocol, "usb: the reply to the read of register " + hex(address) +
+                                             " does not start with 00 00 00 FF (got " + hex(load_le32(rx_, 0)) + ")");
   rx_.erase(rx_.begin(), rx_.begin() + kReplyBytes);
   return *value;
 }
@@ -124,7 +125,9 @@ void Ric60aKit::start_up(double reset_hold_s) {
   set_control(control_ | kCtrlLed);
 }
 
-std::uint32_t Ric60aKit::firmware_version() { return read_register(kRegFirmware); }
+std::uint32_t Ric60aKit::firmware_version() {
+  return read_register(kRegFirmware);
+}
 
 void Ric60aKit::upload_vco(std::span<const std::uint16_t> dac_codes, std::uint32_t enable_mask) {
   write_registers(vco_upload_writes(dac_codes, enable_mask));

@@ -14,12 +14,18 @@ namespace {
 
 UsbFailure failure_of(int code) {
   switch (code) {
-    case LIBUSB_ERROR_NO_DEVICE: return UsbFailure::Disconnected;
-    case LIBUSB_ERROR_ACCESS: return UsbFailure::NoPermission;
-    case LIBUSB_ERROR_BUSY: return UsbFailure::Busy;
-    case LIBUSB_ERROR_TIMEOUT: return UsbFailure::Timeout;
-    case LIBUSB_ERROR_NOT_FOUND: return UsbFailure::NotFound;
-    default: return UsbFailure::Io;
+    case LIBUSB_ERROR_NO_DEVICE:
+      return UsbFailure::Disconnected;
+    case LIBUSB_ERROR_ACCESS:
+      return UsbFailure::NoPermission;
+    case LIBUSB_ERROR_BUSY:
+      return UsbFailure::Busy;
+    case LIBUSB_ERROR_TIMEOUT:
+      return UsbFailure::Timeout;
+    case LIBUSB_ERROR_NOT_FOUND:
+      return UsbFailure::NotFound;
+    default:
+      return UsbFailure::Io;
   }
 }
 
@@ -62,8 +68,8 @@ class LibusbTransport : public UsbTransport {
     std::size_t done = 0;
     while (done < copy.size()) {
       int n = 0;
-      const int r = libusb_bulk_transfer(h_, kEndpointOut, copy.data() + done, static_cast<int>(copy.size() - done),
-                                         &n, static_cast<unsigned>(timeout_ms_));
+      const int r = libusb_bulk_transfer(h_, kEndpointOut, copy.data() + done, static_cast<int>(copy.size() - done), &n,
+                                         static_cast<unsigned>(timeout_ms_));
       done += static_cast<std::size_t>(n);
       if (r < 0) fail(r, "bulk write to " + where_);
     }
@@ -97,15 +103,17 @@ struct DeviceList {
 };
 
 // Opens `dev` when it is the kit wanted; otherwise notes why not in `seen` and returns nullptr.
-libusb_device_handle* try_kit(libusb_device* dev, const std::string& serial, std::string& seen,
-                              std::string& denied, std::string& found_serial) {
+libusb_device_handle* try_kit(libusb_device* dev, const std::string& serial, std::string& seen, std::string& denied,
+                              std::string& found_serial) {
   libusb_device_descriptor d{};
   if (libusb_get_device_descriptor(dev, &d) != 0 || d.idVendor != kVendorId || d.idProduct != kProductId)
     return nullptr;
   libusb_device_handle* h = nullptr;
   if (const int r = libusb_open(dev, &h); r != 0) {
-    if (r == LIBUSB_ERROR_ACCESS) denied += (denied.empty() ? "" : ", ") + where(dev);
-    else seen += "; 0403:6014 at " + where(dev) + " cannot be opened (" + libusb_error_name(r) + ")";
+    if (r == LIBUSB_ERROR_ACCESS)
+      denied += (denied.empty() ? "" : ", ") + where(dev);
+    else
+      seen += "; 0403:6014 at " + where(dev) + " cannot be opened (" + libusb_error_name(r) + ")";
     return nullptr;
   }
   const std::string product = string_descriptor(h, d.iProduct);
@@ -120,15 +128,20 @@ libusb_device_handle* try_kit(libusb_device* dev, const std::string& serial, std
 void claim(libusb_device_handle* h, const std::string& at) {
   if (libusb_kernel_driver_active(h, kInterface) == 1) {
     if (const int r = libusb_detach_kernel_driver(h, kInterface); r != 0 && r != LIBUSB_ERROR_NOT_FOUND) {
-      if (r == LIBUSB_ERROR_ACCESS) throw UsbError(UsbFailure::NoPermission, "usb: cannot detach ftdi_sio from the kit at " + at + ": permission denied.\n" + udev_rule_help());
+      if (r == LIBUSB_ERROR_ACCESS)
+        throw UsbError(UsbFailure::NoPermission, "usb: cannot detach ftdi_sio from the kit at " + at +
+                                                     ": permission denied.\n" + udev_rule_help());
       fail(r, "cannot detach the kernel driver ftdi_sio from the kit at " + at);
     }
   }
   if (const int r = libusb_claim_interface(h, kInterface); r != 0) {
     if (r == LIBUSB_ERROR_BUSY)
-      throw UsbError(UsbFailure::Busy, "usb: the kit at " + at + " is busy: another program holds its interface 0 "
-                                       "(another octo_server, the vendor's tool?); close it and retry");
-    if (r == LIBUSB_ERROR_ACCESS) throw UsbError(UsbFailure::NoPermission, "usb: cannot claim the kit at " + at + ": permission denied.\n" + udev_rule_help());
+      throw UsbError(UsbFailure::Busy, "usb: the kit at " + at +
+                                           " is busy: another program holds its interface 0 "
+                                           "(another octo_server, the vendor's tool?); close it and retry");
+    if (r == LIBUSB_ERROR_ACCESS)
+      throw UsbError(UsbFailure::NoPermission,
+                     "usb: cannot claim the kit at " + at + ": permission denied.\n" + udev_rule_help());
     fail(r, "cannot claim interface 0 of the kit at " + at);
   }
 }
@@ -156,8 +169,8 @@ std::unique_ptr<UsbTransport> open_kit_libusb(const std::string& serial, int tim
   if (!h) {
     libusb_exit(ctx);
     if (!denied.empty())
-      throw UsbError(UsbFailure::NoPermission, "usb: cannot open the device 0403:6014 at " + denied +
-                                                   " (looking for " + wanted + "): permission denied.\n" + udev_rule_help());
+      throw UsbError(UsbFailure::NoPermission, "usb: cannot open the device 0403:6014 at " + denied + " (looking for " +
+                                                   wanted + "): permission denied.\n" + udev_rule_help());
     throw UsbError(UsbFailure::NotFound, "usb: no " + wanted + " (0403:6014) is connected" +
                                              (seen.empty() ? "" : " (seen" + seen.substr(1) + ")"));
   }
@@ -179,13 +192,20 @@ std::string udev_rule_help() {
 
 const char* failure_name(UsbFailure failure) {
   switch (failure) {
-    case UsbFailure::NotFound: return "not found";
-    case UsbFailure::Busy: return "busy";
-    case UsbFailure::NoPermission: return "no permission";
-    case UsbFailure::Disconnected: return "disconnected";
-    case UsbFailure::Timeout: return "timeout";
-    case UsbFailure::Protocol: return "protocol error";
-    case UsbFailure::Io: return "I/O error";
+    case UsbFailure::NotFound:
+      return "not found";
+    case UsbFailure::Busy:
+      return "busy";
+    case UsbFailure::NoPermission:
+      return "no permission";
+    case UsbFailure::Disconnected:
+      return "disconnected";
+    case UsbFailure::Timeout:
+      return "timeout";
+    case UsbFailure::Protocol:
+      return "protocol error";
+    case UsbFailure::Io:
+      return "I/O error";
   }
   return "?";
 }

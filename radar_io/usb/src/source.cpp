@@ -41,8 +41,8 @@ UsbEchoSource::UsbEchoSource(UsbKitOptions options, const RadarParams& radar, Us
     throw std::invalid_argument(std::string("radar.usb.ric_config: ") + e.what());
   }
   ric_text_ = usb::dashed_hex(ric_);
-  const auto volts = options_.vco_table_file.empty() ? usb::default_vco_triangle_v()
-                                                      : usb::load_vco_table(options_.vco_table_file);
+  const auto volts =
+      options_.vco_table_file.empty() ? usb::default_vco_triangle_v() : usb::load_vco_table(options_.vco_table_file);
   vco_codes_ = usb::vco_dac_codes(volts);
   t_sweep_s_ = radar.t_sweep_s;
   usb::sweep_rate_word(static_cast<int>(vco_codes_.size()), t_sweep_s_);  // throws for an impossible sweep time
@@ -80,8 +80,8 @@ void UsbEchoSource::connect() {
   }
   char version[16];
   std::snprintf(version, sizeof version, "0x%X", firmware);
-  note("usb: kit " + transport->describe() + " ready: firmware " + version + ", RIC read-back " +
-       readback + (readback == usb::hex_digits(ric_) ? "" : " (differs from the configuration " + usb::hex_digits(ric_) + ")"));
+  note("usb: kit " + transport->describe() + " ready: firmware " + version + ", RIC read-back " + readback +
+       (readback == usb::hex_digits(ric_) ? "" : " (differs from the configuration " + usb::hex_digits(ric_) + ")"));
   transport_ = std::move(transport);
   kit_ = std::move(kit);
   stalls_in_a_row_ = 0;
@@ -130,8 +130,8 @@ void UsbEchoSource::acquire_once() {
   }
   note("usb: the kit stopped sending (aborted transfer); stream restarted");
   if (++stalls_in_a_row_ >= kStallsBeforeReopen)
-    throw usb::UsbError(usb::UsbFailure::Timeout,
-                        "usb: the kit stalled " + std::to_string(stalls_in_a_row_) + " acquisitions in a row; reopening it");
+    throw usb::UsbError(usb::UsbFailure::Timeout, "usb: the kit stalled " + std::to_string(stalls_in_a_row_) +
+                                                      " acquisitions in a row; reopening it");
 }
 
 void UsbEchoSource::lose(const usb::UsbError& error) {
@@ -201,16 +201,22 @@ LinkStatus UsbEchoSource::link_status() const {
   l.rejected = s.corrupt_headers + s.malformed_packets;
   l.disconnects = s.disconnects;
   l.reconnects = s.reconnects;
-  l.counters = {{"usb_sweeps", s.sweeps},           {"usb_acquisitions", s.acquisitions},
-                {"usb_corrupt_headers", s.corrupt_headers}, {"usb_resyncs", s.resyncs},
-                {"usb_lost_sweeps", s.lost_sweeps}, {"usb_timeouts", s.timeouts},
-                {"usb_malformed_packets", s.malformed_packets}, {"usb_failed_opens", s.failed_opens},
+  l.counters = {{"usb_sweeps", s.sweeps},
+                {"usb_acquisitions", s.acquisitions},
+                {"usb_corrupt_headers", s.corrupt_headers},
+                {"usb_resyncs", s.resyncs},
+                {"usb_lost_sweeps", s.lost_sweeps},
+                {"usb_timeouts", s.timeouts},
+                {"usb_malformed_packets", s.malformed_packets},
+                {"usb_failed_opens", s.failed_opens},
                 {"usb_firmware_version", static_cast<long>(s.firmware_version)}};
   l.last_error = s.last_error;
   return l;
 }
 
-std::string UsbEchoSource::describe() const { return options_.serial.empty() ? "usb" : "usb:" + options_.serial; }
+std::string UsbEchoSource::describe() const {
+  return options_.serial.empty() ? "usb" : "usb:" + options_.serial;
+}
 
 void UsbEchoSource::note(const std::string& line) {
   if (log_) log_(line);

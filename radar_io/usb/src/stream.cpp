@@ -26,8 +26,11 @@ int strip_ftdi_status(std::span<const std::uint8_t> transfer, std::vector<std::u
 }
 
 SweepAssembler::SweepAssembler(std::size_t sweep_bytes, int n_sweeps)
-    : sweep_bytes_(sweep_bytes), n_sweeps_(n_sweeps), nominal_frame_bytes_(kSweepHeaderBytes + 4 * ((sweep_bytes + 3) / 4)) {
-  if (sweep_bytes == 0 || n_sweeps < 1) throw std::invalid_argument("SweepAssembler: needs sweep_bytes > 0 and n_sweeps >= 1");
+    : sweep_bytes_(sweep_bytes),
+      n_sweeps_(n_sweeps),
+      nominal_frame_bytes_(kSweepHeaderBytes + 4 * ((sweep_bytes + 3) / 4)) {
+  if (sweep_bytes == 0 || n_sweeps < 1)
+    throw std::invalid_argument("SweepAssembler: needs sweep_bytes > 0 and n_sweeps >= 1");
 }
 
 bool SweepAssembler::valid_length(std::uint32_t words) const {
@@ -130,7 +133,9 @@ void SweepAssembler::finish_sweep() {
   state_ = index_ >= n_sweeps_ ? State::Done : State::Header;
 }
 
-std::vector<AssembledSweep> SweepAssembler::take() { return std::exchange(ready_, {}); }
+std::vector<AssembledSweep> SweepAssembler::take() {
+  return std::exchange(ready_, {});
+}
 
 void SweepAssembler::abort() {
   if (state_ == State::Done) return;

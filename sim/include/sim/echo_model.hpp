@@ -28,9 +28,9 @@
 #include <optional>
 #include <vector>
 
-#include "sim/scene.hpp"
-#include "sim/options.hpp"
 #include "radar_io/core/types.hpp"
+#include "sim/options.hpp"
+#include "sim/scene.hpp"
 
 namespace omni {
 
@@ -40,14 +40,14 @@ inline constexpr double kCylinderEchoScale = 0.45;  // sqrt(effective RCS per me
 inline constexpr double kWallEchoScale_m = 0.3;     // plane reflector at 1 m: 0.3 x a 1 m^2 point
 
 struct Echo {
-  int object_index = -1;          // into the scene's objects
-  double range_m = 0.0;           // radar origin -> reflecting point
-  double amplitude_v = 0.0;       // peak magnitude in the range profile, before noise
-  double azimuth_rad = 0.0;       // sensor frame, positive towards the sensor's +y
-  double elevation_rad = 0.0;     // sensor frame, positive towards the sensor's +z
-  double closing_speed_mps = 0.0; // v_r: rate of range decrease, > 0 closing
-  Vec2 surface_xy = Vec2::Zero(); // world xy of the reflecting point
-  double surface_z_m = 0.0;       // and its world height
+  int object_index = -1;           // into the scene's objects
+  double range_m = 0.0;            // radar origin -> reflecting point
+  double amplitude_v = 0.0;        // peak magnitude in the range profile, before noise
+  double azimuth_rad = 0.0;        // sensor frame, positive towards the sensor's +y
+  double elevation_rad = 0.0;      // sensor frame, positive towards the sensor's +z
+  double closing_speed_mps = 0.0;  // v_r: rate of range decrease, > 0 closing
+  Vec2 surface_xy = Vec2::Zero();  // world xy of the reflecting point
+  double surface_z_m = 0.0;        // and its world height
 };
 
 // Two-way amplitude gain of the fan beam: Gaussian in both angles, -3 dB (power) at
@@ -56,14 +56,12 @@ double beam_gain(double azimuth_rad, double elevation_rad, const SimOptions& sim
 
 // Echo of one object for the true T_world_radar and the radar's world velocity, ignoring other
 // objects; std::nullopt when it gives none (see the rules above).
-std::optional<Echo> object_echo(const SceneObject& object, const Iso3& T_world_radar,
-                                const Vec3& v_world_radar_mps, const RadarParams& params,
-                                const SimOptions& sim);
+std::optional<Echo> object_echo(const SceneObject& object, const Iso3& T_world_radar, const Vec3& v_world_radar_mps,
+                                const RadarParams& params, const SimOptions& sim);
 
 // Echoes of all objects, each attenuated by the objects its line of sight crosses. Echoes
 // fully blocked (by metal) are dropped.
 std::vector<Echo> scene_echoes(const std::vector<SceneObject>& objects, const Iso3& T_world_radar,
-                               const Vec3& v_world_radar_mps, const RadarParams& params,
-                               const SimOptions& sim);
+                               const Vec3& v_world_radar_mps, const RadarParams& params, const SimOptions& sim);
 
 }  // namespace omni

@@ -3,8 +3,8 @@
 // and help, written once; the YAML engine (radar_io/config) reads them, `octo_server --help`
 // shows them.
 
-#include "sim/options.hpp"
 #include "radar_io/core/option_keys.hpp"
+#include "sim/options.hpp"
 
 namespace omni {
 

@@ -18,10 +18,10 @@ struct SimOptions {
   // Raw level: the crosstalk as a DC of this many volts on each of I and Q. The one-bit ADC
   // spans [-1.2, 3.6] V, so 1.2 sits mid-scale and leaves the echoes +-2.4 V of headroom.
   double raw_crosstalk_v = 1.2;
-  double body_echo_v = 0.3;            // steady robot-body / floor echo
+  double body_echo_v = 0.3;  // steady robot-body / floor echo
   double body_echo_range_m = 0.25;
-  double beam_azimuth_3db_deg = 50.0;    // fan beam: half-power half-angle in azimuth
-  double beam_elevation_3db_deg = 8.0;   // and in elevation
+  double beam_azimuth_3db_deg = 50.0;   // fan beam: half-power half-angle in azimuth
+  double beam_elevation_3db_deg = 8.0;  // and in elevation
   int receivers = 2;  // 2: Rx1, Rx2 (the RIC60A); 3: adds Rx3 along the sensor's +z (radar_io/core/types.hpp)
 };
 

@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "radar_io/core/range_axis.hpp"
+#include "radar_io/core/types.hpp"
 #include "sim/echo_model.hpp"
 #include "sim/options.hpp"
-#include "radar_io/core/types.hpp"
 
 namespace omni {
 
@@ -28,8 +28,7 @@ void add_tone(std::vector<cfloat>& spectrum, double k_center, std::complex<doubl
 // / lambda) in Rx3 (rx3_up / rx3_down); plus crosstalk_v at 0 m and body_echo_v at
 // body_echo_range_m in every spectrum. bin_m = params.range_resolution_m(),
 // params.n_range_bins() bins.
-RangeProfile render_clean_profile(const std::vector<Echo>& echoes, const RadarParams& params,
-                                  const SimOptions& sim);
+RangeProfile render_clean_profile(const std::vector<Echo>& echoes, const RadarParams& params, const SimOptions& sim);
 
 // Adds independent complex Gaussian noise with E|n|^2 = noise_v^2 (each of I and Q has std
 // noise_v / sqrt(2)) to every bin of the four spectra, then of rx3_up and rx3_down when present,

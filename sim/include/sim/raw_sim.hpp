@@ -1,6 +1,7 @@
 #pragma once
 // Raw-level simulation: one sweep's four beat signals, each quantised to one bit by its own
-// second-order sigma-delta modulator and packed as the RIC60A packs them (docs/data-formats.md#packed-echo-layout, docs/frames-and-signs.md#signal-model).
+// second-order sigma-delta modulator and packed as the RIC60A packs them (docs/data-formats.md#packed-echo-layout,
+// docs/frames-and-signs.md#signal-model).
 //
 // Per half sweep of N_r samples, centre n_c = (N_r - 1) / 2, every echo is a complex tone
 // S(n) = A exp(j 2 pi f (n - n_c) / fs) with f = +(f_R - f_D) rising, -(f_R + f_D) falling
@@ -26,10 +27,10 @@
 #include <random>
 #include <vector>
 
-#include "sim/echo_model.hpp"
 #include "radar_io/core/radar_echo.hpp"
-#include "sim/options.hpp"
 #include "radar_io/core/types.hpp"
+#include "sim/echo_model.hpp"
+#include "sim/options.hpp"
 
 namespace omni {
 

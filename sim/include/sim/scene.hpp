@@ -52,7 +52,9 @@
 #include "radar_io/core/mount.hpp"
 #include "sim/trajectory.hpp"
 
-namespace YAML { class Node; }
+namespace YAML {
+class Node;
+}
 
 namespace omni {
 

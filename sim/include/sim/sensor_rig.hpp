@@ -29,8 +29,7 @@ class SensorRig {
   // mapper_mounts, the configuration's belief, holds: SceneError otherwise), else mapper_mounts
   // with mount 0 replaced by scene.radar_mount when set. Throws std::invalid_argument when
   // mapper_mounts is empty, sweep_period_s <= 0 or duration_s < 0.
-  SensorRig(const Scene& scene, const std::vector<RadarMount>& mapper_mounts,
-            double sweep_period_s, double duration_s);
+  SensorRig(const Scene& scene, const std::vector<RadarMount>& mapper_mounts, double sweep_period_s, double duration_s);
 
   int sensor_count() const { return static_cast<int>(mounts_.size()); }
   // Frames of the whole run, all sensors together.

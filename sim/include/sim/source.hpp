@@ -19,13 +19,13 @@
 #include <vector>
 
 #include "radar_io/core/mount.hpp"
-#include "sim/odometry_drift.hpp"
+#include "radar_io/core/source.hpp"
 #include "radar_io/signal/range_processor.hpp"
+#include "sim/odometry_drift.hpp"
+#include "sim/options.hpp"
 #include "sim/raw_sim.hpp"
 #include "sim/scene.hpp"
 #include "sim/sensor_rig.hpp"
-#include "sim/options.hpp"
-#include "radar_io/core/source.hpp"
 #include "sim/trajectory.hpp"
 #include "sim/truth_recorder.hpp"
 
@@ -39,12 +39,12 @@ class SimSource : public Source {
   // other than 2 or 3 (only 2 at the raw level: the RIC60A's four channels), a raw crosstalk
   // outside the ADC's full scale or an invalid trajectory (see Trajectory); SceneError when the
   // scene lists radar_mounts for more radars. `range_fft` serves the raw level only.
-  SimSource(Scene scene, const RadarParams& params, const RadarMount& mapper_mount,
-            const SimOptions& sim, const RangeFftOptions& range_fft = {});
+  SimSource(Scene scene, const RadarParams& params, const RadarMount& mapper_mount, const SimOptions& sim,
+            const RangeFftOptions& range_fft = {});
   // A body with mapper_mounts.size() radars (the configuration's belief, in sensor_index
   // order); the true mounts follow SensorRig's rules. Throws as above.
-  SimSource(Scene scene, const RadarParams& params, const std::vector<RadarMount>& mapper_mounts,
-            const SimOptions& sim, const RangeFftOptions& range_fft = {});
+  SimSource(Scene scene, const RadarParams& params, const std::vector<RadarMount>& mapper_mounts, const SimOptions& sim,
+            const RangeFftOptions& range_fft = {});
 
   // The next sweep: stamp_s, the NOISY odometry pose T_world_base and the rendered profile.
   std::optional<Frame> next() override;

@@ -13,8 +13,8 @@ namespace omni {
 class TruthRecorder {
  public:
   // `path_step_m` / `path_step_deg`: the radar path keeps a pose at least this often.
-  TruthRecorder(std::vector<TruthObject> objects, double surface_cell_m,
-                double path_step_m = 0.01, double path_step_deg = 1.0);
+  TruthRecorder(std::vector<TruthObject> objects, double surface_cell_m, double path_step_m = 0.01,
+                double path_step_deg = 1.0);
 
   // A surface point (world xy) that gave an echo above the noise floor; kept once per cell.
   void add_seen_surface(const Vec2& p_world_xy);

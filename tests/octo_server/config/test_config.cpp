@@ -1,11 +1,11 @@
 // Configuration loader: shipped configs, contract keys, strict errors, overrides, source paths.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "octo_server/config/loader.hpp"
@@ -137,10 +137,9 @@ TEST(ConfigKeys, EveryContractKeyIsAcceptedAsOverride) {
   TempDir dir;
   const fs::path file = dir.write("empty.yaml", "");
   const std::vector<std::string> contract = {
-      "radar.sample_rate_hz=2.5e7", "radar.bandwidth_hz=7e9", "radar.carrier_hz=6e10",
-      "radar.rx_spacing_m=0.00116", "radar.mount.x=0.5",       "radar.mount.y=0.25",
-      "radar.mount.z=0.125",        "radar.mount.roll_deg=180", "radar.mount.pitch_deg=10",
-      "radar.mount.yaw_deg=-90",    "radar.inverted=true",      "map.resolution_m=0.02"};
+      "radar.sample_rate_hz=2.5e7", "radar.bandwidth_hz=7e9",  "radar.carrier_hz=6e10", "radar.rx_spacing_m=0.00116",
+      "radar.mount.x=0.5",          "radar.mount.y=0.25",      "radar.mount.z=0.125",   "radar.mount.roll_deg=180",
+      "radar.mount.pitch_deg=10",   "radar.mount.yaw_deg=-90", "radar.inverted=true",   "map.resolution_m=0.02"};
   const AppConfig c = load_config(file, contract);
   EXPECT_DOUBLE_EQ(c.mount.x, 0.5);
   EXPECT_DOUBLE_EQ(c.mount.roll_deg, 180.0);
@@ -158,9 +157,8 @@ TEST(ConfigKeys, EveryContractKeyIsAcceptedAsOverride) {
 TEST(ConfigOverrides, OverrideBeatsFileAndLaterOverrideWins) {
   TempDir dir;
   const fs::path file = dir.write("base.yaml", "radar:\n  mount:\n    yaw_deg: 90\nmap:\n  resolution_m: 0.05\n");
-  const AppConfig c = load_config(file, {"radar.mount.yaw_deg=-90", "map.resolution_m=0.1",
-                                         "map.resolution_m=0.02", "doppler.mean=median",
-                                         "sim.seed=42", "output.prefix=maps/run 1"});
+  const AppConfig c = load_config(file, {"radar.mount.yaw_deg=-90", "map.resolution_m=0.1", "map.resolution_m=0.02",
+                                         "doppler.mean=median", "sim.seed=42", "output.prefix=maps/run 1"});
   EXPECT_DOUBLE_EQ(c.mount.yaw_deg, -90.0);
   EXPECT_DOUBLE_EQ(c.map.resolution_m, 0.02);
   EXPECT_EQ(c.doppler.mean, MeanKind::Median);

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <memory>
 
-#include "support/bag_test_support.hpp"
 #include "octo_server/eval/lidar_compare.hpp"
+#include "support/bag_test_support.hpp"
 
 namespace omni {
 namespace {
@@ -68,12 +68,14 @@ TEST(LidarComparison, CountsWhereTheRadarsOccupiedCellsFall) {
   // Lidar 4 x 1 cells of 0.1 m: occupied, free, unknown, free; radar cells of 0.05 m.
   const OccupancyGrid lidar = grid(4, 1, 0.1, {100, 0, -1, 0});
   SliceGrid radar = slice(10, 2, 0.05, 0.0, 0.0);
-  auto occupy = [&](int ix, int iy) { radar.cells[static_cast<std::size_t>(iy * radar.width + ix)] = SliceGrid::kOccupied; };
-  occupy(0, 0);  // centre 0.025: lidar occupied
-  occupy(1, 1);  // 0.075: occupied
-  occupy(2, 0);  // 0.125: free
-  occupy(5, 0);  // 0.275: unknown
-  occupy(9, 0);  // 0.475: outside -> unknown
+  auto occupy = [&](int ix, int iy) {
+    radar.cells[static_cast<std::size_t>(iy * radar.width + ix)] = SliceGrid::kOccupied;
+  };
+  occupy(0, 0);                       // centre 0.025: lidar occupied
+  occupy(1, 1);                       // 0.075: occupied
+  occupy(2, 0);                       // 0.125: free
+  occupy(5, 0);                       // 0.275: unknown
+  occupy(9, 0);                       // 0.475: outside -> unknown
   radar.cells[3] = SliceGrid::kFree;  // only occupied radar cells count
   const LidarComparison c = compare_with_lidar(radar, lidar, MapOptions{});
   EXPECT_EQ(c.radar_occupied, 5);
@@ -121,15 +123,17 @@ PaletteImage read_png(const std::string& path) {
 
 TEST(LidarOverlay, RadarCellsRedOverTheLidarGreys) {
   const OccupancyGrid lidar_grid = grid(4, 2, 0.1, {100, 0, -1, 0, 0, 0, 0, 0});  // 0.4 x 0.2 m
-  SliceGrid radar = slice(2, 1, 0.05, 0.3, 0.1);  // 0.3-0.4 m x 0.1-0.15 m
-  radar.cells[1] = SliceGrid::kOccupied;          // x 0.35-0.4, y 0.1-0.15
+  SliceGrid radar = slice(2, 1, 0.05, 0.3, 0.1);                                  // 0.3-0.4 m x 0.1-0.15 m
+  radar.cells[1] = SliceGrid::kOccupied;                                          // x 0.35-0.4, y 0.1-0.15
   const LidarComparison c = compare_with_lidar(radar, lidar_grid, MapOptions{});
   const std::string path = test::test_folder() + "/overlay.png";
   write_overlay_png(radar, c.lidar, path);
   const PaletteImage img = read_png(path);
   ASSERT_EQ(img.width, 8);   // 0.4 m at the finer 0.05 m
   ASSERT_EQ(img.height, 4);  // 0.2 m
-  auto colour = [&](int col, int row) { return img.palette.at(img.index.at(static_cast<std::size_t>(row * img.width + col))); };
+  auto colour = [&](int col, int row) {
+    return img.palette.at(img.index.at(static_cast<std::size_t>(row * img.width + col)));
+  };
   // Row 0 is the highest y (0.15-0.2): lidar row 1, all free -> white.
   EXPECT_EQ(colour(0, 0).red, 254);
   // Bottom-left (x 0-0.05, y 0-0.05): lidar occupied -> dark.

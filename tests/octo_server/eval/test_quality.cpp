@@ -59,8 +59,7 @@ GroundTruth scene() {
   for (int i = -100; i <= 100; ++i) {
     Iso3 pose = Iso3::Identity();
     pose.translation() = Vec3(0.01 * i, 0.0, 0.2);
-    pose.linear() =
-        Eigen::AngleAxisd(std::numbers::pi / 2.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pose.linear() = Eigen::AngleAxisd(std::numbers::pi / 2.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     t.radar_path.push_back(pose);
   }
   return t;

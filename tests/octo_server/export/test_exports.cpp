@@ -42,8 +42,7 @@ RadarMap make_map() {
   RadarMap map(test_options());
   for (int i = 0; i < 200; ++i) {
     const double a = 2.0 * M_PI * i / 200.0;
-    map.add_evidence({1.0 + 0.3 * std::cos(a), 0.5 + 0.3 * std::sin(a), 0.2}, 1.0 + (i % 3),
-                     static_cast<float>(i % 7));
+    map.add_evidence({1.0 + 0.3 * std::cos(a), 0.5 + 0.3 * std::sin(a), 0.2}, 1.0 + (i % 3), static_cast<float>(i % 7));
   }
   for (int i = 0; i < 150; ++i) {
     map.add_evidence({-0.5 + 0.02 * i, 2.0, 0.1}, 2.0, 3.0f);
@@ -61,8 +60,7 @@ std::map<VoxelKey, bool> voxel_states(const octomap::OcTree& tree) {
     const int n = 1 << (depth - it.getDepth());
     for (int dz = 0; dz < n; ++dz)
       for (int dy = 0; dy < n; ++dy)
-        for (int dx = 0; dx < n; ++dx)
-          out[{k[0] + dx, k[1] + dy, k[2] + dz}] = tree.isNodeOccupied(*it);
+        for (int dx = 0; dx < n; ++dx) out[{k[0] + dx, k[1] + dy, k[2] + dz}] = tree.isNodeOccupied(*it);
   }
   return out;
 }
@@ -120,8 +118,7 @@ class Exports : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("omni_exports_" + std::to_string(::getpid()) + "_" + info->name());
+    dir_ = fs::temp_directory_path() / ("omni_exports_" + std::to_string(::getpid()) + "_" + info->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -152,8 +149,7 @@ TEST_F(Exports, AllFilesReadBack) {
   EXPECT_EQ(voxel_states(bt), voxel_states(map.tree()));
 
   // .ot: same leaves with exactly the same log-odds.
-  std::unique_ptr<octomap::AbstractOcTree> abstract(
-      octomap::AbstractOcTree::read(prefix() + ".ot"));
+  std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(prefix() + ".ot"));
   ASSERT_TRUE(abstract);
   const auto* ot = dynamic_cast<const octomap::OcTree*>(abstract.get());
   ASSERT_NE(ot, nullptr);
@@ -204,10 +200,8 @@ TEST_F(Exports, AllFilesReadBack) {
   std::vector<int8_t> decoded(grid.cells.size());
   for (int row = 0; row < pgm.height; ++row) {
     for (int ix = 0; ix < pgm.width; ++ix) {
-      const auto value =
-          static_cast<unsigned char>(pgm.pixels[static_cast<std::size_t>(row * pgm.width + ix)]);
-      decoded[static_cast<std::size_t>((pgm.height - 1 - row) * pgm.width + ix)] =
-          nav2_trinary(value, occ_th, free_th);
+      const auto value = static_cast<unsigned char>(pgm.pixels[static_cast<std::size_t>(row * pgm.width + ix)]);
+      decoded[static_cast<std::size_t>((pgm.height - 1 - row) * pgm.width + ix)] = nav2_trinary(value, occ_th, free_th);
     }
   }
   EXPECT_EQ(decoded, grid.cells);
@@ -286,8 +280,7 @@ TEST_F(Exports, ReadOnlyDirectoryThrowsAndLeavesNoTempFile) {
   if (::access(ro.c_str(), W_OK) == 0) GTEST_SKIP() << "running as root: permissions not enforced";
   try {
     const RadarMap map = make_map();
-    export_all(map, make_slice(map.tree(), 0.0, 0.5), test_options(), (ro / "out").string(),
-               nlohmann::json{});
+    export_all(map, make_slice(map.tree(), 0.0, 0.5), test_options(), (ro / "out").string(), nlohmann::json{});
     FAIL() << "no ExportError";
   } catch (const ExportError& e) {
     EXPECT_NE(std::string(e.what()).find(ro.string()), std::string::npos) << e.what();
@@ -332,12 +325,13 @@ TEST_F(Exports, FailingWriterKeepsTheOldFileAndRemovesTheTemp) {
   EXPECT_EQ(read_all(target), "new\n");
 }
 
-const std::vector<std::string> kSaveSuffixes = {".bt", ".ot", ".pcd", "_views.bin", "_slice.pgm", "_slice.yaml", "_report.json"};
+const std::vector<std::string> kSaveSuffixes = {".bt",        ".ot",         ".pcd",        "_views.bin",
+                                                "_slice.pgm", "_slice.yaml", "_report.json"};
 
 TEST_F(Exports, SaveReportListsTheOtherFilesWithSizesAndCrc) {
   const RadarMap map = make_map();
-  const SaveManifest m = export_all(map, make_slice(map.tree(), 0.0, 0.5), test_options(), prefix(),
-                                    {{"source", "test"}}, 42ul);
+  const SaveManifest m =
+      export_all(map, make_slice(map.tree(), 0.0, 0.5), test_options(), prefix(), {{"source", "test"}}, 42ul);
   const nlohmann::json save = nlohmann::json::parse(read_all(prefix() + "_report.json"))["save"];
   EXPECT_EQ(save, m.to_json());
   EXPECT_EQ(save["id"], m.id);
@@ -394,8 +388,10 @@ class FileSet : public Exports {
   void expect_untouched(int except = -1) {
     for (int i = 0; i < 6; ++i) {
       if (i == except) continue;
-      if (old_.count(i)) EXPECT_EQ(read_all(file(i)), old_[i]) << file(i);
-      else EXPECT_FALSE(fs::exists(file(i))) << file(i);
+      if (old_.count(i))
+        EXPECT_EQ(read_all(file(i)), old_[i]) << file(i);
+      else
+        EXPECT_FALSE(fs::exists(file(i))) << file(i);
     }
     EXPECT_FALSE(has_temp_files(dir_));
   }
@@ -488,12 +484,10 @@ TEST(RadarMapTest, EvidenceMissesAndIntensityMean) {
   const octomap::OcTreeKey key = map.tree().coordToKey(p.x(), p.y(), p.z());
   EXPECT_DOUBLE_EQ(map.intensity_at(key), (1.0 * 2.0 + 3.0 * 6.0) / 4.0);
   const float hit = map.tree().getProbHitLog();
-  EXPECT_FLOAT_EQ(map.tree().search(key)->getLogOdds(),
-                  std::min(4.0f * hit, map.tree().getClampingThresMaxLog()));
+  EXPECT_FLOAT_EQ(map.tree().search(key)->getLogOdds(), std::min(4.0f * hit, map.tree().getClampingThresMaxLog()));
   map.add_miss(p, 0.5);
   EXPECT_FLOAT_EQ(map.tree().search(key)->getLogOdds(),
-                  std::min(4.0f * hit, map.tree().getClampingThresMaxLog()) +
-                      0.5f * map.tree().getProbMissLog());
+                  std::min(4.0f * hit, map.tree().getClampingThresMaxLog()) + 0.5f * map.tree().getProbMissLog());
   EXPECT_EQ(map.intensity_at(map.tree().coordToKey(5.0, 5.0, 5.0)), 0.0);
 
   map.add_evidence(p, 0.0, 1.0f);

@@ -196,7 +196,8 @@ TEST(HitViewsFile, DamageIsReportedWithTheByteOffsetAndChangesNothing) {
 }
 
 TEST(HitViewsFile, ResumeLoadsTheDirectionsSavedBesideTheOt) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("omni_views_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("omni_views_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string prefix = (dir / "m").string();
   const RadarMap map = sample_map();

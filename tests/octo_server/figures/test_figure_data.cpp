@@ -6,10 +6,10 @@
 #include <fstream>
 #include <limits>
 
-#include "support/figure_test_util.hpp"
 #include "octo_server/figures/gnuplot.hpp"
 #include "octo_server/figures/plots.hpp"
 #include "octo_server/figures/raster.hpp"
+#include "support/figure_test_util.hpp"
 
 namespace omni {
 namespace {
@@ -24,8 +24,8 @@ TEST(MileageRaster, MeansPerCellAndNaNWhereEmpty) {
   r.add(0, row, 2, 1.0f);
   r.add(0, row, 2, 3.0f);
   r.add(1, row, 3, -0.5f);
-  r.add(0, row, 9, 5.0f);                                        // outside: ignored
-  r.add(0, row, 1, std::numeric_limits<float>::infinity());      // not finite: ignored
+  r.add(0, row, 9, 5.0f);                                    // outside: ignored
+  r.add(0, row, 1, std::numeric_limits<float>::infinity());  // not finite: ignored
   const auto m0 = r.means(0), m1 = r.means(1);
   ASSERT_EQ(m0.size(), 8u);
   EXPECT_FLOAT_EQ(m0[4 + 2], 2.0f);

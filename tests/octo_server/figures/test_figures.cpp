@@ -6,13 +6,13 @@
 
 #include <fstream>
 
-#include "support/figure_test_util.hpp"
 #include "octo_server/config/loader.hpp"
 #include "octo_server/figures/gnuplot.hpp"
 #include "octo_server/figures/plots.hpp"
 #include "octo_server/figures/recorder.hpp"
 #include "octo_server/run/offline_run.hpp"
 #include "octo_server/run/source_factory.hpp"
+#include "support/figure_test_util.hpp"
 
 namespace omni {
 namespace {
@@ -35,7 +35,9 @@ constexpr double kRadius_m = 0.05;
 constexpr double kRadarY_m = 0.10;
 
 // Range from the radar (at mileage m along the path) to the cylinder's surface.
-double expected_range_m(double mileage_m) { return std::hypot(kCentre.x() - mileage_m, kCentre.y() - kRadarY_m) - kRadius_m; }
+double expected_range_m(double mileage_m) {
+  return std::hypot(kCentre.x() - mileage_m, kCentre.y() - kRadarY_m) - kRadius_m;
+}
 
 class OneReflectorFigures : public ::testing::Test {
  protected:
@@ -102,7 +104,8 @@ TEST_F(OneReflectorFigures, EveryFigureIsAValidPngOfTheStatedSize) {
     const int y_mid = static_cast<int>(0.5 * (layout.py_of_y(layout.y_min) + layout.py_of_y(layout.y_max)));
     const int x_border = static_cast<int>(std::lround(layout.px_of_x(layout.x_min)));
     int darkest = 255;
-    for (int x = x_border - 1; x <= x_border + 1; ++x) darkest = std::min(darkest, static_cast<int>(test::luminance(img.at(x, y_mid))));
+    for (int x = x_border - 1; x <= x_border + 1; ++x)
+      darkest = std::min(darkest, static_cast<int>(test::luminance(img.at(x, y_mid))));
     EXPECT_LT(darkest, 80) << figure_name(kind);
   }
   for (const auto& entry : fs::directory_iterator(dir_))
@@ -202,7 +205,7 @@ TEST_F(OneReflectorFigures, MapOccupiedPixelsOverlapTheTruthOutline) {
   EXPECT_GT(near_truth, occupied * 6 / 10) << near_truth << " of " << occupied;
   EXPECT_GT(on_outline, 10);
   EXPECT_GT(outline, static_cast<int>(M_PI * kRadius_m * px_per_m));  // the circle is drawn (half its length at least)
-  EXPECT_GT(path, static_cast<int>(2.5 * px_per_m));                        // and the red path
+  EXPECT_GT(path, static_cast<int>(2.5 * px_per_m));                  // and the red path
 }
 
 TEST_F(OneReflectorFigures, SavedDataRedrawsTheSameFigures) {
@@ -219,7 +222,6 @@ TEST_F(OneReflectorFigures, SavedDataRedrawsTheSameFigures) {
   }
 }
 
-
 TEST_F(OneReflectorFigures, OverlayDrawsTheRadarCellsOverTheLidarMap) {
   // A lidar map holding a wall at y = 1.5 (occupied row), free below it, unknown above.
   FigureData with_lidar = *data_;
@@ -232,8 +234,10 @@ TEST_F(OneReflectorFigures, OverlayDrawsTheRadarCellsOverTheLidarMap) {
   lidar.cells.assign(static_cast<std::size_t>(lidar.width * lidar.height), SliceGrid::kUnknown);
   const int wall_row = 40;  // y = 1.5 .. 1.55
   for (int iy = 0; iy < wall_row; ++iy)
-    for (int ix = 0; ix < lidar.width; ++ix) lidar.cells[static_cast<std::size_t>(iy * lidar.width + ix)] = SliceGrid::kFree;
-  for (int ix = 0; ix < lidar.width; ++ix) lidar.cells[static_cast<std::size_t>(wall_row * lidar.width + ix)] = SliceGrid::kOccupied;
+    for (int ix = 0; ix < lidar.width; ++ix)
+      lidar.cells[static_cast<std::size_t>(iy * lidar.width + ix)] = SliceGrid::kFree;
+  for (int ix = 0; ix < lidar.width; ++ix)
+    lidar.cells[static_cast<std::size_t>(wall_row * lidar.width + ix)] = SliceGrid::kOccupied;
   with_lidar.lidar = lidar;
   EXPECT_EQ(figures_of(*data_).size(), 4u);  // no lidar map, no overlay
   ASSERT_EQ(figures_of(with_lidar).size(), 5u);
@@ -251,8 +255,10 @@ TEST_F(OneReflectorFigures, OverlayDrawsTheRadarCellsOverTheLidarMap) {
   for (int x = static_cast<int>(l.px_of_x(0.0)); x < static_cast<int>(l.px_of_x(3.5)); ++x)
     black += test::colour_distance(img.at(x, wall_py), kLidarOccupied) < 40.0 ? 1 : 0;
   EXPECT_GT(black, static_cast<int>(0.9 * 3.5 * l.plot_width_px() / (l.x_max - l.x_min)));
-  for (int y = static_cast<int>(l.py_of_y(kCentre.y() + 0.15)); y < static_cast<int>(l.py_of_y(kCentre.y() - 0.15)); ++y)
-    for (int x = static_cast<int>(l.px_of_x(kCentre.x() - 0.15)); x < static_cast<int>(l.px_of_x(kCentre.x() + 0.15)); ++x)
+  for (int y = static_cast<int>(l.py_of_y(kCentre.y() + 0.15)); y < static_cast<int>(l.py_of_y(kCentre.y() - 0.15));
+       ++y)
+    for (int x = static_cast<int>(l.px_of_x(kCentre.x() - 0.15)); x < static_cast<int>(l.px_of_x(kCentre.x() + 0.15));
+         ++x)
       viridis += test::distance_to_colour_map(img.at(x, y), kViridis) <= 8.0 ? 1 : 0;
   EXPECT_GT(viridis, 10);
   // The lidar map travels in the data file.

@@ -147,8 +147,10 @@ std::vector<Frame> sim_frames(const AppConfig& config, std::size_t n) {
   auto source = open_source(config.source_uri, config);
   std::vector<Frame> frames;
   while (frames.size() < n)
-    if (auto f = source->next()) frames.push_back(std::move(*f));
-    else break;
+    if (auto f = source->next())
+      frames.push_back(std::move(*f));
+    else
+      break;
   return frames;
 }
 
@@ -183,7 +185,8 @@ TEST(LiveMapper, WhenMappingIsBlockedTheOldestFramesAreDroppedWhole) {
   // Hold the map's write lock until the source is exhausted: mapping cannot proceed.
   live.write([&](RadarMap&) {
     mapper.start();
-    for (int i = 0; i < 1000 && mapper.status().received < 60; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    for (int i = 0; i < 1000 && mapper.status().received < 60; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
   });
   ASSERT_TRUE(mapper.wait_done(60.0));
   const MapperStatus s = mapper.status();

@@ -6,8 +6,8 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -20,6 +20,7 @@
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
 #include "octo_server/run/source_factory.hpp"
+
 // Last: httplib.h pulls in <resolv.h>, whose _res macro breaks Eigen headers included after it.
 #include <httplib.h>
 
@@ -41,7 +42,8 @@ class LiveHttp : public ::testing::Test {
     // One known occupied voxel to query.
     map_->write([](RadarMap& m) { m.add_evidence(Vec3(1.01, 2.01, 0.11), 1.0, 3.0f); });
     mapper_ = std::make_unique<LiveMapper>(config_, *source_, *map_, false);
-    saver_ = std::make_unique<MapSaver>(config_, *map_, [](const RadarMap&, const SliceGrid&) { return nlohmann::json::object(); });
+    saver_ = std::make_unique<MapSaver>(config_, *map_,
+                                        [](const RadarMap&, const SliceGrid&) { return nlohmann::json::object(); });
     http_ = std::make_unique<LiveHttpServer>(*mapper_, *map_, *saver_, config_.map);
     port_ = http_->bind("127.0.0.1", 0);
     http_->start();

@@ -12,13 +12,13 @@
 #include <thread>
 #include <vector>
 
-#include "octo_server/export/atomic_file.hpp"
 #include "octo_server/config/loader.hpp"
+#include "octo_server/export/atomic_file.hpp"
 #include "octo_server/export/exports.hpp"
-#include "octo_server/live/map.hpp"
-#include "octo_server/live/saver.hpp"
 #include "octo_server/export/hit_views_file.hpp"
 #include "octo_server/export/map_resume.hpp"
+#include "octo_server/live/map.hpp"
+#include "octo_server/live/saver.hpp"
 #include "octo_server/pipeline/pipeline.hpp"
 #include "octo_server/run/source_factory.hpp"
 #include "support/octree_compare.hpp"
@@ -229,7 +229,8 @@ TEST_F(Persist, SaveNamesStayInsideTheMapFolder) {
   EXPECT_EQ(saver.confined_prefix("run-2_a.b"), (dir_ / "run-2_a.b").string());
   EXPECT_EQ(saver.confined_prefix("sub/run"), (dir_ / "sub" / "run").string());
   fs::create_directory_symlink("/tmp", dir_ / "escape");
-  for (const char* bad : {"", "/etc/passwd", "../up", "sub/../../up", "a//b", "sub/", ".", "has space", "missing/run", "escape/run"})
+  for (const char* bad :
+       {"", "/etc/passwd", "../up", "sub/../../up", "a//b", "sub/", ".", "has space", "missing/run", "escape/run"})
     EXPECT_THROW(saver.confined_prefix(bad), SaveNameError) << bad;
 }
 
@@ -245,7 +246,8 @@ TEST_F(Persist, SaveWritesEveryOutputAndAutosaveFollowsChanges) {
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_EQ(saver.status().autosaves, 0);  // nothing changed yet
   live.write([&](RadarMap& m) { map_sweeps(m, 1, 600); });
-  for (int i = 0; i < 400 && saver.status().autosaves == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 400 && saver.status().autosaves == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   saver.stop_autosave();
   EXPECT_GE(saver.status().autosaves, 1);
   const std::unique_ptr<RadarMap> saved = load_map_ot(config_.out_prefix + ".ot", config_.map);
@@ -274,7 +276,8 @@ TEST_F(Persist, SaveReportNamesTheVersionAndAFailedSaveKeepsThePreviousOne) {
     EXPECT_EQ(f["bytes"].get<std::uintmax_t>(), fs::file_size(dir_ / f["name"].get<std::string>())) << f;
 
   std::map<std::string, std::string> before;
-  for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.yaml", "_report.json"}) before[suffix] = read_file(prefix + suffix);
+  for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.yaml", "_report.json"})
+    before[suffix] = read_file(prefix + suffix);
   fs::remove(prefix + "_slice.pgm");
   fs::create_directories(prefix + "_slice.pgm/keep");  // the 4th file cannot be replaced, not even as root
   live.write([&](RadarMap& m) { map_sweeps(m, 2, 300); });

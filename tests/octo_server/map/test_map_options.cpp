@@ -19,7 +19,9 @@ std::string error_of(const MapOptions& o) {
   return "";
 }
 
-TEST(MapOptions, DefaultsAreValid) { EXPECT_EQ(error_of(MapOptions{}), ""); }
+TEST(MapOptions, DefaultsAreValid) {
+  EXPECT_EQ(error_of(MapOptions{}), "");
+}
 
 TEST(MapOptions, ResolutionHasOneRange) {
   MapOptions o;

@@ -10,12 +10,14 @@ namespace {
 constexpr double kRes = 0.1;
 
 // Voxel centre of integer voxel index i along one axis (OctoMap: (i + 0.5) * res).
-double centre(int i) { return (i + 0.5) * kRes; }
+double centre(int i) {
+  return (i + 0.5) * kRes;
+}
 
 void set_voxel(octomap::OcTree& tree, int ix, int iy, int iz, bool occupied) {
-  tree.updateNode(octomap::point3d(static_cast<float>(centre(ix)), static_cast<float>(centre(iy)),
-                                   static_cast<float>(centre(iz))),
-                  occupied);
+  tree.updateNode(
+      octomap::point3d(static_cast<float>(centre(ix)), static_cast<float>(centre(iy)), static_cast<float>(centre(iz))),
+      occupied);
 }
 
 TEST(Slice, OccupiedFreeUnknown) {
@@ -49,20 +51,16 @@ TEST(Slice, ZBandExcludesVoxelsOutsideIt) {
   EXPECT_EQ(g.at(1, 0), SliceGrid::kUnknown);
   EXPECT_EQ(g.at(2, 0), SliceGrid::kFree);
   // The band is inclusive on voxel centres.
-  EXPECT_EQ(make_slice(tree, tree.keyToCoord(tree.coordToKey(0.95)), 2.0).at(0, 0),
-            SliceGrid::kOccupied);
-  EXPECT_EQ(make_slice(tree, -1.0, tree.keyToCoord(tree.coordToKey(-0.05))).at(1, 0),
-            SliceGrid::kFree);
+  EXPECT_EQ(make_slice(tree, tree.keyToCoord(tree.coordToKey(0.95)), 2.0).at(0, 0), SliceGrid::kOccupied);
+  EXPECT_EQ(make_slice(tree, -1.0, tree.keyToCoord(tree.coordToKey(-0.05))).at(1, 0), SliceGrid::kFree);
   EXPECT_EQ(make_slice(tree, 0.0, 0.94).at(0, 0), SliceGrid::kUnknown);
   EXPECT_THROW(make_slice(tree, 0.5, 0.0), std::invalid_argument);
 }
 
 TEST(Slice, CellsAlignWithVoxelKeys) {
   octomap::OcTree tree(0.025);
-  const std::vector<octomap::point3d> points = {{-1.2345f, 0.987f, 0.1f},
-                                                {0.0f, 0.0f, 0.1f},
-                                                {2.5f, -3.0001f, 0.2f},
-                                                {-0.0124f, 0.0126f, 0.3f}};
+  const std::vector<octomap::point3d> points = {
+      {-1.2345f, 0.987f, 0.1f}, {0.0f, 0.0f, 0.1f}, {2.5f, -3.0001f, 0.2f}, {-0.0124f, 0.0126f, 0.3f}};
   for (const auto& p : points) tree.updateNode(p, true);
   const SliceGrid g = make_slice(tree, 0.0, 0.5);
   EXPECT_DOUBLE_EQ(g.resolution_m, 0.025);
@@ -88,8 +86,7 @@ TEST(Slice, PrunedLeavesCoverTheirFootprint) {
   set_voxel(tree, 5, 5, 0, false);
   tree.prune();
   unsigned min_depth = tree.getTreeDepth();
-  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
-    min_depth = std::min(min_depth, it.getDepth());
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) min_depth = std::min(min_depth, it.getDepth());
   ASSERT_LE(min_depth, tree.getTreeDepth() - 2);               // the 4x4x4 block is one leaf
   const SliceGrid g = make_slice(tree, centre(3), centre(3));  // only the block's top layer
   ASSERT_EQ(g.width, 6);

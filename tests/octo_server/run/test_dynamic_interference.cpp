@@ -45,7 +45,9 @@ KeySet map_default_scene(Edit edit, PipelineStats* stats = nullptr) {
   return occupied_keys(map);
 }
 
-bool in_burst(int index) { return index >= 800 && index < 830; }
+bool in_burst(int index) {
+  return index >= 800 && index < 830;
+}
 
 TEST(InterferenceGuard, BurstNeverReachesTheMap) {
   std::mt19937_64 rng(9);

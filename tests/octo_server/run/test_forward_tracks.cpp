@@ -32,7 +32,9 @@ RunResult map_forward(const std::string& scene_path, std::vector<std::string> ov
   return test::map_config(kForward, overrides);
 }
 
-long count(const RunResult& r, const char* key) { return r.report["counts"][key].get<long>(); }
+long count(const RunResult& r, const char* key) {
+  return r.report["counts"][key].get<long>();
+}
 
 const ObjectQuality* object(const Quality& q, const std::string& name) {
   for (const ObjectQuality& o : q.objects)
@@ -116,7 +118,8 @@ TEST(ForwardTracks, UncertainSmallAngleDetectionsAreSpreadOrRejectedAndCounted) 
   EXPECT_EQ(count(gated, "spread_uncertain"), 0);
   EXPECT_GT(count(gated, "rejected_uncertain"), 30);
   EXPECT_GT(count(spread, "spread_uncertain"), 20);
-  EXPECT_EQ(count(spread, "spread_uncertain") + count(spread, "rejected_uncertain"), count(gated, "rejected_uncertain"));
+  EXPECT_EQ(count(spread, "spread_uncertain") + count(spread, "rejected_uncertain"),
+            count(gated, "rejected_uncertain"));
   EXPECT_TRUE(object(*spread.quality, "can_ahead")->found);
   EXPECT_EQ(count(spread, "mapped"), count(gated, "mapped") + count(spread, "spread_uncertain"));
 }
@@ -163,17 +166,20 @@ TEST(ForwardTracks, TwoSidedCansLeaveNoMirrorGhosts) {
 TEST(ForwardTracks, UndecidedTracksAreSplitOrSkippedAsConfigured) {
   // A decision threshold no track reaches: every track ends undecided.
   const std::string scene = kScenes + "forward_two_sided.yaml";
-  const RunResult skip = map_forward(scene, {"geometry.side_decision_llr=1000", "geometry.side_doa_sigma_deg=45", "geometry.unknown_side=skip"});
+  const RunResult skip = map_forward(
+      scene, {"geometry.side_decision_llr=1000", "geometry.side_doa_sigma_deg=45", "geometry.unknown_side=skip"});
   EXPECT_EQ(count(skip, "side_tracks_decided"), 0);
   EXPECT_GT(count(skip, "side_tracks_undecided"), 5);
   EXPECT_EQ(count(skip, "mapped"), 0);
   // Split: both mirror points only for reflectors on the path line (none here: every can is
   // 0.35 m or more off it), or everywhere with a wide enough margin.
-  const RunResult split = map_forward(scene, {"geometry.side_decision_llr=1000", "geometry.side_doa_sigma_deg=45", "geometry.unknown_side=split"});
+  const RunResult split = map_forward(
+      scene, {"geometry.side_decision_llr=1000", "geometry.side_doa_sigma_deg=45", "geometry.unknown_side=split"});
   EXPECT_EQ(count(split, "mapped"), 0);
   EXPECT_GT(count(split, "rejected_ambiguous_side"), 100);
-  const RunResult wide = map_forward(scene, {"geometry.side_decision_llr=1000", "geometry.side_doa_sigma_deg=45",
-                                             "geometry.unknown_side=split", "geometry.undecided_split_max_offset_m=10"});
+  const RunResult wide =
+      map_forward(scene, {"geometry.side_decision_llr=1000", "geometry.side_doa_sigma_deg=45",
+                          "geometry.unknown_side=split", "geometry.undecided_split_max_offset_m=10"});
   EXPECT_GT(count(wide, "mapped"), 100);
   EXPECT_EQ(count(wide, "side_left") + count(wide, "side_right"), 0);
 }

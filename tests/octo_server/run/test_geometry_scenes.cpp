@@ -79,8 +79,8 @@ TEST(GeometryScenes, ForwardLookingPutsDetectionsOnTheTrueSide) {
   EXPECT_GE(side_accuracy, 0.90) << audit.true_side << " of " << audit.attributed;
   ASSERT_GT(audit.doa_clear, 200);
   const double doa_accuracy = static_cast<double>(audit.doa_clear_correct) / static_cast<double>(audit.doa_clear);
-  std::printf("DOA side (|theta| > 10 deg, SNR > 15 dB): %ld of %ld (%.3f)\n", audit.doa_clear_correct,
-              audit.doa_clear, doa_accuracy);
+  std::printf("DOA side (|theta| > 10 deg, SNR > 15 dB): %ld of %ld (%.3f)\n", audit.doa_clear_correct, audit.doa_clear,
+              doa_accuracy);
   EXPECT_GE(doa_accuracy, 0.95);
   EXPECT_GE(r.quality->precision, 0.7);
   // Every obstacle on either side is found (the glass wall parallel to the path is never
@@ -108,7 +108,8 @@ TEST(GeometryScenes, Ring3dElevationDoaFromAThirdReceiverNarrowsTheArcs) {
   const RunResult two = map_config(kRoot + "/config/demo_drone.yaml");
   const RunResult three = map_config(kRoot + "/config/demo_drone.yaml", {"sim.receivers=3"});
   ASSERT_TRUE(two.quality && three.quality);
-  std::printf("ring3d precision: 2 receivers %.3f, 3 receivers %.3f\n", two.quality->precision, three.quality->precision);
+  std::printf("ring3d precision: 2 receivers %.3f, 3 receivers %.3f\n", two.quality->precision,
+              three.quality->precision);
   EXPECT_GE(three.quality->precision, two.quality->precision + 0.2);
   EXPECT_GE(found_objects(*three.quality), found_objects(*two.quality));
 }
@@ -152,8 +153,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FreeSpaceScenes,
                          ::testing::Values(FreeSpaceCase{"default.yaml", ""},
                                            FreeSpaceCase{"default.yaml", "corridor_glass.yaml"},
                                            FreeSpaceCase{"default.yaml", "office_chair.yaml"},
-                                           FreeSpaceCase{"forward.yaml", ""},
-                                           FreeSpaceCase{"demo_drone.yaml", ""},
+                                           FreeSpaceCase{"forward.yaml", ""}, FreeSpaceCase{"demo_drone.yaml", ""},
                                            FreeSpaceCase{"demo_two_sensor.yaml", ""}));
 
 // The two-sensor drone flies past the drywall panel at three headings: passes that see it

@@ -27,9 +27,9 @@ std::string capture(F body) {
 TEST(ProgressLine, PlainPeriodicLinesWithRateAndTimeLeft) {
   const std::string out = capture([](std::FILE* f) {
     ProgressLine p(f, 1.0, false);
-    p.update(0.25, 10.0, 2.0, 7);   // printed
-    p.update(0.30, 12.0, 2.5, 8);   // within the interval: not printed
-    p.update(0.50, 20.0, 4.0, 9);   // printed
+    p.update(0.25, 10.0, 2.0, 7);  // printed
+    p.update(0.30, 12.0, 2.5, 8);  // within the interval: not printed
+    p.update(0.50, 20.0, 4.0, 9);  // printed
     p.done(40.0, 8.0, 12);
   });
   EXPECT_EQ(out.find('\r'), std::string::npos);

@@ -105,8 +105,7 @@ TEST(TwoSensorDemo, LoadsWithBothMountsAndBothRadarsSeeTheReflectors) {
   ASSERT_TRUE(sim);
   ASSERT_EQ(sim->sensor_count(), 2);
   for (int s = 0; s < 2; ++s) {  // the scene's true mounts agree with the configured belief
-    EXPECT_TRUE(sim->true_mount(s).T_base_radar().isApprox(
-        belief[static_cast<std::size_t>(s)].T_base_radar()));
+    EXPECT_TRUE(sim->true_mount(s).T_base_radar().isApprox(belief[static_cast<std::size_t>(s)].T_base_radar()));
   }
   std::map<int, int> per_sensor;
   while (std::optional<Frame> f = sim->next()) ++per_sensor[f->sensor_index];
@@ -119,41 +118,35 @@ TEST(TwoSensorDemo, LoadsWithBothMountsAndBothRadarsSeeTheReflectors) {
   // Every reflector is seen clearly (20 dB over the noise) by BOTH radars within one sweep period,
   // at many moments along the run: the two-sensor intersection has common targets.
   const double duration_s = sim->trajectory().duration_s();
-  const std::vector<SceneObject> scene_objects =
-      load_scene(source_path("config/scenes/drone_two_sensor.yaml")).objects;
+  const std::vector<SceneObject> scene_objects = load_scene(source_path("config/scenes/drone_two_sensor.yaml")).objects;
   for (std::size_t i = 0; i < truth.objects.size(); ++i) {
     if (truth.objects[i].kind != ObjectKind::Point) continue;
     int both = 0;
     for (double t = 0.0; t <= duration_s; t += 0.1) {
       bool all = true;
       for (int s = 0; s < 2; ++s) {
-        const std::vector<Echo> echoes =
-            scene_echoes(scene_objects, sim->true_T_world_radar(t, s),
-                         sim->true_v_world_radar_mps(t, s), config.radar, config.sim);
+        const std::vector<Echo> echoes = scene_echoes(scene_objects, sim->true_T_world_radar(t, s),
+                                                      sim->true_v_world_radar_mps(t, s), config.radar, config.sim);
         bool seen_here = false;
         for (const Echo& e : echoes) {
-          seen_here = seen_here || (e.object_index == static_cast<int>(i) &&
-                                    e.amplitude_v > 10 * config.sim.noise_v);
+          seen_here = seen_here || (e.object_index == static_cast<int>(i) && e.amplitude_v > 10 * config.sim.noise_v);
         }
         all = all && seen_here;
       }
       both += all ? 1 : 0;
     }
-    std::cout << truth.objects[i].name << ": both radars see it clearly for " << 0.1 * both
-              << " s\n";
+    std::cout << truth.objects[i].name << ": both radars see it clearly for " << 0.1 * both << " s\n";
     EXPECT_GE(both, 50) << truth.objects[i].name;  // 5 s of common view or more
   }
 }
 
 TEST(TwoSensorDemo, ASingleSensorGeometryCannotRunTheTwoRadarScene) {
-  const AppConfig config =
-      load_config(source_path("config/demo_two_sensor.yaml"), {"geometry.mode=ring3d"});
+  const AppConfig config = load_config(source_path("config/demo_two_sensor.yaml"), {"geometry.mode=ring3d"});
   try {
     open_source(config.source_uri, config);
     FAIL() << "no error";
   } catch (const SourceError& e) {
-    EXPECT_NE(std::string(e.what()).find(
-                  "radar_mounts: lists 2 radars but the configuration describes 1"),
+    EXPECT_NE(std::string(e.what()).find("radar_mounts: lists 2 radars but the configuration describes 1"),
               std::string::npos)
         << e.what();
   }

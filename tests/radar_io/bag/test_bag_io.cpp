@@ -11,10 +11,10 @@
 #include <fstream>
 #include <map>
 
-#include "support/bag_test_support.hpp"
 #include "radar_io/bag/reader.hpp"
 #include "radar_io/bag/writer.hpp"
 #include "radar_io/core/pose2.hpp"
+#include "support/bag_test_support.hpp"
 
 namespace omni {
 namespace {
@@ -59,7 +59,9 @@ TEST(BagMessageTypes, RadarEchoMatchesTheContract) {
   const RosMessageType& t = ros_message_type(BagTopicKind::Radar);
   EXPECT_EQ(t.datatype, "omniradar/RadarEcho");
   EXPECT_EQ(t.md5sum, "f452cab5a434d664e23178fbbb3e03ad");
-  EXPECT_EQ(t.definition.rfind("Header header\nstring ric_config\nuint8 n_sweeps\nfloat64 t_sweep\nuint32[] packed_echo\n", 0), 0u);
+  EXPECT_EQ(t.definition.rfind(
+                "Header header\nstring ric_config\nuint8 n_sweeps\nfloat64 t_sweep\nuint32[] packed_echo\n", 0),
+            0u);
   EXPECT_NE(t.definition.find("MSG: std_msgs/Header\n"), std::string::npos);
   EXPECT_EQ(ros_message_type(BagTopicKind::Odometry).datatype, "nav_msgs/Odometry");
   EXPECT_EQ(ros_message_type(BagTopicKind::Tf).datatype, "tf2_msgs/TFMessage");
@@ -74,7 +76,8 @@ TEST_F(PythonBagFile, ReadsThroughTheIndexInTimeOrder) {
   for (const BagTopicInfo& t : reader.topics()) listed[t.topic + " " + t.datatype] += t.messages;
   // The undecodable message shares the RadarEcho connection (python3-rosbag: one per topic).
   EXPECT_EQ(listed["/omniradar_node/radar_raw omniradar/RadarEcho"], summary_["radar"].get<long>() + 1);
-  EXPECT_EQ(listed["/odom nav_msgs/Odometry"], summary_["odometry"].get<long>() + summary_["odometry_repeats"].get<long>());
+  EXPECT_EQ(listed["/odom nav_msgs/Odometry"],
+            summary_["odometry"].get<long>() + summary_["odometry_repeats"].get<long>());
 
   BagMessage m;
   double last_time = -1.0;
@@ -164,7 +167,8 @@ RadarEcho echo_at(double t, std::uint32_t seed) {
   e.n_sweeps = 1;
   e.t_sweep_s = 0.0005;
   e.packed_echo.resize(1563);
-  for (std::size_t i = 0; i < e.packed_echo.size(); ++i) e.packed_echo[i] = seed * 2654435761u + static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < e.packed_echo.size(); ++i)
+    e.packed_echo[i] = seed * 2654435761u + static_cast<std::uint32_t>(i);
   return e;
 }
 
@@ -218,11 +222,13 @@ TEST(BagWriter, RoundTripThroughOurReaderAndPython) {
   EXPECT_EQ(odoms, 50);
   EXPECT_EQ(tfs, 5);
   // The original tools' library reads it too: python3-rosbag lists the thesis layout.
-  const std::string check = "/usr/bin/python3 -c \"import rosbag,sys; i=rosbag.Bag(sys.argv[1]).get_type_and_topic_info(); "
-                            "t=i.topics; sys.exit(0 if t['/omniradar_node/radar_raw'].message_count==50 and "
-                            "t['/omniradar_node/radar_raw'].msg_type=='omniradar/RadarEcho' and "
-                            "i.msg_types['omniradar/RadarEcho']=='f452cab5a434d664e23178fbbb3e03ad' and "
-                            "t['/odom'].message_count==50 and t['/tf'].message_count==5 else 1)\" '" + path + "'";
+  const std::string check =
+      "/usr/bin/python3 -c \"import rosbag,sys; i=rosbag.Bag(sys.argv[1]).get_type_and_topic_info(); "
+      "t=i.topics; sys.exit(0 if t['/omniradar_node/radar_raw'].message_count==50 and "
+      "t['/omniradar_node/radar_raw'].msg_type=='omniradar/RadarEcho' and "
+      "i.msg_types['omniradar/RadarEcho']=='f452cab5a434d664e23178fbbb3e03ad' and "
+      "t['/odom'].message_count==50 and t['/tf'].message_count==5 else 1)\" '" +
+      path + "'";
   EXPECT_EQ(std::system(check.c_str()), 0);
 }
 
@@ -250,7 +256,8 @@ TEST(BagWriter, KilledRecordingIsReadUpToWhereItStopped) {
   EXPECT_GT(n.at(BagTopicKind::Radar), 5);
   EXPECT_LE(n.at(BagTopicKind::Radar), 30);
   EXPECT_TRUE(reader.status().stopped_early);
-  EXPECT_NE(reader.status().stop_reason.find("the recording stopped"), std::string::npos) << reader.status().stop_reason;
+  EXPECT_NE(reader.status().stop_reason.find("the recording stopped"), std::string::npos)
+      << reader.status().stop_reason;
 }
 
 }  // namespace

@@ -14,9 +14,13 @@
 namespace omni {
 namespace {
 
-Iso3 planar(double x, double y, double yaw_deg) { return to_iso3({x, y, yaw_deg * M_PI / 180.0}); }
+Iso3 planar(double x, double y, double yaw_deg) {
+  return to_iso3({x, y, yaw_deg * M_PI / 180.0});
+}
 
-double yaw_deg_of(const Iso3& T) { return std::atan2(T.linear()(1, 0), T.linear()(0, 0)) * 180.0 / M_PI; }
+double yaw_deg_of(const Iso3& T) {
+  return std::atan2(T.linear()(1, 0), T.linear()(0, 0)) * 180.0 / M_PI;
+}
 
 StampedTransform record(double t, double x, double y, double yaw_deg) {
   StampedTransform r;
@@ -106,9 +110,9 @@ TEST(BagPoses, ComposesMapOdomWithOdometryAndMount) {
   // between: at 11 s it is halfway to (1, 3, 90 deg).
   poses.map_odom().push(10.5, planar(1.0, 2.0, 90.0));
   poses.map_odom().push(11.5, planar(1.0, 4.0, 90.0));
-  EXPECT_TRUE(poses.T_map_base(10.0)->isApprox(planar(1.0, 3.0, 90.0), 1e-12));      // (1,2) + R90 (1,0)
-  EXPECT_TRUE(poses.T_map_base(11.0)->isApprox(planar(1.0, 5.0, 90.0), 1e-12));      // (1,3) + R90 (2,0)
-  EXPECT_TRUE(poses.T_map_base(12.0)->isApprox(planar(1.0, 7.0, 90.0), 1e-12));      // (1,4) + R90 (3,0)
+  EXPECT_TRUE(poses.T_map_base(10.0)->isApprox(planar(1.0, 3.0, 90.0), 1e-12));  // (1,2) + R90 (1,0)
+  EXPECT_TRUE(poses.T_map_base(11.0)->isApprox(planar(1.0, 5.0, 90.0), 1e-12));  // (1,3) + R90 (2,0)
+  EXPECT_TRUE(poses.T_map_base(12.0)->isApprox(planar(1.0, 7.0, 90.0), 1e-12));  // (1,4) + R90 (3,0)
   // The radar 0.15 m left of the base looking left: in the map at base + R90 (0, 0.15), yaw 180.
   EXPECT_TRUE(poses.T_map_radar(11.0)->isApprox(planar(0.85, 5.0, 180.0), 1e-12));
 }

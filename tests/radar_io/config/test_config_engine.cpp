@@ -33,7 +33,8 @@ const OptionKeys<Toy>& toy_keys() {
       keys::integer<Toy>("count", OMNI_KEY_FIELD(count), 1, 5, "count"),
       keys::flag<Toy>("on", OMNI_KEY_FIELD(on), "switch"),
       keys::text<Toy>("label", OMNI_KEY_FIELD(label), "label"),
-      keys::choice<Toy, Shape>("shape", OMNI_KEY_FIELD(shape), {{"round", Shape::Round}, {"square", Shape::Square}}, "shape"),
+      keys::choice<Toy, Shape>("shape", OMNI_KEY_FIELD(shape), {{"round", Shape::Round}, {"square", Shape::Square}},
+                               "shape"),
       keys::number_list<Toy>("angles_deg", OMNI_KEY_FIELD(angles_deg), key_range::closed(-90, 90), "angles (deg)"),
       keys::number<Toy>("inner.gain_db", OMNI_KEY_FIELD(inner.gain_db), key_range::any(), "gain (dB)"),
       keys::number<Toy>("low_m", OMNI_KEY_FIELD(low_m), key_range::any(), "low (m)"),
@@ -42,7 +43,8 @@ const OptionKeys<Toy>& toy_keys() {
   return table;
 }
 
-const OptionRules<Toy> kRules = {keys::ordered<Toy>("low_m", OMNI_KEY_FIELD(low_m), "<", "high_m", OMNI_KEY_FIELD(high_m))};
+const OptionRules<Toy> kRules = {
+    keys::ordered<Toy>("low_m", OMNI_KEY_FIELD(low_m), "<", "high_m", OMNI_KEY_FIELD(high_m))};
 
 // The message of reading `yaml` with `syntax`, or "" when it reads.
 std::string error_of(const std::string& yaml, Syntax syntax = Syntax::Plain, Toy* out = nullptr) {
@@ -59,7 +61,9 @@ std::string error_of(const std::string& yaml, Syntax syntax = Syntax::Plain, Toy
 TEST(ConfigEngine, ReadsEveryKindAndNestedSections) {
   Toy toy;
   ASSERT_EQ(error_of("{length_m: 2.5, count: 5, on: true, label: x, shape: square, angles_deg: [-10, 20],"
-                     " inner: {gain_db: -1}}", Syntax::Plain, &toy), "");
+                     " inner: {gain_db: -1}}",
+                     Syntax::Plain, &toy),
+            "");
   EXPECT_DOUBLE_EQ(toy.length_m, 2.5);
   EXPECT_EQ(toy.count, 5);
   EXPECT_TRUE(toy.on);

@@ -3,18 +3,18 @@
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <netinet/in.h>
 #include <sys/socket.h>
+#include <atomic>
 
 #include <chrono>
 #include <thread>
 
 #include "radar_io/link/pose_input.hpp"
-#include "radar_io/pose/lines.hpp"
-#include "radar_io/pose/stream.hpp"
 #include "radar_io/link/posed_source.hpp"
 #include "radar_io/link/socket.hpp"
+#include "radar_io/pose/lines.hpp"
+#include "radar_io/pose/stream.hpp"
 
 namespace omni {
 namespace {
@@ -199,7 +199,6 @@ TEST(PosedSource, PairsSweepsWithInterpolatedPosesAndCountsTheRest) {
   EXPECT_EQ(source.describe(), "fake + poses udp:127.0.0.1:0");
 }
 
-
 // A feed that, like the kit, acquires a sweep every 5 ms and stamps it with the host clock.
 class ClockedFeed : public SweepFeed {
  public:
@@ -232,8 +231,8 @@ TEST(PosedSource, WaitingForPosesDoesNotStallTheAcquisitions) {
   std::atomic<bool> done{false};
   std::thread poses([&] {
     for (int i = 0; i < 60 && !done; ++i) {
-      send_udp(source.pose_udp_port(), std::to_string(ClockedFeed::now_s()) + " odom " + std::to_string(0.01 * i) +
-                                           " 0 0 0 0 0 1\n");
+      send_udp(source.pose_udp_port(),
+               std::to_string(ClockedFeed::now_s()) + " odom " + std::to_string(0.01 * i) + " 0 0 0 0 0 1\n");
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   });

@@ -8,12 +8,12 @@
 
 #include "radar_io/bag/reader.hpp"
 #include "radar_io/bag/writer.hpp"
+#include "radar_io/link/socket.hpp"
+#include "radar_io/link/streamer.hpp"
+#include "radar_io/link/tcp_source.hpp"
+#include "radar_io/link/wire.hpp"
 #include "sim/scene.hpp"
 #include "sim/source.hpp"
-#include "radar_io/link/socket.hpp"
-#include "radar_io/link/tcp_source.hpp"
-#include "radar_io/link/streamer.hpp"
-#include "radar_io/link/wire.hpp"
 
 namespace omni {
 namespace {
@@ -43,7 +43,9 @@ TEST(TcpSource, PairsSweepsWithPosesAcrossCorruptionAndAReconnect) {
       p.p_frame_base = Vec3(x, 0, 0);
       return wire::encode(p, seq++);
     };
-    auto sweep = [&](double t) { return wire::encode(wire::SweepPacket{t, 0, small_profile(static_cast<float>(t))}, seq++); };
+    auto sweep = [&](double t) {
+      return wire::encode(wire::SweepPacket{t, 0, small_profile(static_cast<float>(t))}, seq++);
+    };
     {
       net::Socket c = net::accept_tcp(listener, 5.0);
       ASSERT_TRUE(c.valid());
@@ -131,7 +133,6 @@ TEST(TcpSource, ReceivesExactlyWhatTheStreamerSendsOfASimulatedScene) {
   EXPECT_EQ(source.link_status().sweeps_without_pose, 0);
   EXPECT_EQ(source.link_status().rejected, 0);
 }
-
 
 // --record on a tcp: link: echo packets and poses go into the bag as received; range-profile
 // sweep packets cannot and are counted.

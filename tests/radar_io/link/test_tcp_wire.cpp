@@ -4,8 +4,8 @@
 
 #include <random>
 
-#include "radar_io/link/wire_decoder.hpp"
 #include "radar_io/link/wire.hpp"
+#include "radar_io/link/wire_decoder.hpp"
 
 namespace omni {
 namespace {
@@ -157,16 +157,35 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Corruption{"payload_bit", [](auto& b) { b[40] ^= 0x10; }, "sweep: payload CRC mismatch"},
         Corruption{"header_bit", [](auto& b) { b[13] ^= 0x01; }, "header: CRC mismatch"},
-        Corruption{"version", [](auto& b) { b[4] = 9; fix_header_crc(b); }, "header: unsupported version 9"},
-        Corruption{"type", [](auto& b) { b[6] = 77; fix_header_crc(b); }, "header: unknown packet type 77"},
-        Corruption{"huge_length", [](auto& b) { b[15] = 0x7F; fix_header_crc(b); }, "header: payload of"},
-        Corruption{"truncated", [](auto& b) { b.resize(b.size() - 9); }, "sweep: payload CRC mismatch"},
-        Corruption{"channels", [](auto& b) {
-                     b[wire::kHeaderBytes + 18] = 5;  // n_channels = 5, CRCs made consistent
-                     const std::uint32_t crc = wire::crc32_of({b.data() + wire::kHeaderBytes, b.size() - wire::kHeaderBytes});
-                     for (int i = 0; i < 4; ++i) b[16 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
+        Corruption{"version",
+                   [](auto& b) {
+                     b[4] = 9;
                      fix_header_crc(b);
-                   }, "sweep: 5 channels"}),
+                   },
+                   "header: unsupported version 9"},
+        Corruption{"type",
+                   [](auto& b) {
+                     b[6] = 77;
+                     fix_header_crc(b);
+                   },
+                   "header: unknown packet type 77"},
+        Corruption{"huge_length",
+                   [](auto& b) {
+                     b[15] = 0x7F;
+                     fix_header_crc(b);
+                   },
+                   "header: payload of"},
+        Corruption{"truncated", [](auto& b) { b.resize(b.size() - 9); }, "sweep: payload CRC mismatch"},
+        Corruption{
+            "channels",
+            [](auto& b) {
+              b[wire::kHeaderBytes + 18] = 5;  // n_channels = 5, CRCs made consistent
+              const std::uint32_t crc = wire::crc32_of({b.data() + wire::kHeaderBytes, b.size() - wire::kHeaderBytes});
+              for (int i = 0; i < 4; ++i)
+                b[16 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(crc >> (8 * i));
+              fix_header_crc(b);
+            },
+            "sweep: 5 channels"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(WireFormat, GarbageBetweenPacketsIsSkippedAndCounted) {

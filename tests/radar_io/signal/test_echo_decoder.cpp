@@ -34,7 +34,9 @@ std::vector<std::uint32_t> pack(const std::vector<std::array<int, 4>>& samples) 
   return words;
 }
 
-float volts(int bit) { return bit ? 3.6f : -1.2f; }
+float volts(int bit) {
+  return bit ? 3.6f : -1.2f;
+}
 
 TEST(EchoDecoder, HandComputedWordEveryChannelMsbFirst) {
   // Byte 0 (Rx1 I) 0x81: samples 0 and 7; byte 1 (Rx1 Q) 0x40: sample 1; byte 2 (Rx2 I) 0x0F:

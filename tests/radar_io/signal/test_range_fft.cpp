@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "sim/profile_render.hpp"
 #include "radar_io/core/range_axis.hpp"
 #include "radar_io/signal/range_fft_fast.hpp"
 #include "radar_io/signal/range_fft_full.hpp"
+#include "sim/profile_render.hpp"
 #include "support/raw_chain_helpers.hpp"
 
 namespace omni {
@@ -154,10 +154,12 @@ TEST(RangeFft, DoaPhaseSignAndValueForKnownAngles) {
     for (RangeFftMode mode : {RangeFftMode::Fast, RangeFftMode::Full}) {
       const RangeProfile p = transform(echo, params, mode);
       for (bool falling : {false, true}) {
-        const auto pk = falling ? peak_near(p.rx1_down, p.rx2_down, 1.5 / bin) : peak_near(p.rx1_up, p.rx2_up, 1.5 / bin);
+        const auto pk =
+            falling ? peak_near(p.rx1_down, p.rx2_down, 1.5 / bin) : peak_near(p.rx1_up, p.rx2_up, 1.5 / bin);
         ASSERT_TRUE(pk);
         EXPECT_NEAR(wrap_rad(pk->dphi - expected), 0.0, 0.02) << az_deg << " deg";
-        const double theta_deg = std::asin(params.wavelength_m() * pk->dphi / (2.0 * M_PI * params.rx_spacing_m)) * 180.0 / M_PI;
+        const double theta_deg =
+            std::asin(params.wavelength_m() * pk->dphi / (2.0 * M_PI * params.rx_spacing_m)) * 180.0 / M_PI;
         EXPECT_NEAR(theta_deg, az_deg, 1.0);
         if (az_deg != 0.0) {
           EXPECT_EQ(pk->dphi > 0.0, az_deg > 0.0);
@@ -225,14 +227,15 @@ TEST(RangeFft, FastMatchesTheReferenceBinByBinOnACleanSweep) {
   // Without thermal noise, every kept bin of the fast path (beyond the crosstalk's skirt) lies
   // within 1% of the strongest echo of the reference.
   const RadarParams params;
-  const RadarEcho echo = render({echo_at(0.8, 0.2, 20.0), echo_at(2.2, 0.05, -30.0, 0.1), echo_at(3.7, 0.03)},
-                                params, quiet_sim(0.0));
+  const RadarEcho echo =
+      render({echo_at(0.8, 0.2, 20.0), echo_at(2.2, 0.05, -30.0, 0.1), echo_at(3.7, 0.03)}, params, quiet_sim(0.0));
   const RangeProfile fast = transform(echo, params, RangeFftMode::Fast);
   const RangeProfile full = transform(echo, params, RangeFftMode::Full);
   double worst = 0.0;
   for (int k = 8; k < full.size(); ++k)
     for (auto member : {&RangeProfile::rx1_up, &RangeProfile::rx2_up, &RangeProfile::rx1_down, &RangeProfile::rx2_down})
-      worst = std::max(worst, static_cast<double>(std::abs((fast.*member)[static_cast<std::size_t>(k)] - (full.*member)[static_cast<std::size_t>(k)])));
+      worst = std::max(worst, static_cast<double>(std::abs((fast.*member)[static_cast<std::size_t>(k)] -
+                                                           (full.*member)[static_cast<std::size_t>(k)])));
   EXPECT_LT(worst, 0.002) << "largest bin difference " << worst << " V";
 }
 
@@ -243,7 +246,8 @@ TEST(RangeFft, FastServesEverySweepOfAMultiSweepMessage) {
   params.t_sweep_s = 0.5e-3;
   RadarEcho message = render({echo_at(1.3, 0.1, 25.0)}, params, quiet_sim(0.0), 1);
   for (std::uint64_t seed : {2, 3}) {
-    const RadarEcho next = render({echo_at(1.3 + 0.1 * static_cast<double>(seed), 0.1, -10.0)}, params, quiet_sim(0.0), seed);
+    const RadarEcho next =
+        render({echo_at(1.3 + 0.1 * static_cast<double>(seed), 0.1, -10.0)}, params, quiet_sim(0.0), seed);
     message.packed_echo.insert(message.packed_echo.end(), next.packed_echo.begin(), next.packed_echo.end());
   }
   message.n_sweeps = 3;
@@ -255,7 +259,8 @@ TEST(RangeFft, FastServesEverySweepOfAMultiSweepMessage) {
   for (std::size_t j = 0; j < 3; ++j) {
     double worst = 0.0;
     for (int k = 8; k < full[j].profile.size(); ++k)
-      for (auto member : {&RangeProfile::rx1_up, &RangeProfile::rx2_up, &RangeProfile::rx1_down, &RangeProfile::rx2_down})
+      for (auto member :
+           {&RangeProfile::rx1_up, &RangeProfile::rx2_up, &RangeProfile::rx1_down, &RangeProfile::rx2_down})
         worst = std::max(worst, static_cast<double>(std::abs((fast[j].profile.*member)[static_cast<std::size_t>(k)] -
                                                              (full[j].profile.*member)[static_cast<std::size_t>(k)])));
     EXPECT_LT(worst, 0.002) << "sweep " << j << ": largest bin difference " << worst << " V";
@@ -279,9 +284,11 @@ TEST_P(FastAtSweepLength, AgreesWithTheReferenceOverRangesAndSnrs) {
   ASSERT_TRUE(FastRangeFft::applicable(n_half, p.n_range_bins()));
   const FastRangeDesign d = FastRangeFft(n_half, p.n_range_bins()).design();
   const Agreement worst = fast_vs_full(p, 100);
-  std::printf("%.5g ms, stage 1 (%d, %d), L %d, P %d: fast vs full over %d sweeps: max |d bin| %.4f, max |d height| %.3f dB, "
-              "max |d dphi| %.4f rad\n",
-              GetParam(), d.stage1_factor, d.stage1_order, d.fft_size, d.time_steps, worst.sweeps, worst.bin, worst.db, worst.rad);
+  std::printf(
+      "%.5g ms, stage 1 (%d, %d), L %d, P %d: fast vs full over %d sweeps: max |d bin| %.4f, max |d height| %.3f dB, "
+      "max |d dphi| %.4f rad\n",
+      GetParam(), d.stage1_factor, d.stage1_order, d.fft_size, d.time_steps, worst.sweeps, worst.bin, worst.db,
+      worst.rad);
   EXPECT_LT(worst.bin, 0.1);
   EXPECT_LT(worst.db, 0.5);
   EXPECT_LT(worst.rad, 0.02);
@@ -289,15 +296,16 @@ TEST_P(FastAtSweepLength, AgreesWithTheReferenceOverRangesAndSnrs) {
 
 TEST_P(FastAtSweepLength, MatchesTheReferenceBinByBinOnACleanSweep) {
   const RadarParams p = params();
-  const RadarEcho echo = render({echo_at(0.8, 0.2, 20.0), echo_at(2.2, 0.05, -30.0, 0.1), echo_at(3.7, 0.03)}, p,
-                                quiet_sim(0.0));
+  const RadarEcho echo =
+      render({echo_at(0.8, 0.2, 20.0), echo_at(2.2, 0.05, -30.0, 0.1), echo_at(3.7, 0.03)}, p, quiet_sim(0.0));
   const RangeProfile fast = transform(echo, p, RangeFftMode::Fast);
   const RangeProfile full = transform(echo, p, RangeFftMode::Full);
   ASSERT_EQ(fast.size(), full.size());
   double worst = 0.0;
   for (int k = 8; k < full.size(); ++k)
     for (auto member : {&RangeProfile::rx1_up, &RangeProfile::rx2_up, &RangeProfile::rx1_down, &RangeProfile::rx2_down})
-      worst = std::max(worst, static_cast<double>(std::abs((fast.*member)[static_cast<std::size_t>(k)] - (full.*member)[static_cast<std::size_t>(k)])));
+      worst = std::max(worst, static_cast<double>(std::abs((fast.*member)[static_cast<std::size_t>(k)] -
+                                                           (full.*member)[static_cast<std::size_t>(k)])));
   EXPECT_LT(worst, 0.002) << "largest bin difference " << worst << " V";
 }
 

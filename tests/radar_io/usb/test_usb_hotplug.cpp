@@ -108,7 +108,8 @@ TEST(UsbHotplug, ReconnectsAfterUnplugAndReplug) {
   EXPECT_EQ(s.disconnects, 1);
   EXPECT_EQ(s.reconnects, 1);
   EXPECT_TRUE(s.connected);
-  EXPECT_NE(s.last_error.find("no Omniradar-Radar Kit v3 with serial RDK00042 (0403:6014) is connected"), std::string::npos)
+  EXPECT_NE(s.last_error.find("no Omniradar-Radar Kit v3 with serial RDK00042 (0403:6014) is connected"),
+            std::string::npos)
       << s.last_error;
   EXPECT_FALSE(kit.kernel_driver_bound()) << "ftdi_sio bound again on replug must be detached again";
   // The first message after the replug is the first acquisition of the power-cycled kit.
@@ -145,7 +146,8 @@ TEST(UsbOpenErrors, NamesNearMissesWhenNoKitMatches) {
   const usb::UsbError e = open_failure(quick_options());
   EXPECT_EQ(e.failure(), usb::UsbFailure::NotFound);
   EXPECT_NE(std::string(e.what()).find("no Omniradar-Radar Kit v3 with serial RDK00042 (0403:6014) is connected"),
-            std::string::npos) << e.what();
+            std::string::npos)
+      << e.what();
   EXPECT_NE(std::string(e.what()).find("'FT232H USB FIFO' serial 'RDK00042' at bus 1 address 2"), std::string::npos)
       << e.what();
 }
@@ -165,7 +167,8 @@ TEST(UsbOpenErrors, SaysWhenAnotherProgramHoldsTheKit) {
   kit.set_claimed_elsewhere(true);
   const usb::UsbError e = open_failure(quick_options());
   EXPECT_EQ(e.failure(), usb::UsbFailure::Busy);
-  EXPECT_NE(std::string(e.what()).find("is busy: another program holds its interface 0"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("is busy: another program holds its interface 0"), std::string::npos)
+      << e.what();
 }
 
 TEST(UsbOpenErrors, PrintsTheUdevRuleWithoutPermission) {

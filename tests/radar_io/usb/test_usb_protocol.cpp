@@ -51,7 +51,7 @@ TEST(UsbProtocol, SweepBytesFromClockAndSweepTime) {
 TEST(UsbProtocol, ReferenceClockCounterWrites) {
   const std::vector<RegisterWrite> expected = {
       {kRegPllSelect, 0x40}, {kRegPllValue, 1},                                              // N = 1
-      {kRegPllSelect, 0x01}, {kRegPllValue, 6}, {kRegPllSelect, 0x11}, {kRegPllValue, 6},    // M = 6
+      {kRegPllSelect, 0x01}, {kRegPllValue, 6},  {kRegPllSelect, 0x11}, {kRegPllValue, 6},   // M = 6
       {kRegPllSelect, 0x04}, {kRegPllValue, 12}, {kRegPllSelect, 0x14}, {kRegPllValue, 12},  // C0 = 12
   };
   EXPECT_EQ(pll_counter_writes(PllCounters{}), expected);
@@ -109,8 +109,9 @@ TEST(UsbVco, DacCodesRoundToTwelveBits) {
 TEST(UsbVco, UploadOrderEnableLengthSamplesThenDone) {
   const std::uint16_t codes[] = {0, 2048, 4095};
   const std::vector<RegisterWrite> expected = {
-      {kRegVcoEnable, 1}, {kRegVcoLength, (2u << 20) | 0xFFFFFu}, {kRegVcoTable, 0},
-      {kRegVcoTable + 4, 2048}, {kRegVcoTable + 8, 4095}, {kRegAcquire, 4},
+      {kRegVcoEnable, 1},       {kRegVcoLength, (2u << 20) | 0xFFFFFu},
+      {kRegVcoTable, 0},        {kRegVcoTable + 4, 2048},
+      {kRegVcoTable + 8, 4095}, {kRegAcquire, 4},
   };
   EXPECT_EQ(vco_upload_writes(codes, 1), expected);
 }

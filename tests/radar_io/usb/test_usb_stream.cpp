@@ -45,7 +45,7 @@ TEST(UsbStrip, DropsTwoStatusBytesPerPacket) {
   std::vector<std::uint8_t> out;
   EXPECT_EQ(strip_ftdi_status(transfer, out), 0);
   ASSERT_EQ(out.size(), 510u * 2 + 5);
-  EXPECT_EQ(out[0], 2);                            // packet 0 data starts at offset 2
+  EXPECT_EQ(out[0], 2);  // packet 0 data starts at offset 2
   EXPECT_EQ(out[509], static_cast<std::uint8_t>(511));
   EXPECT_EQ(out[510], static_cast<std::uint8_t>(514));  // packet 1 starts at 512, data at 514
   EXPECT_EQ(out.back(), static_cast<std::uint8_t>(1030));
@@ -91,8 +91,8 @@ TEST(UsbAssembler, ResynchronisesAfterACorruptTokenAndABadLength) {
   std::vector<std::vector<std::uint8_t>> data;
   for (int i = 0; i < 5; ++i) {
     data.push_back(random_bytes(b, 100 + static_cast<std::uint64_t>(i)));
-    const auto f = i == 1   ? frame(data.back(), 0x000000C0u)                    // token corrupt
-                   : i == 3 ? frame(data.back(), kSweepToken, b / 4 / 2)         // 4 L < B
+    const auto f = i == 1   ? frame(data.back(), 0x000000C0u)             // token corrupt
+                   : i == 3 ? frame(data.back(), kSweepToken, b / 4 / 2)  // 4 L < B
                             : frame(data.back());
     stream.insert(stream.end(), f.begin(), f.end());
   }
@@ -202,7 +202,6 @@ TEST(UsbEcho, RejectsSweepsOutOfOrder) {
   EXPECT_THROW(echoes_from_sweeps(sweeps, EchoRunInfo{0.0, 1e-3, 16, ""}), std::invalid_argument);
 }
 
-
 // --record with the kit: every message as received (a rejected one too) reaches the recorder,
 // ahead of the decoded sweeps it gives.
 TEST(EchoSweepFeed, HandsEveryMessageToTheRecorder) {
@@ -223,14 +222,15 @@ TEST(EchoSweepFeed, HandsEveryMessageToTheRecorder) {
     void on_odometry(double, const Iso3&) override {}
     void on_map_odom(double, const Iso3&) override {}
   } sink;
-  EchoSweepFeed feed(std::make_unique<ScriptedEchoes>(), [](const RadarEcho& e, std::vector<StampedSweep>& out, std::string& error) {
-    if (e.stamp_s == 1.0) {
-      error = "scripted rejection";
-      return false;
-    }
-    out.push_back({e.stamp_s, 0, {}});
-    return true;
-  });
+  EchoSweepFeed feed(std::make_unique<ScriptedEchoes>(),
+                     [](const RadarEcho& e, std::vector<StampedSweep>& out, std::string& error) {
+                       if (e.stamp_s == 1.0) {
+                         error = "scripted rejection";
+                         return false;
+                       }
+                       out.push_back({e.stamp_s, 0, {}});
+                       return true;
+                     });
   ASSERT_TRUE(feed.attach_recorder(&sink));
   std::vector<double> sweeps;
   while (auto s = feed.next()) sweeps.push_back(s->stamp_s);

@@ -68,7 +68,8 @@ TEST(UsbUmockdev, SetsUpTheKitAsDocumentedAndStreams) {
     EXPECT_DOUBLE_EQ(e.t_sweep_s, kTSweep_s);
     EXPECT_EQ(e.ric_config, usb::kDefaultRicConfig);
     ASSERT_EQ(e.packed_echo.size(), 3u * kSamples / 8);
-    for (int k = 0; k < 3; ++k) expect_sweep_data(e, k, kit.with_model([&](KitModel& m) { return m.sweep_payload(a, k); }));
+    for (int k = 0; k < 3; ++k)
+      expect_sweep_data(e, k, kit.with_model([&](KitModel& m) { return m.sweep_payload(a, k); }));
     if (a > 0) {
       EXPECT_GT(e.stamp_s, echoes[static_cast<std::size_t>(a) - 1].stamp_s);
     }
@@ -80,7 +81,7 @@ TEST(UsbUmockdev, SetsUpTheKitAsDocumentedAndStreams) {
     EXPECT_TRUE(m.errors().empty()) << m.errors().front();
     // FTDI synchronous FIFO set-up, in the documented order, before anything else.
     const std::vector<std::pair<int, int>> ftdi = {{0x0B, 0x40FF}, {0x00, 1}, {0x00, 2}, {0x09, 2},
-                                                    {0x02, 0},      {0x00, 1}, {0x00, 2}};
+                                                   {0x02, 0},      {0x00, 1}, {0x00, 2}};
     ASSERT_GE(m.controls().size(), ftdi.size());
     for (std::size_t i = 0; i < ftdi.size(); ++i) {
       EXPECT_EQ(m.controls()[i].request_type, 0x40);
@@ -93,7 +94,8 @@ TEST(UsbUmockdev, SetsUpTheKitAsDocumentedAndStreams) {
     std::vector<std::uint32_t> control;
     for (const auto& w : m.writes())
       if (w.address == usb::kRegControl) control.push_back(w.value);
-    const std::vector<std::uint32_t> expected = {0x0C, 0x04, 0x0C, 0x4C, 0x0C, 0x2C, 0x6C, 0x2C, 0x2E, 0x2E, 0x6E, 0x2E};
+    const std::vector<std::uint32_t> expected = {0x0C, 0x04, 0x0C, 0x4C, 0x0C, 0x2C,
+                                                 0x6C, 0x2C, 0x2E, 0x2E, 0x6E, 0x2E};
     EXPECT_EQ(control, expected);
     EXPECT_EQ(m.vco_table(), usb::vco_dac_codes(usb::default_vco_triangle_v()));
     EXPECT_EQ(m.sweep_bytes(), 12500u);
@@ -109,7 +111,8 @@ TEST(UsbUmockdev, SetsUpTheKitAsDocumentedAndStreams) {
   EXPECT_EQ(s.echoes, 4);
   EXPECT_TRUE(kit.unknown_requests().empty());
   ASSERT_FALSE(events.empty());
-  EXPECT_NE(events.front().find("RIC read-back 06FE0069607AC0000000002C0000000001DC64"), std::string::npos) << events.front();
+  EXPECT_NE(events.front().find("RIC read-back 06FE0069607AC0000000002C0000000001DC64"), std::string::npos)
+      << events.front();
 }
 
 TEST(UsbUmockdev, ResynchronisesAfterCorruptHeaders) {
@@ -119,7 +122,8 @@ TEST(UsbUmockdev, ResynchronisesAfterCorruptHeaders) {
   UmockdevKit kit{std::move(model)};
   UsbEchoSource source(quick_options(4), radar_params());
   // Acquisition 0 loses sweep 1, acquisition 1 sweep 2: each splits into two messages.
-  const std::vector<std::pair<int, std::vector<int>>> expected = {{0, {0}}, {0, {2, 3}}, {1, {0, 1}}, {1, {3}}, {2, {0, 1, 2, 3}}};
+  const std::vector<std::pair<int, std::vector<int>>> expected = {
+      {0, {0}}, {0, {2, 3}}, {1, {0, 1}}, {1, {3}}, {2, {0, 1, 2, 3}}};
   double stamp0 = 0.0;
   for (const auto& [acq, sweeps] : expected) {
     const auto e = source.next_echo();
@@ -130,7 +134,8 @@ TEST(UsbUmockdev, ResynchronisesAfterCorruptHeaders) {
       EXPECT_NEAR(e->stamp_s - stamp0, 2 * kTSweep_s, 1e-6);  // epoch seconds: 0.24 us steps
     }
     for (std::size_t k = 0; k < sweeps.size(); ++k)
-      expect_sweep_data(*e, static_cast<int>(k), kit.with_model([&](KitModel& m) { return m.sweep_payload(acq, sweeps[k]); }));
+      expect_sweep_data(*e, static_cast<int>(k),
+                        kit.with_model([&](KitModel& m) { return m.sweep_payload(acq, sweeps[k]); }));
   }
   const UsbSourceStats s = source.stats();
   EXPECT_EQ(s.corrupt_headers, 2);
@@ -153,7 +158,8 @@ TEST(UsbUmockdev, RestartsTheStreamAfterAnAbortedTransfer) {
   const auto second = source.next_echo();
   ASSERT_TRUE(second);
   EXPECT_EQ(second->n_sweeps, 3);
-  for (int k = 0; k < 3; ++k) expect_sweep_data(*second, k, kit.with_model([&](KitModel& m) { return m.sweep_payload(1, k); }));
+  for (int k = 0; k < 3; ++k)
+    expect_sweep_data(*second, k, kit.with_model([&](KitModel& m) { return m.sweep_payload(1, k); }));
   const UsbSourceStats s = source.stats();
   EXPECT_EQ(s.timeouts, 1);
   EXPECT_EQ(s.lost_sweeps, 2);
@@ -170,7 +176,6 @@ TEST(UsbUmockdev, RestartsTheStreamAfterAnAbortedTransfer) {
   });
 }
 
-
 TEST(UsbUmockdev, ReopensAKitThatKeepsStalling) {
   KitModel model;
   for (int a = 0; a < 3; ++a) model.add_glitch(a, 0, Glitch::Abort);  // three stalls in a row
@@ -179,7 +184,8 @@ TEST(UsbUmockdev, ReopensAKitThatKeepsStalling) {
   const auto e = source.next_echo();  // acquisition 3, after the kit was opened again
   ASSERT_TRUE(e);
   EXPECT_EQ(e->n_sweeps, 2);
-  for (int k = 0; k < 2; ++k) expect_sweep_data(*e, k, kit.with_model([&](KitModel& m) { return m.sweep_payload(3, k); }));
+  for (int k = 0; k < 2; ++k)
+    expect_sweep_data(*e, k, kit.with_model([&](KitModel& m) { return m.sweep_payload(3, k); }));
   const UsbSourceStats s = source.stats();
   EXPECT_EQ(s.timeouts, 3);
   EXPECT_EQ(s.disconnects, 1);

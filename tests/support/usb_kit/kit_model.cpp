@@ -21,7 +21,8 @@ void push_le32(std::deque<std::uint8_t>& q, std::uint32_t v) {
 void KitModel::control(std::uint8_t request_type, std::uint8_t request, std::uint16_t value, std::uint16_t index) {
   controls_.push_back({request_type, request, value, index});
   if (request_type != kFtdiRequestType) return;
-  if (index != kFtdiIndex && request != kFtdiSetFlowCtrl) error("FTDI request " + std::to_string(request) + " not for interface A");
+  if (index != kFtdiIndex && request != kFtdiSetFlowCtrl)
+    error("FTDI request " + std::to_string(request) + " not for interface A");
   if (request == kFtdiSetBitMode) sync_fifo_ = value == kFtdiSyncFifoMode;
   if (request == kFtdiReset && value == kFtdiPurgeRx) fifo_.clear();
 }
@@ -35,8 +36,10 @@ void KitModel::bulk_out(const std::uint8_t* data, std::size_t size) {
   while (out_.size() >= 8) {
     const std::uint32_t token = load_le32(out_, 0), count = load_le32(out_, 4);
     std::size_t frame = 0;
-    if (token == 0xFC000000u && count == 2) frame = 16;
-    else if (token == 0xFD000000u && count == 1) frame = 12;
+    if (token == 0xFC000000u && count == 2)
+      frame = 16;
+    else if (token == 0xFD000000u && count == 1)
+      frame = 12;
     if (frame == 0) {
       error("unknown command frame starting " + std::to_string(token));
       out_.clear();
@@ -85,12 +88,26 @@ void KitModel::write_register(std::uint32_t address, std::uint32_t value) {
   }
   const std::uint32_t spi = address - kRegSpi;
   switch (address) {
-    case kRegControl: control_ = value; return;
-    case kRegStream: stream_ = value; return;
-    case kRegSweepRate: sweep_rate_ = value; return;
-    case kRegVcoEnable: vco_enable_ = value; return;
-    case kRegVcoLength: vco_length_ = value; vco_.clear(); vco_loaded_ = false; return;
-    case kRegPllSelect: pll_select_ = value; return;
+    case kRegControl:
+      control_ = value;
+      return;
+    case kRegStream:
+      stream_ = value;
+      return;
+    case kRegSweepRate:
+      sweep_rate_ = value;
+      return;
+    case kRegVcoEnable:
+      vco_enable_ = value;
+      return;
+    case kRegVcoLength:
+      vco_length_ = value;
+      vco_.clear();
+      vco_loaded_ = false;
+      return;
+    case kRegPllSelect:
+      pll_select_ = value;
+      return;
     case kRegPllValue:
       if ((pll_select_ & 0x40) && value != 1) error("PLL bypass select with a value other than 1");
       pll_counters_[pll_select_ & 0x0F] = (pll_select_ & 0x40) ? 1u : value;
@@ -108,7 +125,8 @@ void KitModel::write_register(std::uint32_t address, std::uint32_t value) {
         start_acquisition(static_cast<int>(value >> 8));
       }
       return;
-    default: break;
+    default:
+      break;
   }
   if (spi == kSpiFrame) {
     if (value == kSpiFrameOn && !spi_frame_) {  // a new frame; 0x400 inside the end sequence keeps it
@@ -123,7 +141,8 @@ void KitModel::write_register(std::uint32_t address, std::uint32_t value) {
     ++spi_byte_;
     spi_status_polls_ = 1;
   } else if (spi == kSpiEnd) {
-    if (spi_byte_ != static_cast<int>(kRicConfigBytes)) error("RIC frame ended after " + std::to_string(spi_byte_) + " bytes");
+    if (spi_byte_ != static_cast<int>(kRicConfigBytes))
+      error("RIC frame ended after " + std::to_string(spi_byte_) + " bytes");
     ric_shift_ = ric_;
     ++ric_frames_;
   }
@@ -131,8 +150,10 @@ void KitModel::write_register(std::uint32_t address, std::uint32_t value) {
 
 std::uint32_t KitModel::read_register(std::uint32_t address) {
   switch (address) {
-    case kRegFirmware: return kFirmwareVersion;
-    case kRegControl: return control_;
+    case kRegFirmware:
+      return kFirmwareVersion;
+    case kRegControl:
+      return control_;
     case kRegPllControl:
       if (pll_busy_polls_ > 0) {
         if (--pll_busy_polls_ == 0)
@@ -146,8 +167,10 @@ std::uint32_t KitModel::read_register(std::uint32_t address) {
         return 0;
       }
       return kSpiDone;
-    case kRegSpi + kSpiRead: return spi_last_read_;
-    default: return 0;
+    case kRegSpi + kSpiRead:
+      return spi_last_read_;
+    default:
+      return 0;
   }
 }
 

@@ -13,8 +13,8 @@ double beat_frequency_hz(double range_m, double t_sweep_s) {
   return 2.0 * range_m / kC * kBandwidthHz / (t_sweep_s / 2.0);
 }
 
-std::vector<std::uint8_t> synth_sweep_bytes(std::size_t bytes, double f_acq_hz, const SynthTone& tone,
-                                            int acquisition, int sweep) {
+std::vector<std::uint8_t> synth_sweep_bytes(std::size_t bytes, double f_acq_hz, const SynthTone& tone, int acquisition,
+                                            int sweep) {
   const std::size_t n = 2 * bytes;  // samples per channel
   const double t_sweep_s = static_cast<double>(n) / f_acq_hz;
   const double f = beat_frequency_hz(tone.range_m, t_sweep_s);

@@ -14,8 +14,8 @@ struct SynthTone;
 
 // `bytes` data bytes (2 * bytes samples per channel) of sweep `sweep` of acquisition
 // `acquisition`; the same arguments always give the same bytes.
-std::vector<std::uint8_t> synth_sweep_bytes(std::size_t bytes, double f_acq_hz, const SynthTone& tone,
-                                            int acquisition, int sweep);
+std::vector<std::uint8_t> synth_sweep_bytes(std::size_t bytes, double f_acq_hz, const SynthTone& tone, int acquisition,
+                                            int sweep);
 
 // Beat frequency of a static target at range_m for a triangle of t_sweep_s (7 GHz per half).
 double beat_frequency_hz(double range_m, double t_sweep_s);

@@ -35,7 +35,9 @@ void replace_field(std::string& text, const std::string& prefix, const std::stri
   text = text.substr(0, begin) + value + "\\n" + text.substr(text.find('\n', begin));
 }
 
-std::vector<std::uint8_t> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
+std::vector<std::uint8_t> bytes_of(const std::string& s) {
+  return {s.begin(), s.end()};
+}
 
 }  // namespace
 
@@ -116,7 +118,9 @@ bool UmockdevKit::claimed() {
   return claimed_;
 }
 
-std::string UmockdevKit::root_dir() const { return umockdev_testbed_get_root_dir(testbed_); }
+std::string UmockdevKit::root_dir() const {
+  return umockdev_testbed_get_root_dir(testbed_);
+}
 
 std::string UmockdevKit::devnode_file() const {
   return std::string(umockdev_testbed_get_root_dir(testbed_)) + devnode_;

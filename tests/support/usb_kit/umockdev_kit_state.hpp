@@ -1,8 +1,8 @@
 #pragma once
 // Internal to the umockdev kit emulator: the per-client URB queues of the usbdevfs handler.
 
-#include <sys/ioctl.h>
 #include <linux/usbdevice_fs.h>
+#include <sys/ioctl.h>
 #include <umockdev.h>
 
 #include <chrono>

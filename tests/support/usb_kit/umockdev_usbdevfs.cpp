@@ -30,7 +30,9 @@ struct Result {
   long value = 0;
   int error = 0;
 };
-constexpr Result fail(int error) { return {-1, error}; }
+constexpr Result fail(int error) {
+  return {-1, error};
+}
 
 }  // namespace
 
@@ -62,19 +64,28 @@ int UmockdevKit::handle(UMockdevIoctlClient* client) {
       r.value = kUsbSpeedHigh;
     } else if (request == USBDEVFS_GETDRIVER) {
       auto* g = reinterpret_cast<usbdevfs_getdriver*>(resolve(arg, 0, sizeof(usbdevfs_getdriver))->data);
-      if (g->interface == 0 && driver_bound_) std::strcpy(g->driver, "ftdi_sio");
-      else r = fail(ENODATA);
+      if (g->interface == 0 && driver_bound_)
+        std::strcpy(g->driver, "ftdi_sio");
+      else
+        r = fail(ENODATA);
     } else if (request == USBDEVFS_IOCTL) {
       auto* io = reinterpret_cast<usbdevfs_ioctl*>(resolve(arg, 0, sizeof(usbdevfs_ioctl))->data);
-      if (io->ifno != 0) r = fail(EINVAL);
-      else if (io->ioctl_code == static_cast<int>(USBDEVFS_DISCONNECT)) r = driver_bound_ ? (driver_bound_ = false, Result{}) : fail(ENODATA);
-      else if (io->ioctl_code == static_cast<int>(USBDEVFS_CONNECT)) driver_bound_ = true;
-      else r = fail(ENOTTY);
+      if (io->ifno != 0)
+        r = fail(EINVAL);
+      else if (io->ioctl_code == static_cast<int>(USBDEVFS_DISCONNECT))
+        r = driver_bound_ ? (driver_bound_ = false, Result{}) : fail(ENODATA);
+      else if (io->ioctl_code == static_cast<int>(USBDEVFS_CONNECT))
+        driver_bound_ = true;
+      else
+        r = fail(ENOTTY);
     } else if (request == USBDEVFS_CLAIMINTERFACE) {
       const auto ifno = *reinterpret_cast<unsigned*>(resolve(arg, 0, sizeof(unsigned))->data);
-      if (ifno != 0) r = fail(ENOENT);
-      else if (claimed_elsewhere_ || driver_bound_) r = fail(EBUSY);
-      else claimed_ = true;
+      if (ifno != 0)
+        r = fail(ENOENT);
+      else if (claimed_elsewhere_ || driver_bound_)
+        r = fail(EBUSY);
+      else
+        claimed_ = true;
     } else if (request == USBDEVFS_RELEASEINTERFACE) {
       claimed_ = false;
     } else if (request == USBDEVFS_SETCONFIGURATION || request == USBDEVFS_CLEAR_HALT || request == USBDEVFS_RESETEP) {
@@ -117,7 +128,8 @@ int UmockdevKit::handle(UMockdevIoctlClient* client) {
 void UmockdevKit::submit(UMockdevIoctlClient* client, ClientState& state) {
   UMockdevIoctlData* data = resolve(umockdev_ioctl_client_get_arg(client), 0, sizeof(usbdevfs_urb));
   auto* urb = reinterpret_cast<usbdevfs_urb*>(data->data);
-  if (urb->buffer_length > 0) resolve(data, offsetof(usbdevfs_urb, buffer), static_cast<std::size_t>(urb->buffer_length));
+  if (urb->buffer_length > 0)
+    resolve(data, offsetof(usbdevfs_urb, buffer), static_cast<std::size_t>(urb->buffer_length));
   PendingUrb pending{static_cast<UMockdevIoctlData*>(g_object_ref(data)), data->client_addr, Clock::now()};
   urb->status = 0;
   if (urb->type == USBDEVFS_URB_TYPE_CONTROL) {
@@ -173,7 +185,8 @@ void UmockdevKit::pump(ClientState& state) {
       urb->status = -ESHUTDOWN;
       urb->actual_length = 0;
     } else {
-      const auto bytes = model_.bulk_in(static_cast<std::size_t>(urb->buffer_length), Clock::now() - u.submitted >= kLatency);
+      const auto bytes =
+          model_.bulk_in(static_cast<std::size_t>(urb->buffer_length), Clock::now() - u.submitted >= kLatency);
       if (!bytes) return;
       std::memcpy(urb->buffer, bytes->data(), bytes->size());
       urb->actual_length = static_cast<int>(bytes->size());

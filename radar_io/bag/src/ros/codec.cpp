@@ -52,10 +52,14 @@ const RosMessageType& ros_message_type(BagTopicKind kind) {
   static const RosMessageType tf = type_of<tf2_msgs::TFMessage>();
   static const RosMessageType map = type_of<nav_msgs::OccupancyGrid>();
   switch (kind) {
-    case BagTopicKind::Radar: return radar;
-    case BagTopicKind::Odometry: return odometry;
-    case BagTopicKind::Tf: return tf;
-    case BagTopicKind::Map: return map;
+    case BagTopicKind::Radar:
+      return radar;
+    case BagTopicKind::Odometry:
+      return odometry;
+    case BagTopicKind::Tf:
+      return tf;
+    case BagTopicKind::Map:
+      return map;
   }
   throw std::invalid_argument("ros_message_type: unknown topic kind");
 }
@@ -69,8 +73,7 @@ std::string strip_slash(const std::string& frame) {
 
 ros::Time to_ros_time(double stamp_s) {
   if (!std::isfinite(stamp_s) || stamp_s < 0.0 || stamp_s >= 4294967296.0)
-    throw std::invalid_argument("stamp " + std::to_string(stamp_s) +
-                                " s cannot be stored as ROS 1 time (0 .. 2^32 s)");
+    throw std::invalid_argument("stamp " + std::to_string(stamp_s) + " s cannot be stored as ROS 1 time (0 .. 2^32 s)");
   const double whole = std::floor(stamp_s);
   auto sec = static_cast<std::uint32_t>(whole);
   auto nsec = static_cast<std::uint32_t>(std::llround((stamp_s - whole) * 1e9));
@@ -126,10 +129,10 @@ bool Decoder::decode(BagTopicKind kind, const std::uint8_t* data, std::uint32_t 
       g.origin_x_m = info.origin.position.x;
       g.origin_y_m = info.origin.position.y;
       const Eigen::Quaterniond q = quat(info.origin.orientation);
-      g.origin_yaw_rad = q.coeffs().allFinite() && q.norm() > 0.5
-                             ? std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()),
-                                          1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()))
-                             : std::nan("");
+      g.origin_yaw_rad =
+          q.coeffs().allFinite() && q.norm() > 0.5
+              ? std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()))
+              : std::nan("");
       g.cells.swap(grid_.data);
       return true;
     }

@@ -38,34 +38,42 @@ inline constexpr const char* kRadarEchoMsgText =
 namespace ros {
 namespace message_traits {
 
-template <> struct IsMessage<omniradar::RadarEcho> : TrueType {};
-template <> struct IsMessage<const omniradar::RadarEcho> : TrueType {};
-template <> struct IsFixedSize<omniradar::RadarEcho> : FalseType {};
-template <> struct IsFixedSize<const omniradar::RadarEcho> : FalseType {};
-template <> struct HasHeader<omniradar::RadarEcho> : TrueType {};
-template <> struct HasHeader<const omniradar::RadarEcho> : TrueType {};
+template <>
+struct IsMessage<omniradar::RadarEcho> : TrueType {};
+template <>
+struct IsMessage<const omniradar::RadarEcho> : TrueType {};
+template <>
+struct IsFixedSize<omniradar::RadarEcho> : FalseType {};
+template <>
+struct IsFixedSize<const omniradar::RadarEcho> : FalseType {};
+template <>
+struct HasHeader<omniradar::RadarEcho> : TrueType {};
+template <>
+struct HasHeader<const omniradar::RadarEcho> : TrueType {};
 
 // MD5 of "<md5 of std_msgs/Header> header\nstring ric_config\nuint8 n_sweeps\nfloat64 t_sweep\n
 // uint32[] packed_echo" (ROS's rule); the value in docs/data-formats.md.
-template <> struct MD5Sum<omniradar::RadarEcho> {
+template <>
+struct MD5Sum<omniradar::RadarEcho> {
   static const char* value() { return "f452cab5a434d664e23178fbbb3e03ad"; }
   static const char* value(const omniradar::RadarEcho&) { return value(); }
   static const std::uint64_t static_value1 = 0xf452cab5a434d664ULL;
   static const std::uint64_t static_value2 = 0xe23178fbbb3e03adULL;
 };
 
-template <> struct DataType<omniradar::RadarEcho> {
+template <>
+struct DataType<omniradar::RadarEcho> {
   static const char* value() { return "omniradar/RadarEcho"; }
   static const char* value(const omniradar::RadarEcho&) { return value(); }
 };
 
 // The full definition (message text, then the embedded std_msgs/Header's text from Debian's
 // std_msgs), as gencpp concatenates it.
-template <> struct Definition<omniradar::RadarEcho> {
+template <>
+struct Definition<omniradar::RadarEcho> {
   static const char* value() {
-    static const std::string text =
-        std::string(omniradar::kRadarEchoMsgText) + "\n" + std::string(80, '=') +
-        "\nMSG: std_msgs/Header\n" + Definition<std_msgs::Header>::value();
+    static const std::string text = std::string(omniradar::kRadarEchoMsgText) + "\n" + std::string(80, '=') +
+                                    "\nMSG: std_msgs/Header\n" + Definition<std_msgs::Header>::value();
     return text.c_str();
   }
   static const char* value(const omniradar::RadarEcho&) { return value(); }
@@ -75,7 +83,8 @@ template <> struct Definition<omniradar::RadarEcho> {
 
 namespace serialization {
 
-template <> struct Serializer<omniradar::RadarEcho> {
+template <>
+struct Serializer<omniradar::RadarEcho> {
   template <typename Stream, typename T>
   inline static void allInOne(Stream& stream, T m) {
     stream.next(m.header);

@@ -71,8 +71,7 @@ namespace {
 // Through the index at the end of the bag: rosbag::View merges the wanted topics by time.
 class IndexedImpl : public BagReader::Impl {
  public:
-  IndexedImpl(const std::string& path, const Wanted& wanted, std::vector<BagTopicInfo>& topics)
-      : wanted_(wanted) {
+  IndexedImpl(const std::string& path, const Wanted& wanted, std::vector<BagTopicInfo>& topics) : wanted_(wanted) {
     bag_.open(path, rosbag::bagmode::Read);
     rosbag::View all(bag_);
     for (const rosbag::ConnectionInfo* c : all.getConnections()) {
@@ -104,7 +103,9 @@ class IndexedImpl : public BagReader::Impl {
     return true;
   }
 
-  double progress() const override { return total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_); }
+  double progress() const override {
+    return total_ == 0 ? 1.0 : static_cast<double>(done_) / static_cast<double>(total_);
+  }
 
  private:
   Wanted wanted_;
@@ -141,7 +142,9 @@ class ScanImpl : public BagReader::Impl {
   }
 
   double progress() const override {
-    return scanner_.file_size() == 0 ? 1.0 : static_cast<double>(scanner_.offset()) / static_cast<double>(scanner_.file_size());
+    return scanner_.file_size() == 0
+               ? 1.0
+               : static_cast<double>(scanner_.offset()) / static_cast<double>(scanner_.file_size());
   }
   const std::string& stop_reason() const { return scanner_.stop_reason(); }
 
@@ -197,6 +200,8 @@ bool BagReader::next(BagMessage& out) {
   return false;
 }
 
-double BagReader::progress() const { return impl_->progress(); }
+double BagReader::progress() const {
+  return impl_->progress();
+}
 
 }  // namespace omni

@@ -57,8 +57,7 @@ BagScanner::BagScanner(const std::string& path) : path_(path) {
   Fields fields;
   std::uint32_t data_len = 0;
   std::uint8_t op = 0;
-  if (!read_top_record(fields, data_len) || !field(fields, rosbag::OP_FIELD_NAME, op) ||
-      op != rosbag::OP_FILE_HEADER)
+  if (!read_top_record(fields, data_len) || !field(fields, rosbag::OP_FIELD_NAME, op) || op != rosbag::OP_FILE_HEADER)
     throw BagError(path + ": no bag file header record after the version line");
   pos_ += data_len;  // padding
 }
@@ -75,7 +74,8 @@ bool BagScanner::read_top_record(Fields& fields, std::uint32_t& data_len) {
   file_.seekg(static_cast<std::streamoff>(pos_));
   file_.read(reinterpret_cast<char*>(len_bytes), 4);
   const std::uint32_t header_len = u32_at(len_bytes);
-  if (header_len > kMaxHeaderBytes) return stop(start, "malformed record (header length " + std::to_string(header_len) + ")"), false;
+  if (header_len > kMaxHeaderBytes)
+    return stop(start, "malformed record (header length " + std::to_string(header_len) + ")"), false;
   if (file_size_ - pos_ < 8ull + header_len) return stop(start, "file ends inside a record header"), false;
   std::vector<std::uint8_t> header(header_len + 4u);
   file_.read(reinterpret_cast<char*>(header.data()), static_cast<std::streamsize>(header.size()));
@@ -114,15 +114,19 @@ bool BagScanner::load_next_chunk() {
       }
       if (compression != rosbag::COMPRESSION_BZ2 && compression != rosbag::COMPRESSION_LZ4)
         return stop(record_pos, "chunk with unknown compression '" + compression + "'"), false;
-      if (cut) return stop(record_pos, compression + " chunk cut short (the recording stopped inside it): its messages are lost"), false;
+      if (cut)
+        return stop(record_pos,
+                    compression + " chunk cut short (the recording stopped inside it): its messages are lost"),
+               false;
       if (!field(fields, rosbag::SIZE_FIELD_NAME, size)) return stop(record_pos, "chunk without size field"), false;
       compressed_.resize(data_len);
       file_.read(reinterpret_cast<char*>(compressed_.data()), data_len);
       chunk_.resize(size);
       try {
         rosbag::ChunkedFile decompressor;
-        decompressor.decompress(compression == rosbag::COMPRESSION_LZ4 ? rosbag::compression::LZ4 : rosbag::compression::BZ2,
-                                chunk_.data(), size, compressed_.data(), data_len);
+        decompressor.decompress(
+            compression == rosbag::COMPRESSION_LZ4 ? rosbag::compression::LZ4 : rosbag::compression::BZ2, chunk_.data(),
+            size, compressed_.data(), data_len);
       } catch (const rosbag::BagException& e) {
         return stop(record_pos, compression + " chunk does not decompress: " + e.what()), false;
       }

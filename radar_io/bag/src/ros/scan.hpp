@@ -20,7 +20,7 @@ class BagScanner {
   };
   struct Message {
     std::uint32_t conn = 0;
-    double time_s = 0.0;                // the record's receive time
+    double time_s = 0.0;                 // the record's receive time
     const std::uint8_t* data = nullptr;  // serialized message, valid until the next call
     std::uint32_t size = 0;
   };
@@ -54,12 +54,12 @@ class BagScanner {
   std::uint64_t file_size_ = 0;
   std::uint64_t pos_ = 0;  // next top-level record
   std::map<std::uint32_t, Connection> connections_;
-  std::vector<std::uint8_t> chunk_;        // records of the current chunk
-  std::vector<std::uint8_t> compressed_;   // its compressed bytes
-  std::size_t chunk_read_ = 0;             // next record within chunk_
-  bool chunk_cut_ = false;                 // the current chunk ends where the file does
+  std::vector<std::uint8_t> chunk_;       // records of the current chunk
+  std::vector<std::uint8_t> compressed_;  // its compressed bytes
+  std::size_t chunk_read_ = 0;            // next record within chunk_
+  bool chunk_cut_ = false;                // the current chunk ends where the file does
   bool chunk_compressed_ = false;
-  std::uint64_t chunk_pos_ = 0;            // file offset of the chunk's data
+  std::uint64_t chunk_pos_ = 0;  // file offset of the chunk's data
   bool done_ = false;
   std::string stop_reason_;
 };

@@ -64,7 +64,9 @@ static void guarded(const std::string& file, Write&& write) {
 }
 
 // ROS 1 bags reject record time 0 (ros::TIME_MIN is 1 ns); header stamps keep their value.
-static ros::Time record_time(const ros::Time& stamp) { return std::max(stamp, ros::TIME_MIN); }
+static ros::Time record_time(const ros::Time& stamp) {
+  return std::max(stamp, ros::TIME_MIN);
+}
 
 void BagWriter::on_echo(const RadarEcho& echo) {
   if (!impl_->open) throw std::logic_error("BagWriter::on_echo after close");

@@ -11,28 +11,28 @@
 #include "octo_server/map/options.hpp"
 #include "octo_server/pipeline/pipeline.hpp"
 #include "radar_io/bag/options.hpp"
-#include "radar_io/usb/options.hpp"
 #include "radar_io/core/mount.hpp"
-#include "radar_io/signal/range_processor.hpp"
-#include "sim/options.hpp"
 #include "radar_io/core/types.hpp"
+#include "radar_io/signal/range_processor.hpp"
+#include "radar_io/usb/options.hpp"
+#include "sim/options.hpp"
 
 namespace omni {
 
 struct AppConfig {
-  RadarParams radar;            // radar.* (sample_rate_hz, bandwidth_hz, carrier_hz, ...)
-  RadarMount mount;             // radar.mount.*, radar.inverted
-  RangeFftOptions range_fft;    // radar.range_fft: range transform of packed echoes (fast | full)
-  RadarMount mount2;            // radar.mount2.*, radar.inverted2: sensor 1, used by two_sensor3d only
-  SimOptions sim;               // sim.*
-  DopplerOptions doppler;       // doppler.*
-  ProjectionOptions geometry;   // geometry.*
-  MapOptions map;               // map.*
-  LiveOptions live;             // live.*: the live server (--http)
-  BagOptions bag;               // bag.*: topic and frame names of ROS bags (bag: sources, --record)
-  UsbKitOptions usb;            // radar.usb.*: the RIC60A kit (usb[:SERIAL] sources; serial from the URI)
-  std::string source_uri;       // source.uri, e.g. "sim:scenes/side_cans.yaml" (relative to the config file)
-  std::string poses_uri;        // source.poses (--poses): pose input of a pose-less radar (usb)
+  RadarParams radar;                    // radar.* (sample_rate_hz, bandwidth_hz, carrier_hz, ...)
+  RadarMount mount;                     // radar.mount.*, radar.inverted
+  RangeFftOptions range_fft;            // radar.range_fft: range transform of packed echoes (fast | full)
+  RadarMount mount2;                    // radar.mount2.*, radar.inverted2: sensor 1, used by two_sensor3d only
+  SimOptions sim;                       // sim.*
+  DopplerOptions doppler;               // doppler.*
+  ProjectionOptions geometry;           // geometry.*
+  MapOptions map;                       // map.*
+  LiveOptions live;                     // live.*: the live server (--http)
+  BagOptions bag;                       // bag.*: topic and frame names of ROS bags (bag: sources, --record)
+  UsbKitOptions usb;                    // radar.usb.*: the RIC60A kit (usb[:SERIAL] sources; serial from the URI)
+  std::string source_uri;               // source.uri, e.g. "sim:scenes/side_cans.yaml" (relative to the config file)
+  std::string poses_uri;                // source.poses (--poses): pose input of a pose-less radar (usb)
   std::string out_prefix = "maps/out";  // output.prefix
   double progress_interval_s = 1.0;     // output.progress_interval_s: progress line period
 };

@@ -25,11 +25,11 @@ enum class LidarCell { Unknown, Free, Occupied };
 LidarCell lidar_cell_at(const OccupancyGrid& lidar, const Vec2& p_xy, const MapOptions& options);
 
 struct LidarComparison {
-  SliceGrid lidar;               // the lidar map in the world frame, axis-aligned, its resolution
-  long radar_occupied = 0;       // occupied cells of the radar slice
-  long on_lidar_occupied = 0;    // ... whose centre lies in a lidar occupied cell
-  long on_lidar_free = 0;        // ... in a lidar free cell
-  long on_lidar_unknown = 0;     // ... in an unknown lidar cell or outside the lidar map
+  SliceGrid lidar;             // the lidar map in the world frame, axis-aligned, its resolution
+  long radar_occupied = 0;     // occupied cells of the radar slice
+  long on_lidar_occupied = 0;  // ... whose centre lies in a lidar occupied cell
+  long on_lidar_free = 0;      // ... in a lidar free cell
+  long on_lidar_unknown = 0;   // ... in an unknown lidar cell or outside the lidar map
 
   // {"radar_occupied_cells", "on_lidar_occupied", "on_lidar_free", "on_lidar_unknown",
   //  "lidar": {"resolution_m", "width", "height", "occupied_cells", "free_cells"}}

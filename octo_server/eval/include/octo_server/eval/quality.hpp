@@ -58,7 +58,6 @@ struct Quality {
 
 // Evaluates grid against truth as defined above. Throws std::invalid_argument unless
 // grid.resolution_m > 0, max_range_m > 0 and fov_azimuth_deg >= 0.
-Quality evaluate_quality(const SliceGrid& grid, const GroundTruth& truth, double max_range_m,
-                         double fov_azimuth_deg);
+Quality evaluate_quality(const SliceGrid& grid, const GroundTruth& truth, double max_range_m, double fov_azimuth_deg);
 
 }  // namespace omni

@@ -1,6 +1,7 @@
 #pragma once
-// Output files of a run (docs/data-formats.md#output-files-of-a-prefix): each written atomically (octo_server/export/atomic_file.hpp), and the
-// seven of a prefix as one all-or-nothing save (octo_server/export/atomic_file_set.hpp).
+// Output files of a run (docs/data-formats.md#output-files-of-a-prefix): each written atomically
+// (octo_server/export/atomic_file.hpp), and the seven of a prefix as one all-or-nothing save
+// (octo_server/export/atomic_file_set.hpp).
 
 #include <octomap/OcTree.h>
 
@@ -47,8 +48,8 @@ void export_pcd(const RadarMap& map, const std::filesystem::path& path);
 // map_server YAML (image = the pgm's file name, resolution, origin [x, y, 0.0] of the lower-left
 // corner, negate 0, occupied_thresh, free_thresh, mode trinary). An empty grid is written as one
 // unknown pixel at the grid's origin. Calls check_slice_thresholds and check_slice_grid first.
-void export_slice(const SliceGrid& grid, const std::filesystem::path& pgm_path,
-                  const std::filesystem::path& yaml_path, const MapOptions& options);
+void export_slice(const SliceGrid& grid, const std::filesystem::path& pgm_path, const std::filesystem::path& yaml_path,
+                  const MapOptions& options);
 
 // Pretty-printed JSON (2-space indent, trailing newline).
 void export_report(const nlohmann::json& report, const std::filesystem::path& path);
@@ -86,10 +87,10 @@ std::string new_save_id();
 // Writes PREFIX.bt, PREFIX.ot, PREFIX.pcd, PREFIX_views.bin (octo_server/export/hit_views_file.hpp),
 // PREFIX_slice.pgm, PREFIX_slice.yaml and PREFIX_report.json as one save: all seven to temporary
 // files first, then renamed into place, the report last. The report written is `report` (an
-// object, or null for {}) plus "save": the manifest of the other six files, so a reader can check that the files it sees are one save.
-// Checks the thresholds and the grid (std::invalid_argument) and the directory (ExportError)
-// before the first file. On any failure no file of the set is replaced and no temporary file
-// remains; the ExportError names the file that failed. Returns the manifest.
+// object, or null for {}) plus "save": the manifest of the other six files, so a reader can check that the files it
+// sees are one save. Checks the thresholds and the grid (std::invalid_argument) and the directory (ExportError) before
+// the first file. On any failure no file of the set is replaced and no temporary file remains; the ExportError names
+// the file that failed. Returns the manifest.
 SaveManifest export_all(const RadarMap& map, const SliceGrid& grid, const MapOptions& options,
                         const std::string& prefix, const nlohmann::json& report,
                         std::optional<unsigned long> map_version = std::nullopt);

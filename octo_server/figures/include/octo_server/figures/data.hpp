@@ -41,18 +41,18 @@ struct FigureData {
   double d_mute_m = 0.0;  // ranges below were muted by the pipeline (not drawn)
 
   MileageGrid grid;
-  std::vector<float> energy_v;   // grid.cells(): mean magnitude of the lines of each row (volts)
+  std::vector<float> energy_v;     // grid.cells(): mean magnitude of the lines of each row (volts)
   bool range_compensated = false;  // energy_v includes the pipeline's f_r(range)
-  std::vector<float> ratio;      // grid.cells(): mean v_D / v_R of the detections covering a cell
-  std::vector<float> doa_deg;    // grid.cells(): mean DOA over the detections, clipped to +-60 deg
+  std::vector<float> ratio;        // grid.cells(): mean v_D / v_R of the detections covering a cell
+  std::vector<float> doa_deg;      // grid.cells(): mean DOA over the detections, clipped to +-60 deg
 
-  std::vector<Vec2> path_xy;     // radar positions (world xy, as mapped), in travel order
+  std::vector<Vec2> path_xy;  // radar positions (world xy, as mapped), in travel order
 
   SliceGrid slice;
   std::vector<OccupiedCell> occupied;  // every kOccupied cell of the slice
 
   std::optional<std::vector<TruthObject>> truth;  // when the source knows it
-  std::optional<SliceGrid> lidar;  // the lidar map (world frame) when the source has one (a bag's /map)
+  std::optional<SliceGrid> lidar;                 // the lidar map (world frame) when the source has one (a bag's /map)
 };
 
 // A figure data file that cannot be read back; what() names the file and the key.

@@ -20,8 +20,7 @@ namespace omni {
 
 enum class FigureKind { Energy, Doppler, Doa, Map, Overlay };
 
-inline constexpr FigureKind kAllFigures[] = {FigureKind::Energy, FigureKind::Doppler, FigureKind::Doa,
-                                             FigureKind::Map};
+inline constexpr FigureKind kAllFigures[] = {FigureKind::Energy, FigureKind::Doppler, FigureKind::Doa, FigureKind::Map};
 
 // The figures a run's data gives: kAllFigures, plus Overlay when data.lidar is set.
 std::vector<FigureKind> figures_of(const FigureData& data);

@@ -10,16 +10,16 @@
 #include "octo_server/config/app_config.hpp"
 #include "octo_server/figures/data.hpp"
 #include "octo_server/figures/raster.hpp"
-#include "octo_server/pipeline/pipeline.hpp"
 #include "octo_server/map/radar_map.hpp"
+#include "octo_server/pipeline/pipeline.hpp"
 
 namespace omni {
 
 class FigureRecorder : public PipelineObserver {
  public:
-  static constexpr int kMaxRows = 1024;              // raster rows kept (rows merge beyond)
+  static constexpr int kMaxRows = 1024;  // raster rows kept (rows merge beyond)
   static constexpr std::size_t kMaxPathPoints = 4096;
-  static constexpr double kMaxDoaDeg = 60.0;         // DOA clipped to +-this
+  static constexpr double kMaxDoaDeg = 60.0;  // DOA clipped to +-this
 
   // Uses the radar constants (wavelength, Rx spacing), radar.inverted, doppler.d_mute_m, the
   // range compensation (applied to the recorded magnitudes, as peak detection sees them) and the

@@ -11,23 +11,37 @@ namespace omni {
 using Rgb = std::array<std::uint8_t, 3>;
 
 // Viridis (perceptually uniform, monotonic lightness), sampled at 0, 0.1, ..., 1.
-inline constexpr std::array<Rgb, 11> kViridis = {{{68, 1, 84},    {72, 36, 117},  {65, 68, 135},
-                                                  {53, 95, 141},  {42, 120, 142}, {33, 145, 140},
-                                                  {34, 168, 132}, {68, 191, 112}, {122, 209, 81},
-                                                  {189, 223, 38}, {253, 231, 37}}};
+inline constexpr std::array<Rgb, 11> kViridis = {{{68, 1, 84},
+                                                  {72, 36, 117},
+                                                  {65, 68, 135},
+                                                  {53, 95, 141},
+                                                  {42, 120, 142},
+                                                  {33, 145, 140},
+                                                  {34, 168, 132},
+                                                  {68, 191, 112},
+                                                  {122, 209, 81},
+                                                  {189, 223, 38},
+                                                  {253, 231, 37}}};
 // ColorBrewer PiYG (diverging pink / white / green, as in the thesis), low to high.
-inline constexpr std::array<Rgb, 11> kPiYG = {{{142, 1, 82},    {197, 27, 125}, {222, 119, 174},
-                                               {241, 182, 218}, {253, 224, 239}, {247, 247, 247},
-                                               {230, 245, 208}, {184, 225, 134}, {127, 188, 65},
-                                               {77, 146, 33},   {39, 100, 25}}};
+inline constexpr std::array<Rgb, 11> kPiYG = {{{142, 1, 82},
+                                               {197, 27, 125},
+                                               {222, 119, 174},
+                                               {241, 182, 218},
+                                               {253, 224, 239},
+                                               {247, 247, 247},
+                                               {230, 245, 208},
+                                               {184, 225, 134},
+                                               {127, 188, 65},
+                                               {77, 146, 33},
+                                               {39, 100, 25}}};
 
-inline constexpr Rgb kEnergyNoData = {127, 127, 127};    // muted ranges, rows without lines
+inline constexpr Rgb kEnergyNoData = {127, 127, 127};      // muted ranges, rows without lines
 inline constexpr Rgb kDetectionBackground = {38, 38, 38};  // dark: cells without a detection
 inline constexpr Rgb kMapUnknown = {90, 90, 90};
 inline constexpr Rgb kMapFree = {207, 207, 207};
-inline constexpr Rgb kLidarOccupied = {0, 0, 0};     // overlay: lidar occupied cells
-inline constexpr Rgb kMapPath = {255, 0, 0};             // the radar's path
-inline constexpr Rgb kMapTruth = {255, 0, 255};          // ground-truth outlines
+inline constexpr Rgb kLidarOccupied = {0, 0, 0};  // overlay: lidar occupied cells
+inline constexpr Rgb kMapPath = {255, 0, 0};      // the radar's path
+inline constexpr Rgb kMapTruth = {255, 0, 255};   // ground-truth outlines
 
 // A figure of width_px x height_px whose plot area lies inside the given pixel margins and shows
 // [x_min, x_max] x [y_min, y_max]; the colour bar sits in the right margin.

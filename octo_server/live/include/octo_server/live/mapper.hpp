@@ -37,9 +37,9 @@ struct MapperStatus {
   std::string mapping_error;  // the latest such refusal
   std::size_t queue_depth = 0, queue_capacity = 0, queue_high_water = 0;
   double received_per_s = 0.0, processed_per_s = 0.0;  // over the last 5 s
-  LatencySummary latency;     // sweep arrival -> map updated
+  LatencySummary latency;                              // sweep arrival -> map updated
   double uptime_s = 0.0;
-  double data_s = 0.0;        // seconds of data covered by the source so far
+  double data_s = 0.0;  // seconds of data covered by the source so far
   PipelineStats pipeline;
   std::optional<LinkStatus> link;  // for live sources
 };

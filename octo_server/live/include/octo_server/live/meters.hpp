@@ -12,8 +12,8 @@
 namespace omni {
 
 struct LatencySummary {
-  long samples = 0;    // latencies in the window (at most its capacity)
-  long total = 0;      // latencies ever added
+  long samples = 0;                                               // latencies in the window (at most its capacity)
+  long total = 0;                                                 // latencies ever added
   double p50_ms = 0.0, p95_ms = 0.0, p99_ms = 0.0, max_ms = 0.0;  // over the window; 0 if empty
 };
 

@@ -7,7 +7,7 @@
 namespace omni {
 
 struct LiveOptions {
-  int queue_frames = 1024;      // whole frames buffered between source and mapping; the oldest go
+  int queue_frames = 1024;  // whole frames buffered between source and mapping; the oldest go
   // The idle mapping thread wakes for this many queued frames or when the oldest has waited
   // wake_hold_ms (octo_server/live/queue.hpp): at 20k sweeps/s one wake serves 8 frames (radar_bench
   // live_max_sweeps_per_s 15-16k with a wake per frame, 23-24k with these), for at most

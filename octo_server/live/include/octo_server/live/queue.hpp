@@ -54,7 +54,7 @@ class FrameQueue {
   std::condition_variable not_empty_, not_full_;
   std::deque<QueuedFrame> items_;
   bool closed_ = false;
-  bool draining_ = false;  // the consumer was released and takes frames until the queue is empty
+  bool draining_ = false;         // the consumer was released and takes frames until the queue is empty
   bool waiting_untimed_ = false;  // the consumer sleeps until a push wakes it
   const std::size_t wake_batch_;
   const std::chrono::steady_clock::duration hold_;

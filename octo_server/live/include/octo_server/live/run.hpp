@@ -9,18 +9,18 @@
 #include <string>
 
 #include "octo_server/config/app_config.hpp"
-#include "octo_server/run/progress.hpp"
 #include "octo_server/map/radar_map.hpp"
+#include "octo_server/run/progress.hpp"
 #include "radar_io/core/source.hpp"
 
 namespace omni {
 
 struct LiveRunOptions {
   std::string http_host = "127.0.0.1";
-  std::uint16_t http_port = 0;             // 0: any free port (the log line names it)
-  bool realtime = false;                   // pace a recorded source at its stamps
-  const std::atomic<bool>* stop = nullptr; // set from a signal handler: save and return
-  std::string config_file;                 // for the reports
+  std::uint16_t http_port = 0;              // 0: any free port (the log line names it)
+  bool realtime = false;                    // pace a recorded source at its stamps
+  const std::atomic<bool>* stop = nullptr;  // set from a signal handler: save and return
+  std::string config_file;                  // for the reports
   ProgressLine* progress = nullptr;
   std::function<void(const std::string&)> info, warn;  // log lines (may be empty)
 };

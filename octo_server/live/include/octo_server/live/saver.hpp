@@ -29,14 +29,14 @@ class SaveNameError : public std::invalid_argument {
 
 struct SaveResult {
   std::string prefix;
-  std::string save_id;          // the report's save.id
+  std::string save_id;            // the report's save.id
   unsigned long map_version = 0;  // LiveMap version saved
-  double snapshot_ms = 0.0;     // shared lock held to copy the map; 0 when a snapshot was reused
-  double total_ms = 0.0;        // copy, slice, report and writing every file
+  double snapshot_ms = 0.0;       // shared lock held to copy the map; 0 when a snapshot was reused
+  double total_ms = 0.0;          // copy, slice, report and writing every file
 };
 
 struct SaverStatus {
-  long saves = 0;              // successful saves (autosaves included)
+  long saves = 0;  // successful saves (autosaves included)
   long autosaves = 0;
   long failures = 0;
   std::string last_prefix;
@@ -84,7 +84,7 @@ class MapSaver {
   ReportFn report_;
   std::string default_prefix_;
   std::filesystem::path folder_;
-  std::mutex save_mutex_;  // one save at a time
+  std::mutex save_mutex_;     // one save at a time
   mutable std::mutex mutex_;  // guards status_, last_ok_, stop_autosave_
   std::condition_variable wake_;
   SaverStatus status_;

@@ -14,14 +14,14 @@ namespace omni {
 // What the status shows of the map itself (read under the map's shared lock).
 struct MapFacts {
   double resolution_m = 0.0;
-  std::size_t nodes = 0;         // OcTree nodes (inner and leaves)
-  std::size_t updates = 0;       // accepted evidence updates since start or reset
-  std::size_t rejected = 0;      // rejected updates
-  unsigned long version = 0;     // LiveMap::version()
-  double last_snapshot_ms = 0.0; // shared lock held by the latest copy for an export
-  SnapshotCounts snapshots;      // copies made and reused for exports and saves
-  long bodies_made = 0;          // GET /map.* and /slice.* bodies serialized
-  long bodies_reused = 0;        // ... and served again for an unchanged version
+  std::size_t nodes = 0;          // OcTree nodes (inner and leaves)
+  std::size_t updates = 0;        // accepted evidence updates since start or reset
+  std::size_t rejected = 0;       // rejected updates
+  unsigned long version = 0;      // LiveMap::version()
+  double last_snapshot_ms = 0.0;  // shared lock held by the latest copy for an export
+  SnapshotCounts snapshots;       // copies made and reused for exports and saves
+  long bodies_made = 0;           // GET /map.* and /slice.* bodies serialized
+  long bodies_reused = 0;         // ... and served again for an unchanged version
 };
 
 // {"source": {...}, "frames": {...}, "queue": {...}, "rates": {...}, "latency_ms": {...},

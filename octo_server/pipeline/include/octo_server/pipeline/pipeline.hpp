@@ -9,17 +9,17 @@
 #include <vector>
 
 #include "cone_projection/free_space.hpp"
+#include "cone_projection/options.hpp"
 #include "cone_projection/sample_split.hpp"
 #include "cone_projection/side2d.hpp"
 #include "doppler/binning.hpp"
 #include "doppler/interference.hpp"
-#include "doppler/peak_gradient.hpp"
-#include "cone_projection/options.hpp"
 #include "doppler/options.hpp"
+#include "doppler/peak_gradient.hpp"
 #include "octo_server/map/options.hpp"
+#include "octo_server/map/radar_map.hpp"
 #include "radar_io/core/mount.hpp"
 #include "radar_io/core/types.hpp"
-#include "octo_server/map/radar_map.hpp"
 
 namespace omni {
 
@@ -35,25 +35,25 @@ struct PipelineOptions {
 
 struct PipelineStats {
   long frames = 0;
-  long interfered_sweeps = 0;  // skipped: noise floor jumped (interference burst)
-  long detections = 0;       // matched peaks with |v_D / v_R| <= 1
-  long mapped = 0;           // detections projected into the map
-  long rejected_fov = 0;     // projected outside the azimuth field of view
-  long rejected_side = 0;    // side could not be decided (boresight along the velocity)
-  long rejected_motion = 0;  // no horizontal radar motion
+  long interfered_sweeps = 0;   // skipped: noise floor jumped (interference burst)
+  long detections = 0;          // matched peaks with |v_D / v_R| <= 1
+  long mapped = 0;              // detections projected into the map
+  long rejected_fov = 0;        // projected outside the azimuth field of view
+  long rejected_side = 0;       // side could not be decided (boresight along the velocity)
+  long rejected_motion = 0;     // no horizontal radar motion
   long rejected_doa = 0;        // forward2d: Doppler angle and DOA bearing disagree (geometry.doa_tolerance_deg)
   long rejected_uncertain = 0;  // cross-range error too large (geometry.max_cross_range_sigma_m)
   long spread_uncertain = 0;    // forward2d: ... spread over their arc instead (geometry.spread_max_arc_m)
-  long voxel_updates = 0;    // hit updates
+  long voxel_updates = 0;       // hit updates
   long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides of the projected detections
-  long side_tracks_decided = 0;    // forward2d, side_decision track: tracks whose DOA decided their side
-  long side_tracks_undecided = 0;  // ... tracks that ended undecided (their detections split or skipped)
-  long free_space_updates = 0;  // miss updates (geometry.free_space)
+  long side_tracks_decided = 0;     // forward2d, side_decision track: tracks whose DOA decided their side
+  long side_tracks_undecided = 0;   // ... tracks that ended undecided (their detections split or skipped)
+  long free_space_updates = 0;      // miss updates (geometry.free_space)
   long free_space_out_of_view = 0;  // misses not applied: outside a hit voxel's view cones (map.miss_view_cone_deg)
-  long two_sensor_pairs = 0;      // two_sensor3d: associated detection pairs
-  long two_sensor_unpaired = 0;   // two_sensor3d: detections without a partner (not mapped)
-  long two_sensor_rejected = 0;   // two_sensor3d: pairs whose intersection was rejected
-  PeakGradientStats doppler;     // summed over the radars
+  long two_sensor_pairs = 0;        // two_sensor3d: associated detection pairs
+  long two_sensor_unpaired = 0;     // two_sensor3d: detections without a partner (not mapped)
+  long two_sensor_rejected = 0;     // two_sensor3d: pairs whose intersection was rejected
+  PeakGradientStats doppler;        // summed over the radars
 };
 
 // Optional listener for intermediate results (figures, debugging). Called synchronously from
@@ -87,9 +87,9 @@ class MappingPipeline {
 
  private:
   struct TrackSide {
-    double llr = 0.0;                   // accumulated side_log_likelihood_ratio (+ left)
-    int side = 0;                       // PathSide once decided (0 = undecided)
-    std::vector<Detection> pending;     // detections mapped when the track decides or ends
+    double llr = 0.0;                // accumulated side_log_likelihood_ratio (+ left)
+    int side = 0;                    // PathSide once decided (0 = undecided)
+    std::vector<Detection> pending;  // detections mapped when the track decides or ends
   };
   struct SensorChain {
     Iso3 T_base_radar;

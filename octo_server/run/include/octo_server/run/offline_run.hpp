@@ -11,20 +11,20 @@
 
 #include "octo_server/config/app_config.hpp"
 #include "octo_server/eval/lidar_compare.hpp"
-#include "octo_server/pipeline/pipeline.hpp"
-#include "octo_server/run/progress.hpp"
 #include "octo_server/eval/quality.hpp"
 #include "octo_server/map/slice.hpp"
+#include "octo_server/pipeline/pipeline.hpp"
+#include "octo_server/run/progress.hpp"
 #include "radar_io/core/source.hpp"
 
 namespace omni {
 
 struct RunControls {
-  bool realtime = false;                     // pace frames at their stamps
-  const std::atomic<bool>* stop = nullptr;   // set from a signal handler: stop reading, keep the map
+  bool realtime = false;                    // pace frames at their stamps
+  const std::atomic<bool>* stop = nullptr;  // set from a signal handler: stop reading, keep the map
   ProgressLine* progress = nullptr;
-  std::string config_file;                   // for the report
-  PipelineObserver* observer = nullptr;      // sees the pipeline's lines and detections (figures)
+  std::string config_file;               // for the report
+  PipelineObserver* observer = nullptr;  // sees the pipeline's lines and detections (figures)
 };
 
 struct RunResult {

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "octo_server/config/app_config.hpp"
-#include "octo_server/pipeline/pipeline.hpp"
 #include "octo_server/eval/quality.hpp"
+#include "octo_server/pipeline/pipeline.hpp"
 
 namespace omni {
 

@@ -5,8 +5,8 @@
 
 #include <optional>
 
-#include "radar_io/pose/track.hpp"
 #include "radar_io/core/types.hpp"
+#include "radar_io/pose/track.hpp"
 
 namespace omni {
 

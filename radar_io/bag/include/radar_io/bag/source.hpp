@@ -19,9 +19,9 @@
 #include "radar_io/bag/poses.hpp"
 #include "radar_io/bag/reader.hpp"
 #include "radar_io/core/mount.hpp"
+#include "radar_io/core/source.hpp"
 #include "radar_io/pose/filter.hpp"
 #include "radar_io/signal/range_processor.hpp"
-#include "radar_io/core/source.hpp"
 
 namespace omni {
 
@@ -30,18 +30,18 @@ inline constexpr double kPoseWait_s = 1.0;
 // What a BagSource read, used and skipped.
 struct BagStats {
   long radar_messages = 0;
-  long sweeps = 0;                    // decoded from accepted messages
-  long sweeps_mapped = 0;             // handed out with a pose
+  long sweeps = 0;         // decoded from accepted messages
+  long sweeps_mapped = 0;  // handed out with a pose
   long sweeps_before_first_pose = 0;
   long sweeps_after_last_pose = 0;
-  long sweeps_out_of_order = 0;       // stamped at or before a sweep already handed out
+  long sweeps_out_of_order = 0;  // stamped at or before a sweep already handed out
   long odometry_messages = 0;
   long tf_messages = 0;
-  long tf_without_map_odom = 0;       // /tf messages holding no map -> odom transform
+  long tf_without_map_odom = 0;  // /tf messages holding no map -> odom transform
   long map_messages = 0;
-  long maps_invalid = 0;              // /map messages whose size or origin does not add up
-  long odometry_other_frame = 0;      // odometry whose frame_id is not bag.odom_frame (used anyway)
-  double radar_mileage_m = 0.0;       // path length of the radar over the sweeps handed out
+  long maps_invalid = 0;          // /map messages whose size or origin does not add up
+  long odometry_other_frame = 0;  // odometry whose frame_id is not bag.odom_frame (used anyway)
+  double radar_mileage_m = 0.0;   // path length of the radar over the sweeps handed out
 };
 
 class BagSource : public Source {
@@ -49,8 +49,8 @@ class BagSource : public Source {
   // Opens the bag. Throws BagError when it is not a readable bag, or when it lacks the radar
   // topic (with the RadarEcho type and MD5) or the odometry topic: the message names the topic,
   // its configuration key and lists the bag's topics with their types.
-  BagSource(const std::string& path, const BagOptions& options, const RadarParams& params,
-            const RangeFftOptions& fft, const RadarMount& mount);
+  BagSource(const std::string& path, const BagOptions& options, const RadarParams& params, const RangeFftOptions& fft,
+            const RadarMount& mount);
 
   std::optional<Frame> next() override;
   double progress() const override { return reader_.progress(); }

@@ -47,8 +47,8 @@ YAML::Node read_yaml_file(const std::filesystem::path& file, const std::string& 
 
 // Walks `map` into `out` by dotted paths of `keys`: every key known, every section a map, no
 // key twice. Relative paths in its values are against `base_dir`.
-void flatten(const YAML::Node& map, const KeySet& keys, const KeySource& source,
-             const std::filesystem::path& base_dir, Given& out);
+void flatten(const YAML::Node& map, const KeySet& keys, const KeySource& source, const std::filesystem::path& base_dir,
+             Given& out);
 
 // Adds one --set override "KEY=VALUE" (VALUE YAML) to `given`, replacing a value from the file.
 void add_override(const std::string& override_text, const KeySet& keys, const std::string& file, Given& given);

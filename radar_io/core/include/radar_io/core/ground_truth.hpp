@@ -14,10 +14,10 @@ enum class ObjectKind { Cylinder, Bar, Wall, Point };
 struct TruthObject {
   std::string name;
   ObjectKind kind = ObjectKind::Point;
-  std::string material;          // "metal", "drywall", "glass", "plastic", ...
-  Vec2 center_xy = Vec2::Zero(); // cylinders, bars, points
-  double radius_m = 0.0;         // cylinders, bars (0 for points)
-  Vec2 a_xy = Vec2::Zero();      // walls: segment end points
+  std::string material;           // "metal", "drywall", "glass", "plastic", ...
+  Vec2 center_xy = Vec2::Zero();  // cylinders, bars, points
+  double radius_m = 0.0;          // cylinders, bars (0 for points)
+  Vec2 a_xy = Vec2::Zero();       // walls: segment end points
   Vec2 b_xy = Vec2::Zero();
   double z_min_m = 0.0;
   double z_max_m = 0.0;

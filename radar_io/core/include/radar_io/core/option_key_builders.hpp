@@ -9,7 +9,10 @@
 #include "radar_io/core/option_keys.hpp"
 
 // The member `m` of an options struct, for the builders below.
-#define OMNI_KEY_FIELD(m) [](auto& o_) -> auto& { return o_.m; }
+#define OMNI_KEY_FIELD(m) \
+  [](auto& o_) -> auto& { \
+    return o_.m;          \
+  }
 
 namespace omni::keys {
 
@@ -41,7 +44,8 @@ OptionKey<T> integer(std::string path, Get get, int lo, int hi, std::string help
   const KeyRange r = key_range::closed(lo, hi);
   KeyInfo i = info(std::move(path), KeyKind::Integer, "integer " + r.str(), std::move(help));
   i.range = r;
-  return {std::move(i), [get](T& o, const KeyValue& v, const auto&) { get(o) = static_cast<int>(std::get<long long>(v)); },
+  return {std::move(i),
+          [get](T& o, const KeyValue& v, const auto&) { get(o) = static_cast<int>(std::get<long long>(v)); },
           [get](const T& o) { return std::to_string(get(o)); },
           [get, r](const T& o) -> std::optional<std::string> {
             if (r.contains(get(o))) return std::nullopt;
@@ -127,9 +131,10 @@ OptionKey<T> file_path(std::string path, Get get, std::string help) {
 // it is wrong); shown as `show(options)`.
 template <class T, class Parse, class Show>
 OptionKey<T> custom(std::string path, std::string type, Parse parse, Show show, std::string help) {
-  return {info(std::move(path), KeyKind::Custom, std::move(type), std::move(help)),
-          [parse](T& o, const KeyValue& v, const std::filesystem::path& base) { parse(o, std::get<std::string>(v), base); },
-          show, [](const T&) { return std::optional<std::string>(); }};
+  return {
+      info(std::move(path), KeyKind::Custom, std::move(type), std::move(help)),
+      [parse](T& o, const KeyValue& v, const std::filesystem::path& base) { parse(o, std::get<std::string>(v), base); },
+      show, [](const T&) { return std::optional<std::string>(); }};
 }
 
 // Any YAML value, read by the caller (a nested list or map, a type tag); nothing is stored.

@@ -31,12 +31,24 @@ struct KeyRange {
 };
 
 namespace key_range {
-inline KeyRange any() { return {}; }
-inline KeyRange above(double lo) { return {lo, std::numeric_limits<double>::infinity(), true, false}; }
-inline KeyRange at_least(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
-inline KeyRange open(double lo, double hi) { return {lo, hi, true, true}; }
-inline KeyRange left_open(double lo, double hi) { return {lo, hi, true, false}; }
-inline KeyRange closed(double lo, double hi) { return {lo, hi, false, false}; }
+inline KeyRange any() {
+  return {};
+}
+inline KeyRange above(double lo) {
+  return {lo, std::numeric_limits<double>::infinity(), true, false};
+}
+inline KeyRange at_least(double lo) {
+  return {lo, std::numeric_limits<double>::infinity(), false, false};
+}
+inline KeyRange open(double lo, double hi) {
+  return {lo, hi, true, true};
+}
+inline KeyRange left_open(double lo, double hi) {
+  return {lo, hi, true, false};
+}
+inline KeyRange closed(double lo, double hi) {
+  return {lo, hi, false, false};
+}
 }  // namespace key_range
 
 // Shortest text that reads back as v; plain decimals (0.0005, 25000000) unless very long.
@@ -48,19 +60,18 @@ enum class KeyKind { Number, Integer, Count, Flag, Text, Path, Choice, NumberLis
 // A value after type and range checks: Number double; Integer and Choice (index into names)
 // long long; Count uint64; Flag bool; Text, Path (already resolved) and Custom string;
 // NumberList vector; Node nothing (monostate).
-using KeyValue =
-    std::variant<std::monostate, double, long long, std::uint64_t, bool, std::string, std::vector<double>>;
+using KeyValue = std::variant<std::monostate, double, long long, std::uint64_t, bool, std::string, std::vector<double>>;
 
 // The untyped part of a key: what the engine checks.
 struct KeyInfo {
-  std::string path;                // dotted, relative to the table's section ("cfar.pfa")
+  std::string path;  // dotted, relative to the table's section ("cfar.pfa")
   KeyKind kind = KeyKind::Number;
   KeyRange range;                  // Number, Integer, NumberList
   std::vector<std::string> names;  // Choice: the accepted names
   std::size_t list_size = 0;       // NumberList: exact length, 0 = any
   std::string type;                // for help: "number (0, 1]", "bool", "a|b", ...
   std::string help;
-  bool required = false;           // a file must give it
+  bool required = false;  // a file must give it
 };
 
 // One key of options struct T.

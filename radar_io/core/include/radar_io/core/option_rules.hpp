@@ -15,7 +15,8 @@ namespace omni::keys {
 // "a OP b" with OP "<" or "<=" between two numbers of T; violation "a (va) must be OP b (vb)".
 template <class T, class GetA, class GetB>
 OptionRule<T> ordered(std::string a, GetA get_a, std::string op, std::string b, GetB get_b) {
-  return {{a, b}, [=](const std::string& p) { return p + a + " " + op + " " + p + b; },
+  return {{a, b},
+          [=](const std::string& p) { return p + a + " " + op + " " + p + b; },
           [=](const T& o, const std::string& p) -> std::optional<std::string> {
             const double va = get_a(o), vb = get_b(o);
             if (op == "<" ? va < vb : va <= vb) return std::nullopt;
@@ -27,7 +28,8 @@ OptionRule<T> ordered(std::string a, GetA get_a, std::string op, std::string b, 
 // Checks every key's range, then every rule, of `options`; throws std::invalid_argument
 // "PREFIXKEY: message" (a rule's message names its keys itself) at the first violation.
 template <class T>
-void check_options(const T& options, const OptionKeys<T>& keys, const OptionRules<T>& rules, const std::string& prefix) {
+void check_options(const T& options, const OptionKeys<T>& keys, const OptionRules<T>& rules,
+                   const std::string& prefix) {
   for (const OptionKey<T>& k : keys)
     if (const auto message = k.check(options)) throw std::invalid_argument(prefix + k.info.path + ": " + *message);
   for (const OptionRule<T>& r : rules)
@@ -49,7 +51,9 @@ void nest(OptionKeys<App>& out, const std::string& prefix, const OptionKeys<M>& 
     const auto renamed = renames.find(k.info.path);
     n.info.path = renamed == renames.end() ? prefix + k.info.path : renamed->second;
     n.info.help = help_prefix + k.info.help;
-    n.assign = [get, a = k.assign](App& c, const KeyValue& v, const std::filesystem::path& base) { a(get(c), v, base); };
+    n.assign = [get, a = k.assign](App& c, const KeyValue& v, const std::filesystem::path& base) {
+      a(get(c), v, base);
+    };
     n.show = [get, s = k.show](const App& c) { return s(get(c)); };
     n.check = [get, ch = k.check](const App& c) { return ch(get(c)); };
     out.push_back(std::move(n));

@@ -31,8 +31,7 @@ inline double wrap_angle_rad(double a_rad) {
 // a * b: the pose b, given in a's frame, expressed in a's parent frame.
 inline Pose2 compose(const Pose2& a, const Pose2& b) {
   const double c = std::cos(a.yaw_rad), s = std::sin(a.yaw_rad);
-  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m,
-          wrap_angle_rad(a.yaw_rad + b.yaw_rad)};
+  return {a.x_m + c * b.x_m - s * b.y_m, a.y_m + s * b.x_m + c * b.y_m, wrap_angle_rad(a.yaw_rad + b.yaw_rad)};
 }
 
 // a^-1 * b: the pose b expressed in a's frame.

@@ -11,8 +11,8 @@ namespace omni {
 
 // Velocity of the base in its own frame (child frame, as nav_msgs/Odometry's twist).
 struct BaseTwist {
-  Vec3 v_base_mps = Vec3::Zero();   // linear
-  Vec3 w_base_rps = Vec3::Zero();   // angular
+  Vec3 v_base_mps = Vec3::Zero();  // linear
+  Vec3 w_base_rps = Vec3::Zero();  // angular
 };
 
 struct PoseSample {

@@ -2,10 +2,10 @@
 // Plain value types shared by every stage (radar_io -> doppler -> cone_projection -> octo_server).
 // Frames follow REP 103/105: x forward, y left, z up; world = map frame.
 
-#include <chrono>
-#include <optional>
 #include <Eigen/Geometry>
+#include <chrono>
 #include <complex>
+#include <optional>
 #include <vector>
 
 namespace omni {
@@ -20,11 +20,11 @@ inline constexpr double kSpeedOfLight_mps = 299792458.0;
 // Sensor constants (docs/frames-and-signs.md#sensor-constants) and the per-run sweep settings.
 struct RadarParams {
   double sample_rate_hz = 25.0e6;
-  double bandwidth_hz = 7.0e9;     // per half sweep
-  double carrier_hz = 60.0e9;      // lambda = c / carrier
-  double rx_spacing_m = 1.16e-3;   // Rx2 sits this far along the sensor's +y
-  double t_sweep_s = 5.0e-3;       // whole triangle (rising + falling half)
-  double max_range_m = 4.0;        // range bins kept up to here
+  double bandwidth_hz = 7.0e9;    // per half sweep
+  double carrier_hz = 60.0e9;     // lambda = c / carrier
+  double rx_spacing_m = 1.16e-3;  // Rx2 sits this far along the sensor's +y
+  double t_sweep_s = 5.0e-3;      // whole triangle (rising + falling half)
+  double max_range_m = 4.0;       // range bins kept up to here
 
   double wavelength_m() const { return kSpeedOfLight_mps / carrier_hz; }
   // Range per FFT bin of a full half sweep: c / (2 B).

@@ -11,8 +11,8 @@
 #include <thread>
 
 #include "radar_io/core/live_source.hpp"
-#include "radar_io/pose/stream.hpp"
 #include "radar_io/link/socket.hpp"
+#include "radar_io/pose/stream.hpp"
 
 namespace omni {
 

@@ -15,9 +15,9 @@
 #include <thread>
 
 #include "radar_io/core/live_source.hpp"
+#include "radar_io/core/sweep_feed.hpp"
 #include "radar_io/link/pose_input.hpp"
 #include "radar_io/pose/stream.hpp"
-#include "radar_io/core/sweep_feed.hpp"
 
 namespace omni {
 
@@ -66,9 +66,9 @@ class PosedSource : public LiveSource {
     StampedSweep sweep;
     std::chrono::steady_clock::time_point at;  // when the feed delivered it
   };
-  std::deque<Acquired> queue_;      // guarded by mutex_
-  bool feed_ended_ = false;         // guarded by mutex_
-  long queue_dropped_ = 0;          // guarded by mutex_
+  std::deque<Acquired> queue_;  // guarded by mutex_
+  bool feed_ended_ = false;     // guarded by mutex_
+  long queue_dropped_ = 0;      // guarded by mutex_
   PoseStream poses_;
   std::unique_ptr<PoseInput> input_;
   std::atomic<bool> stop_{false};

@@ -18,7 +18,7 @@ class SocketError : public std::runtime_error {
 };
 
 struct Endpoint {
-  std::string host;    // name or numeric address; "[::1]" style brackets already removed
+  std::string host;  // name or numeric address; "[::1]" style brackets already removed
   std::uint16_t port = 0;
 
   std::string str() const;  // "HOST:PORT"
@@ -70,12 +70,11 @@ enum class IoStatus { Data, Timeout, Closed, Error };
 
 // Waits up to timeout_s for data and reads at most buffer.size() bytes into `buffer` (`n` set on
 // Data). Closed = the peer ended the stream; Error: `error` holds the reason.
-IoStatus receive_some(const Socket& socket, std::span<std::uint8_t> buffer, double timeout_s,
-                      std::size_t& n, std::string& error);
+IoStatus receive_some(const Socket& socket, std::span<std::uint8_t> buffer, double timeout_s, std::size_t& n,
+                      std::string& error);
 
 // Writes all of bytes, waiting up to timeout_s for room each time the socket is full. False when
 // the peer is gone, an error occurs or the timeout passes (`error` says which).
-bool send_all(const Socket& socket, std::span<const std::uint8_t> bytes, double timeout_s,
-              std::string& error);
+bool send_all(const Socket& socket, std::span<const std::uint8_t> bytes, double timeout_s, std::string& error);
 
 }  // namespace omni::net

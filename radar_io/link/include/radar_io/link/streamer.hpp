@@ -11,22 +11,22 @@
 #include <string>
 
 #include "radar_io/core/source.hpp"
-#include "radar_io/link/socket.hpp"
 #include "radar_io/core/types.hpp"
+#include "radar_io/link/socket.hpp"
 
 namespace omni {
 
 struct StreamerOptions {
-  double speed = 1.0;              // 1 = real time, 4 = four times faster; 0 = as fast as the link takes
-  std::string frame_id = "odom";   // parent frame named in the pose packets
-  double send_timeout_s = 5.0;     // a client that takes nothing for this long is dropped
+  double speed = 1.0;             // 1 = real time, 4 = four times faster; 0 = as fast as the link takes
+  std::string frame_id = "odom";  // parent frame named in the pose packets
+  double send_timeout_s = 5.0;    // a client that takes nothing for this long is dropped
 };
 
 struct StreamerStats {
-  long frames = 0;       // frames sent completely
-  long packets = 0;      // packets sent completely
-  long clients = 0;      // connections accepted
-  long lost_clients = 0; // connections that went before the end of the stream
+  long frames = 0;        // frames sent completely
+  long packets = 0;       // packets sent completely
+  long clients = 0;       // connections accepted
+  long lost_clients = 0;  // connections that went before the end of the stream
 };
 
 class TcpStreamer {

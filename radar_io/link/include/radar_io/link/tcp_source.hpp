@@ -14,19 +14,19 @@
 #include <vector>
 
 #include "radar_io/core/live_source.hpp"
-#include "radar_io/pose/stream.hpp"
 #include "radar_io/core/record_sink.hpp"
 #include "radar_io/core/sweep_feed.hpp"
-#include "radar_io/link/wire_decoder.hpp"
 #include "radar_io/link/socket.hpp"
+#include "radar_io/link/wire_decoder.hpp"
+#include "radar_io/pose/stream.hpp"
 
 namespace omni {
 
 struct TcpSourceOptions {
   PoseMatchOptions pose_match;
   double connect_timeout_s = 2.0;
-  double reconnect_min_s = 0.1;   // first wait after a failed or lost connection; doubles
-  double reconnect_max_s = 2.0;   // longest wait between attempts
+  double reconnect_min_s = 0.1;           // first wait after a failed or lost connection; doubles
+  double reconnect_max_s = 2.0;           // longest wait between attempts
   std::size_t max_pending_sweeps = 4096;  // sweeps waiting for a pose; the oldest go beyond
 };
 

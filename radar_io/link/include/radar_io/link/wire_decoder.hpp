@@ -16,12 +16,12 @@
 namespace omni::wire {
 
 struct DecoderStats {
-  long packets = 0;          // accepted packets
-  long rejected = 0;         // rejected packets (corrupt header or payload)
-  long skipped_bytes = 0;    // bytes discarded while looking for a magic word
-  long sequence_gaps = 0;    // sequence numbers skipped (lost or rejected packets)
+  long packets = 0;                            // accepted packets
+  long rejected = 0;                           // rejected packets (corrupt header or payload)
+  long skipped_bytes = 0;                      // bytes discarded while looking for a magic word
+  long sequence_gaps = 0;                      // sequence numbers skipped (lost or rejected packets)
   std::map<std::string, long> reject_reasons;  // reason (without offset) -> count
-  std::string last_reject;   // "byte offset N: reason" of the latest rejection
+  std::string last_reject;                     // "byte offset N: reason" of the latest rejection
 };
 
 class StreamDecoder {
@@ -46,8 +46,8 @@ class StreamDecoder {
   void skip(std::size_t n);
 
   std::vector<std::uint8_t> buffer_;
-  std::size_t pos_ = 0;          // first undecoded byte in buffer_
-  long long offset_ = 0;         // stream offset of buffer_[pos_]
+  std::size_t pos_ = 0;   // first undecoded byte in buffer_
+  long long offset_ = 0;  // stream offset of buffer_[pos_]
   std::optional<std::uint32_t> expected_sequence_;
   DecoderStats stats_;
 };

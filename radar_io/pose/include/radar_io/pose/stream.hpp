@@ -11,17 +11,17 @@
 #include <mutex>
 #include <string>
 
-#include "radar_io/pose/filter.hpp"
 #include "radar_io/core/pose_sample.hpp"
+#include "radar_io/pose/filter.hpp"
 #include "radar_io/pose/track.hpp"
 
 namespace omni {
 
 // How sweeps are matched to poses (configuration section `live`).
 struct PoseMatchOptions {
-  double max_gap_s = 0.5;           // poses further apart than this are not interpolated between
-  double wait_s = 0.5;              // how long a sweep waits for a pose at or after its stamp
-  double keep_s = 10.0;             // poses kept behind the newest one
+  double max_gap_s = 0.5;             // poses further apart than this are not interpolated between
+  double wait_s = 0.5;                // how long a sweep waits for a pose at or after its stamp
+  double keep_s = 10.0;               // poses kept behind the newest one
   double duplicate_window_s = 0.005;  // a pose equal to the previous one and this close: a repeat
 };
 

@@ -20,8 +20,8 @@
 
 namespace omni {
 
-inline constexpr double kBitLow_v = -1.2;   // volts of a 0 bit
-inline constexpr double kBitStep_v = 4.8;   // a 1 bit is kBitLow_v + kBitStep_v = 3.6 V
+inline constexpr double kBitLow_v = -1.2;  // volts of a 0 bit
+inline constexpr double kBitStep_v = 4.8;  // a 1 bit is kBitLow_v + kBitStep_v = 3.6 V
 inline constexpr double kMinSweep_s = 0.5e-3, kMaxSweep_s = 50.0e-3;
 inline constexpr int kMaxSweepsPerEcho = 50;
 

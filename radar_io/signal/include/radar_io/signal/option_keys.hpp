@@ -3,8 +3,8 @@
 // and help, written once; the YAML engine (radar_io/config) reads them, `octo_server --help`
 // shows them.
 
-#include "radar_io/signal/range_processor.hpp"
 #include "radar_io/core/option_keys.hpp"
+#include "radar_io/signal/range_processor.hpp"
 
 namespace omni {
 

@@ -11,8 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "radar_io/signal/echo_decoder.hpp"
 #include "radar_io/core/types.hpp"
+#include "radar_io/signal/echo_decoder.hpp"
 
 namespace omni {
 
@@ -57,8 +57,7 @@ class FastRangeFft {
   // The four spectra of the sweep whose rising half starts at sample `sweep_start` of the
   // packed words, of which the first `total_samples` samples are data (the rest is treated as
   // 0 V). Writes out.rx1_up .. rx2_down (n_bins each; bin_m is the caller's).
-  void transform(std::span<const std::uint32_t> words, long total_samples, long sweep_start,
-                 RangeProfile& out);
+  void transform(std::span<const std::uint32_t> words, long total_samples, long sweep_start, RangeProfile& out);
 
   const FastRangeDesign& design() const { return design_; }
   long samples_per_half() const { return n_; }
@@ -74,24 +73,24 @@ class FastRangeFft {
   int n_bins_;
   FastRangeDesign design_;
   std::unique_ptr<BitDecimator> stage1_;
-  long box_ = 0;                      // D1
-  int box_shift_ = 0;                 // log2(D1)
-  long box_margin_ = 0;               // stage-1 outputs kept before and after a half
-  long n_box_ = 0;                    // stage-1 outputs per half buffer
+  long box_ = 0;         // D1
+  int box_shift_ = 0;    // log2(D1)
+  long box_margin_ = 0;  // stage-1 outputs kept before and after a half
+  long n_box_ = 0;       // stage-1 outputs per half buffer
   std::unique_ptr<KissPlan> plan_;
   // FFT input m of a half starting at a multiple of D1 lies at sample
   // D1 (index_[m] + phase_[m] / (D1 P)) + gamma; a half start D1 h + r adds h to the index and
   // r P to the phase (carrying into the index).
   std::vector<long> index_;
   std::vector<int> phase_;
-  std::vector<float> weight_;         // per output m: Blackman at its exact time
-  std::vector<float> taps_;           // [phase 0 .. D1 P - 1][tap]: B-spline at the stage-1 centres
-  std::vector<int> tap_start_;        // per phase: first stage-1 output relative to the index
-  std::vector<cfloat> shift_;         // exp(-j 2 pi f_c D1 b / fs), b = 0 .. n_box - 1
-  std::vector<cfloat> correction_;    // per kept bin: centring / (window sum * droop)
-  std::vector<std::uint64_t> groups_; // stage 1 output for one sweep (+ margins)
-  long groups_first_ = 0;             // global stage-1 index of groups_[0]
-  std::vector<Quad> shifted_;         // stage 2 output for one half
+  std::vector<float> weight_;          // per output m: Blackman at its exact time
+  std::vector<float> taps_;            // [phase 0 .. D1 P - 1][tap]: B-spline at the stage-1 centres
+  std::vector<int> tap_start_;         // per phase: first stage-1 output relative to the index
+  std::vector<cfloat> shift_;          // exp(-j 2 pi f_c D1 b / fs), b = 0 .. n_box - 1
+  std::vector<cfloat> correction_;     // per kept bin: centring / (window sum * droop)
+  std::vector<std::uint64_t> groups_;  // stage 1 output for one sweep (+ margins)
+  long groups_first_ = 0;              // global stage-1 index of groups_[0]
+  std::vector<Quad> shifted_;          // stage 2 output for one half
   std::vector<cfloat> z1_, z2_, spectrum1_, spectrum2_;
 };
 

@@ -11,8 +11,8 @@
 #include <memory>
 #include <vector>
 
-#include "radar_io/signal/echo_decoder.hpp"
 #include "radar_io/core/types.hpp"
+#include "radar_io/signal/echo_decoder.hpp"
 
 namespace omni {
 
@@ -40,9 +40,9 @@ class FullRangeFft {
   long n_;
   int n_bins_;
   std::unique_ptr<KissPlan> plan_;
-  std::vector<float> window_;         // Blackman / sum(Blackman)
-  std::vector<cfloat> centre_;        // exp(+j pi k (N-1) / N): phase referred to the centre
-  std::vector<cfloat> in_, spectrum_; // scratch
+  std::vector<float> window_;          // Blackman / sum(Blackman)
+  std::vector<cfloat> centre_;         // exp(+j pi k (N-1) / N): phase referred to the centre
+  std::vector<cfloat> in_, spectrum_;  // scratch
 };
 
 }  // namespace omni

@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "radar_io/signal/echo_decoder.hpp"
 #include "radar_io/core/radar_echo.hpp"
 #include "radar_io/core/types.hpp"
+#include "radar_io/signal/echo_decoder.hpp"
 
 namespace omni {
 
@@ -36,8 +36,8 @@ class RangeProcessor {
   RangeProcessor& operator=(RangeProcessor&&) noexcept;
 
   // Appends the profiles of every sweep of `echo` to `out`; bin_m follows the message's own
-  // t_sweep (radar_io/core/range_axis.hpp), bins up to params.max_range_m. A message that breaks the layout of docs/data-formats.md is
-  // counted (decoder().counts()) and adds nothing. Returns the number of profiles added.
+  // t_sweep (radar_io/core/range_axis.hpp), bins up to params.max_range_m. A message that breaks the layout of
+  // docs/data-formats.md is counted (decoder().counts()) and adds nothing. Returns the number of profiles added.
   int process(const RadarEcho& echo, std::vector<SweepProfile>& out);
 
   // The profile of sweep `sweep` of a message whose layout decoder() accepted, into a

@@ -4,8 +4,8 @@
 
 #include <memory>
 
-#include "radar_io/signal/range_processor.hpp"
 #include "radar_io/core/sweep_feed.hpp"
+#include "radar_io/signal/range_processor.hpp"
 #include "radar_io/usb/source.hpp"
 
 namespace omni {

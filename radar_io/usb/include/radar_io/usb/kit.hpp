@@ -20,12 +20,12 @@ namespace omni::usb {
 
 // One acquisition as received.
 struct Acquisition {
-  double start_stamp_s = 0.0;  // host clock (seconds since the Unix epoch) when it was started
+  double start_stamp_s = 0.0;          // host clock (seconds since the Unix epoch) when it was started
   std::vector<AssembledSweep> sweeps;  // complete sweeps in index order (gaps after glitches)
   SweepFrameStats frames;
-  bool timed_out = false;       // the stream stopped before every sweep was accounted for
-  bool interrupted = false;     // `stop` was raised: the acquisition was cut short
-  int malformed_packets = 0;    // bulk packets too short to hold their status bytes
+  bool timed_out = false;     // the stream stopped before every sweep was accounted for
+  bool interrupted = false;   // `stop` was raised: the acquisition was cut short
+  int malformed_packets = 0;  // bulk packets too short to hold their status bytes
   std::size_t trailing_bytes = 0;
 };
 

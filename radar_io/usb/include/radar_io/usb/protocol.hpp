@@ -26,9 +26,8 @@ inline constexpr std::size_t kStatusBytes = 2;        // FTDI modem status at ev
 inline constexpr std::size_t kTransferBytes = 65536;  // "USB transfer sizes 65536"
 
 // The udev rule that lets non-root users open the kit (doc, [read]).
-inline constexpr std::string_view kUdevRule =
-    R"(SUBSYSTEM=="usb", ATTRS{idVendor}=="0403", ATTRS{idProduct}=="6014", )"
-    R"(ATTRS{product}=="Omniradar-Radar Kit v3", MODE="0666")";
+inline constexpr std::string_view kUdevRule = R"(SUBSYSTEM=="usb", ATTRS{idVendor}=="0403", ATTRS{idProduct}=="6014", )"
+                                              R"(ATTRS{product}=="Omniradar-Radar Kit v3", MODE="0666")";
 
 // FTDI vendor requests (bmRequestType 0x40, wIndex 1 = interface A).
 inline constexpr std::uint8_t kFtdiRequestType = 0x40;
@@ -58,32 +57,31 @@ struct FtdiRequest {
 std::vector<FtdiRequest> ftdi_open_sequence();
 
 // Register addresses (doc table).
-inline constexpr std::uint32_t kRegAcquire = 0x2000000;     // (n << 8) | 1 starts n sweeps; 4 after a VCO upload
+inline constexpr std::uint32_t kRegAcquire = 0x2000000;  // (n << 8) | 1 starts n sweeps; 4 after a VCO upload
 inline constexpr std::uint32_t kRegSweepRate = 0x2000004;
 inline constexpr std::uint32_t kRegVcoLength = 0x2000008;
-inline constexpr std::uint32_t kRegVcoEnable = 0x200000C;   // bit 0 VTUNE1, bit 1 VTUNE2
-inline constexpr std::uint32_t kRegVcoTable = 0x2004000;    // + 4 i
+inline constexpr std::uint32_t kRegVcoEnable = 0x200000C;  // bit 0 VTUNE1, bit 1 VTUNE2
+inline constexpr std::uint32_t kRegVcoTable = 0x2004000;   // + 4 i
 inline constexpr std::uint32_t kRegSpiLegacy = 0x2008000;
-inline constexpr std::uint32_t kRegSpi = 0x2008020;         // SPI master of the RIC configuration
+inline constexpr std::uint32_t kRegSpi = 0x2008020;  // SPI master of the RIC configuration
 inline constexpr std::uint32_t kRegPllControl = 0x2008040;
 inline constexpr std::uint32_t kRegPllSelect = 0x2008044;
 inline constexpr std::uint32_t kRegPllValue = 0x2008048;
 inline constexpr std::uint32_t kRegControl = 0x2008050;
 inline constexpr std::uint32_t kRegStream = 0x2008060;
 inline constexpr std::uint32_t kRegFirmware = 0x2008070;
-inline constexpr std::uint32_t kVcoTableDone = 4;           // written to kRegAcquire after an upload
+inline constexpr std::uint32_t kVcoTableDone = 4;  // written to kRegAcquire after an upload
 
 // Bits of kRegControl (numbered from 0, as the doc numbers bit 0 of the PLL status).
 inline constexpr std::uint32_t kCtrlLed = 1u << 1;
 inline constexpr std::uint32_t kCtrlModuleEnable = 1u << 2;
-inline constexpr std::uint32_t kCtrlRadarReset = 1u << 3;     // active low: cleared = in reset
+inline constexpr std::uint32_t kCtrlRadarReset = 1u << 3;  // active low: cleared = in reset
 inline constexpr std::uint32_t kCtrlP0 = 1u << 4;
-inline constexpr std::uint32_t kCtrlRicBit2 = 1u << 5;        // copy of bit 2 of RIC config byte 0
+inline constexpr std::uint32_t kCtrlRicBit2 = 1u << 5;  // copy of bit 2 of RIC config byte 0
 inline constexpr std::uint32_t kCtrlAcqClockReset = 1u << 6;
 
 // SPI master register offsets from its base.
-inline constexpr std::uint32_t kSpiRead = 0x0, kSpiWrite = 0x4, kSpiStatus = 0x8, kSpiFrame = 0xC,
-                               kSpiEnd = 0x14;
+inline constexpr std::uint32_t kSpiRead = 0x0, kSpiWrite = 0x4, kSpiStatus = 0x8, kSpiFrame = 0xC, kSpiEnd = 0x14;
 inline constexpr std::uint32_t kSpiFrameOn = 0x400;
 inline constexpr std::uint32_t kSpiDone = 1u << 7, kSpiError = 1u << 8;
 

@@ -1,10 +1,10 @@
 #pragma once
 // The `usb[:SERIAL]` source: the RIC60A kit as a stream of pose-less RadarEcho messages
-// (docs/data-formats.md#radarecho-message), an EchoFeed (radar_io/core/sweep_feed.hpp). It opens and configures the kit, runs
-// acquisitions back to back, resynchronises after glitches and reconnects with backoff after a
-// cable pull. Poses are not its business: RadarEcho.stamp_s is the host clock (system_clock,
-// seconds since the Unix epoch) when the acquisition was started, as the thesis's node stamped
-// it; EchoSweepFeed decodes the messages and PosedSource attaches interpolated poses.
+// (docs/data-formats.md#radarecho-message), an EchoFeed (radar_io/core/sweep_feed.hpp). It opens and configures the
+// kit, runs acquisitions back to back, resynchronises after glitches and reconnects with backoff after a cable pull.
+// Poses are not its business: RadarEcho.stamp_s is the host clock (system_clock, seconds since the Unix epoch) when the
+// acquisition was started, as the thesis's node stamped it; EchoSweepFeed decodes the messages and PosedSource attaches
+// interpolated poses.
 
 #include <atomic>
 #include <condition_variable>
@@ -27,9 +27,9 @@
 namespace omni {
 
 struct UsbSourceStats {
-  bool connected = false;      // the kit is open and configured
-  long echoes = 0;             // messages delivered by next_echo()
-  long sweeps = 0;             // sweeps in those messages
+  bool connected = false;  // the kit is open and configured
+  long echoes = 0;         // messages delivered by next_echo()
+  long sweeps = 0;         // sweeps in those messages
   long acquisitions = 0;
   long corrupt_headers = 0;    // sweep headers without the token or with a bad length
   long resyncs = 0;            // headers found again after a corrupt one
@@ -40,9 +40,9 @@ struct UsbSourceStats {
   long reconnects = 0;         // the kit was opened again after a loss
   long failed_opens = 0;       // reconnection attempts that failed
   std::uint32_t firmware_version = 0;
-  std::string device;          // "bus 1 address 2 serial RDK00042"
-  std::string ric_readback;    // 38 hex digits the kit read back when last configured
-  std::string last_error;      // the last failure, as a sentence for the user
+  std::string device;        // "bus 1 address 2 serial RDK00042"
+  std::string ric_readback;  // 38 hex digits the kit read back when last configured
+  std::string last_error;    // the last failure, as a sentence for the user
 };
 
 // Receives one line per notable event (configured, glitch, lost, reconnecting). Must not throw.

@@ -67,7 +67,7 @@ class SweepAssembler {
   int n_sweeps_;
   std::size_t nominal_frame_bytes_;
   State state_ = State::Header;
-  int index_ = 0;                  // sweep expected next / being read
+  int index_ = 0;  // sweep expected next / being read
   std::size_t need_data_ = 0, need_discard_ = 0;
   std::vector<std::uint8_t> current_;
   int lost_index_ = 0;             // first sweep lost to a corrupt header

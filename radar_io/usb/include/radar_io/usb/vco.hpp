@@ -15,7 +15,7 @@ namespace omni::usb {
 
 inline constexpr int kDefaultVcoSamples = 4094;
 inline constexpr int kMaxVcoSamples = 4096;
-inline constexpr double kVcoFullScaleV = 3.0;   // DAC code 4095
+inline constexpr double kVcoFullScaleV = 3.0;  // DAC code 4095
 inline constexpr double kVcoVoltsPerCode = kVcoFullScaleV / 4095.0;
 
 // The default curve: 2047 samples rising linearly from 0 V to 3 V, then the same falling back.
