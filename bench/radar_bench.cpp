@@ -75,6 +75,16 @@ const std::vector<Figure>& figures() {
 int main(int argc, char** argv) {
   using omni::bench::figures;
   std::vector<std::string> wanted(argv + 1, argv + argc);
+  if (wanted.size() == 1 && (wanted[0] == "--version" || wanted[0] == "--help")) {
+    if (wanted[0] == "--version") {
+      std::printf("radar_bench %s\n", OMNI_VERSION);
+    } else {
+      std::printf("radar_bench [KEY...]: speed figures, one key=value per line; keys:");
+      for (const auto& f : figures()) std::printf(" %s", f.key.c_str());
+      std::printf("\n");
+    }
+    return 0;
+  }
   for (const std::string& key : wanted) {
     bool known = false;
     for (const auto& f : figures()) known = known || f.key == key;

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,29 @@ TEST_F(ServerCli, BadUsageExitsTwoAndWritesNothing) {
 TEST_F(ServerCli, HelpAndVersion) {
   EXPECT_EQ(run_server("--help"), 0);
   EXPECT_EQ(run_server("--version"), 0);
+}
+
+// What a command prints on standard output, and its exit status.
+std::pair<std::string, int> output_of(const std::string& cmd) {
+  std::string out;
+  FILE* pipe = popen((cmd + " 2>/dev/null").c_str(), "r");
+  if (pipe == nullptr) return {"", -1};
+  char buf[256];
+  while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
+  const int status = pclose(pipe);
+  return {out, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+TEST(Programs, EveryProgramPrintsItsNameAndVersion) {
+  const std::string bin = std::string(OMNI_BINARY_DIR);
+  for (const std::string program :
+       {"octo_server/apps/octo_server", "octo_server/apps/radar_emulator", "octo_server/apps/radar_plot",
+        "octo_server/apps/radar_calibrate", "bench/radar_bench"}) {
+    const auto [out, rc] = output_of(bin + "/" + program + " --version");
+    EXPECT_EQ(rc, 0) << program;
+    const std::string name = fs::path(program).filename().string();
+    EXPECT_EQ(out.rfind(name + " " + OMNI_VERSION, 0), 0u) << program << " printed '" << out << "'";
+  }
 }
 
 TEST_F(ServerCli, BadSceneNamesTheKey) {
