@@ -151,27 +151,15 @@ ObjectQuality wall_object(std::size_t index, const TruthObject& o, const SliceGr
   return q;
 }
 
-const char* kind_name(ObjectKind kind) {
-  switch (kind) {
-    case ObjectKind::Cylinder:
-      return "cylinder";
-    case ObjectKind::Bar:
-      return "bar";
-    case ObjectKind::Wall:
-      return "wall";
-    case ObjectKind::Point:
-      return "point";
-  }
-  return "unknown";
-}
-
 }  // namespace
 
 nlohmann::json Quality::to_json() const {
   nlohmann::json objs = nlohmann::json::array();
   for (const ObjectQuality& o : objects) {
-    nlohmann::json j = {
-        {"name", o.name}, {"kind", kind_name(o.kind)}, {"found", o.found}, {"position_error_m", o.position_error_m}};
+    nlohmann::json j = {{"name", o.name},
+                        {"kind", std::string(object_kind_name(o.kind))},
+                        {"found", o.found},
+                        {"position_error_m", o.position_error_m}};
     if (o.kind == ObjectKind::Wall) j["wall_recall"] = o.wall_recall;
     objs.push_back(std::move(j));
   }

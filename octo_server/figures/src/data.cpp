@@ -48,25 +48,11 @@ std::vector<T> from_le_bytes(const json::binary_t& bytes, const std::string& whe
   return out;
 }
 
-const char* kind_name(ObjectKind kind) {
-  switch (kind) {
-    case ObjectKind::Cylinder:
-      return "cylinder";
-    case ObjectKind::Bar:
-      return "bar";
-    case ObjectKind::Wall:
-      return "wall";
-    case ObjectKind::Point:
-      return "point";
-  }
-  return "point";
-}
-
 json truth_to_json(const std::vector<TruthObject>& objects) {
   json arr = json::array();
   for (const TruthObject& o : objects) {
     arr.push_back({{"name", o.name},
-                   {"kind", kind_name(o.kind)},
+                   {"kind", std::string(object_kind_name(o.kind))},
                    {"material", o.material},
                    {"center", {o.center_xy.x(), o.center_xy.y()}},
                    {"radius_m", o.radius_m},
@@ -112,10 +98,8 @@ class Reader {
 };
 
 ObjectKind parse_kind(const std::string& s, const std::string& where) {
-  if (s == "cylinder") return ObjectKind::Cylinder;
-  if (s == "bar") return ObjectKind::Bar;
-  if (s == "wall") return ObjectKind::Wall;
-  if (s == "point") return ObjectKind::Point;
+  for (const auto& [name, kind] : kObjectKinds)
+    if (s == name) return kind;
   throw FigureDataError(where + ": unknown kind '" + s + "'");
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 // What a simulated scene really holds, for quality figures. Plain values, no I/O.
 
+#include <array>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "radar_io/core/types.hpp"
@@ -9,6 +12,21 @@
 namespace omni {
 
 enum class ObjectKind { Cylinder, Bar, Wall, Point };
+
+// Every kind with its name in reports and figure data, written once.
+inline constexpr std::array<std::pair<std::string_view, ObjectKind>, 4> kObjectKinds{{
+    {"cylinder", ObjectKind::Cylinder},
+    {"bar", ObjectKind::Bar},
+    {"wall", ObjectKind::Wall},
+    {"point", ObjectKind::Point},
+}};
+
+// The name of `kind` in kObjectKinds.
+constexpr std::string_view object_kind_name(ObjectKind kind) {
+  for (const auto& [name, k] : kObjectKinds)
+    if (k == kind) return name;
+  return "unknown";
+}
 
 // One scene object as a vertical extrusion in the world (map) frame.
 struct TruthObject {
