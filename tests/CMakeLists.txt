@@ -6,11 +6,11 @@
 # programs as processes; tests/support/ holds the shared helpers; tests/data/ the fixtures.
 include(GoogleTest)
 
-# radar_add_test(NAME SOURCES... LIBS libs... [LAUNCHER prog] [PROGRAMS targets...]): one GoogleTest
-# binary registered with CTest; LAUNCHER runs it (listing and every test) through a wrapper such as
-# umockdev-wrapper; PROGRAMS are built first because the tests run them.
+# radar_add_test(NAME SOURCES... LIBS libs... [LAUNCHER prog] [PROGRAMS targets...] [LABELS labels...]): one
+# GoogleTest binary registered with CTest; LAUNCHER runs it (listing and every test) through a wrapper such as
+# umockdev-wrapper; PROGRAMS are built first because the tests run them; LABELS go on every test (ctest -L).
 function(radar_add_test name)
-  cmake_parse_arguments(T "" "LAUNCHER" "SOURCES;LIBS;PROGRAMS" ${ARGN})
+  cmake_parse_arguments(T "" "LAUNCHER" "SOURCES;LIBS;PROGRAMS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,7 +23,12 @@ function(radar_add_test name)
   if(T_PROGRAMS)
     add_dependencies(${name} ${T_PROGRAMS})
   endif()
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(T_LABELS)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS "${T_LABELS}")
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 find_package(PkgConfig REQUIRED)
@@ -110,7 +115,9 @@ radar_add_test(test_octo_figures_with_sources  # the figures of mapped scenes, c
   LIBS octo_figures octo_run PNG::PNG)
 radar_add_test(test_octo_live
   SOURCES octo_server/live/test_live.cpp octo_server/live/test_live_persist.cpp octo_server/live/test_live_http.cpp
-  LIBS octo_live PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+          octo_server/live/test_live_viewer.cpp
+  LIBS octo_live PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG)
+radar_add_test(test_octo_viewer SOURCES octo_server/viewer/test_viewer.cpp LIBS octo_viewer octo_export PNG::PNG)
 
 # e2e: the programs as processes
 radar_add_test(test_e2e
@@ -123,6 +130,15 @@ radar_add_test(test_e2e_usb  # octo_server on the emulated kit, in process and a
   LIBS octo_run PkgConfig::UMOCKDEV nlohmann_json::nlohmann_json
   LAUNCHER ${UMOCKDEV_WRAPPER}
   PROGRAMS octo_server)
+
+# The viewer in Debian's chromium, headless (label "browser"): tests/browser/viewer_check.mjs drives it with
+# puppeteer-core from octo_server/viewer/node_modules (scripts/setup: npm ci).
+radar_add_test(test_e2e_browser
+  SOURCES e2e/test_viewer_browser.cpp
+  LIBS octo_run PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG
+  PROGRAMS octo_server radar_emulator
+  LABELS browser)
+target_compile_definitions(test_e2e_browser PRIVATE NODE_EXECUTABLE="${NODE_EXECUTABLE}")
 
 # The soak: the same sources built with AddressSanitizer (the *_asan library copies), about a
 # minute of faults over loopback; label "soak" (ctest -L soak runs it alone, -LE soak skips it).

@@ -8,11 +8,53 @@
 #include "octo_server/figures/plots.hpp"
 #include "octo_server/figures/recorder.hpp"
 #include "octo_server/run/offline_run.hpp"
+#include "octo_server/viewer/standalone.hpp"
 
 namespace omni::app {
 namespace {
 
-// Writes the prefix's files, the lidar comparison and the figures; returns the exit status.
+// The report's figures the status panel of PREFIX.html shows.
+nlohmann::json page_summary(const nlohmann::json& report) {
+  nlohmann::json s = nlohmann::json::object();
+  if (!report.is_object()) return s;
+  for (const char* key : {"source", "error", "interrupted", "quality", "map", "timing"})
+    if (report.contains(key)) s[key] = report[key];
+  if (report.contains("counts")) {
+    nlohmann::json counts = nlohmann::json::object();
+    for (const char* key : {"frames", "detections", "mapped", "voxel_updates", "free_space_updates"})
+      if (report["counts"].contains(key)) counts[key] = report["counts"][key];
+    s["counts"] = counts;
+  }
+  return s;
+}
+
+// PREFIX.html (octo_server/viewer/standalone.hpp), after every other file: it embeds the figures.
+// Not part of the all-or-nothing save set: a view for people, written atomically on its own, so a
+// failure here never withholds the map. Returns the exit status.
+int write_viewer_page(const Invocation& run, const RunResult& result, bool with_figures) {
+  const std::string& prefix = run.config.out_prefix;
+  StandaloneView view;
+  view.title = std::filesystem::path(prefix).filename().string();
+  view.map = run.map.get();
+  view.slice = &result.slice;
+  view.path = &result.path;
+  view.truth = run.source->truth();
+  view.summary = page_summary(result.report);
+  if (with_figures)
+    for (const char* suffix : {"_map.png", "_energy.png", "_doppler.png", "_doa.png"})
+      view.figures.push_back(prefix + suffix);
+  if (result.lidar) view.figures.push_back(prefix + "_overlay.png");
+  try {
+    write_standalone_html(view, prefix + ".html");
+  } catch (const std::exception& e) {
+    spdlog::error("{}.html: {}", prefix, e.what());
+    return 1;
+  }
+  spdlog::info("wrote {}.html (the map in a browser, no server needed)", prefix);
+  return 0;
+}
+
+// Writes the prefix's files, the lidar comparison, the figures and the viewer page; returns the exit status.
 int write_outputs(const Invocation& run, RunResult& result, FigureRecorder* recorder) {
   const AppConfig& config = run.config;
   const RadarMap& map = *run.map;
@@ -37,6 +79,7 @@ int write_outputs(const Invocation& run, RunResult& result, FigureRecorder* reco
       status = 1;
     }
   }
+  bool figures_written = false;
   if (recorder) {
     try {
       FigureData figure_data = recorder->finish(result.slice, map, run.source->truth());
@@ -44,6 +87,7 @@ int write_outputs(const Invocation& run, RunResult& result, FigureRecorder* reco
       // palette image export_lidar_comparison wrote).
       if (result.lidar) figure_data.lidar = result.lidar->lidar;
       save_run_figures(figure_data, config.out_prefix, run.gnuplot);
+      figures_written = true;
       spdlog::info("wrote {}_figdata.cbor _energy.png _doppler.png _doa.png _map.png{}", config.out_prefix,
                    result.lidar ? " _overlay.png" : "");
     } catch (const std::exception& e) {
@@ -51,6 +95,7 @@ int write_outputs(const Invocation& run, RunResult& result, FigureRecorder* reco
       status = 1;
     }
   }
+  if (write_viewer_page(run, result, figures_written) != 0) status = 1;
   if (result.quality) {
     const auto& q = *result.quality;
     spdlog::info("quality: precision {:.3f} recall {:.3f} f1 {:.3f} chamfer {:.3f} m", q.precision, q.recall, q.f1,

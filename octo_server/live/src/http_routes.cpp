@@ -7,6 +7,8 @@
 #include "octo_server/export/exports.hpp"
 #include "octo_server/live/status.hpp"
 #include "octo_server/map/slice.hpp"
+#include "octo_server/viewer/map_views.hpp"
+#include "octo_server/viewer/page.hpp"
 
 namespace omni {
 namespace {
@@ -64,6 +66,10 @@ LiveRoutes::LiveRoutes(LiveMapper& mapper, LiveMap& map, MapSaver& saver, const 
     : mapper_(mapper), map_(map), saver_(saver), options_(options) {}
 
 HttpReply LiveRoutes::status(const HttpRequest&) {
+  return json_reply(200, status_json());
+}
+
+nlohmann::json LiveRoutes::status_json() {
   MapFacts facts = map_.read([](const RadarMap& m) {
     MapFacts f;
     f.resolution_m = m.tree().getResolution();
@@ -77,7 +83,9 @@ HttpReply LiveRoutes::status(const HttpRequest&) {
   facts.snapshots = map_.snapshot_counts();
   facts.bodies_made = exports_.made();
   facts.bodies_reused = exports_.reused();
-  return json_reply(200, live_status_json(mapper_.source().describe(), mapper_.status(), saver_.status(), facts));
+  nlohmann::json j = live_status_json(mapper_.source().describe(), mapper_.status(), saver_.status(), facts);
+  j["events"] = events_.stats();
+  return j;
 }
 
 HttpReply LiveRoutes::map_file(const HttpRequest&, MapFile file) {
@@ -171,6 +179,54 @@ HttpReply LiveRoutes::clear_bbox(const HttpRequest& r) {
   if ((lo.array() > hi.array()).any()) throw HttpError(400, "'min' must be <= 'max' on every axis");
   const std::size_t n = map_.write([&](RadarMap& m) { return m.clear_box(lo, hi); });
   return json_reply(200, {{"cleared_voxels", n}});
+}
+
+HttpReply LiveRoutes::page(const HttpRequest&) {
+  static const std::string kPage = viewer_page(nullptr);
+  HttpReply reply{200, "text/html; charset=utf-8", kPage, {}};
+  reply.headers["Cache-Control"] = "no-cache";
+  return reply;
+}
+
+std::shared_ptr<const HttpReply> LiveRoutes::view_body(ViewBody& cache,
+                                                       const std::function<HttpReply(const MapSnapshot&)>& make) {
+  const MapSnapshot snap = map_.shared_snapshot();
+  std::lock_guard lock(cache.mutex);
+  if (!cache.reply || cache.version != snap.version) {
+    HttpReply reply = make(snap);
+    reply.headers["X-Map-Version"] = std::to_string(snap.version);
+    reply.headers["Cache-Control"] = "no-store";
+    cache.reply = std::make_shared<const HttpReply>(std::move(reply));
+    cache.version = snap.version;
+  }
+  return cache.reply;
+}
+
+HttpReply LiveRoutes::slice_png(const HttpRequest&) {
+  return *view_body(slice_png_, [&](const MapSnapshot& snap) {
+    const SliceGrid grid = make_slice(snap.map->tree(), options_.slice_z_min_m, options_.slice_z_max_m);
+    HttpReply reply = bytes_reply(slice_png_bytes(grid), "image/png");
+    reply.headers["X-Slice-Origin-X-M"] = nlohmann::json(grid.origin_x_m).dump();
+    reply.headers["X-Slice-Origin-Y-M"] = nlohmann::json(grid.origin_y_m).dump();
+    reply.headers["X-Slice-Resolution-M"] = nlohmann::json(grid.resolution_m).dump();
+    return reply;
+  });
+}
+
+HttpReply LiveRoutes::voxels(const HttpRequest&) {
+  return *view_body(voxels_, [&](const MapSnapshot& snap) {
+    HttpReply reply = bytes_reply(voxel_bytes(*snap.map), "application/octet-stream");
+    reply.headers["X-Voxel-Size-M"] = nlohmann::json(snap.map->tree().getResolution()).dump();
+    reply.headers["X-Voxel-Count"] = std::to_string(reply.body.size() / (kVoxelFloats * sizeof(float)));
+    reply.headers["X-Voxel-Fields"] = "x_m y_m z_m intensity (float32 little-endian)";
+    return reply;
+  });
+}
+
+HttpReply LiveRoutes::path(const HttpRequest&) {
+  HttpReply reply = json_reply(200, mapper_.path().to_json());
+  reply.headers["Cache-Control"] = "no-store";
+  return reply;
 }
 
 }  // namespace omni

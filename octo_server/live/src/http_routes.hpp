@@ -2,13 +2,17 @@
 // The handlers behind the live HTTP API (octo_server/live/http.hpp), free of the HTTP library: each takes the
 // request's query parameters and body and returns the reply, or throws HttpError (4xx).
 
+#include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "export_cache.hpp"
+#include "octo_server/live/event_hub.hpp"
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
@@ -55,12 +59,37 @@ class LiveRoutes {
   // Body {"min": [x, y, z], "max": [x, y, z]}.
   HttpReply clear_bbox(const HttpRequest& r);
 
+  // The viewer page (octo_server/viewer/page.hpp), made once.
+  HttpReply page(const HttpRequest& r);
+  // The slice as a greyscale PNG; headers X-Map-Version, X-Slice-Origin-X-M, X-Slice-Origin-Y-M
+  // (world xy of the image's lower-left corner) and X-Slice-Resolution-M. Made once per map version.
+  HttpReply slice_png(const HttpRequest& r);
+  // The occupied voxels (octo_server/viewer/map_views.hpp: x, y, z, intensity as little-endian
+  // float32 each); headers X-Map-Version, X-Voxel-Size-M, X-Voxel-Count. Made once per map version.
+  HttpReply voxels(const HttpRequest& r);
+  // The robot's path (PosePath::to_json).
+  HttpReply path(const HttpRequest& r);
+  // The status body (GET /status) as JSON, for the event stream too.
+  nlohmann::json status_json();
+  unsigned long map_version() const { return map_.version(); }
+  // The server-sent event clients of GET /events.
+  EventHub& events() { return events_; }
+
  private:
   LiveMapper& mapper_;
   LiveMap& map_;
   MapSaver& saver_;
   MapOptions options_;
   ExportCache exports_;
+  // A viewer body with its headers, made once per map version.
+  struct ViewBody {
+    std::mutex mutex;
+    std::shared_ptr<const HttpReply> reply;
+    unsigned long version = 0;
+  };
+  std::shared_ptr<const HttpReply> view_body(ViewBody& cache, const std::function<HttpReply(const MapSnapshot&)>& make);
+  ViewBody slice_png_, voxels_;
+  EventHub events_;
 };
 
 }  // namespace omni

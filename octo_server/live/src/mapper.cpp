@@ -120,6 +120,10 @@ void LiveMapper::map_loop() {
     latency_.add(std::chrono::duration<double>(now - item->arrival).count());
     processed_.fetch_add(1);
     processed_rate_.add(now);
+    {
+      std::lock_guard path_lock(path_mutex_);
+      path_.add(item->frame.stamp_s, item->frame.T_world_base);
+    }
     const PipelineStats s = pipeline_.stats();
     std::lock_guard lock(mutex_);
     stats_ = s;
@@ -138,6 +142,11 @@ void LiveMapper::map_loop() {
 bool LiveMapper::wait_done(double timeout_s) const {
   std::unique_lock lock(mutex_);
   return done_cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return mapping_done_; });
+}
+
+PosePath LiveMapper::path() const {
+  std::lock_guard lock(path_mutex_);
+  return path_;
 }
 
 PipelineStats LiveMapper::pipeline_stats() const {

@@ -48,6 +48,7 @@ RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, co
       std::this_thread::sleep_until(due);
     }
     pipeline.process(*frame);
+    result.path.add(frame->stamp_s, frame->T_world_base);
     if (controls.progress)
       controls.progress->update(source.progress(), source.data_seconds(), elapsed_s(), pipeline.stats().mapped);
   }

@@ -17,6 +17,7 @@
 #include "octo_server/live/meters.hpp"
 #include "octo_server/live/queue.hpp"
 #include "octo_server/pipeline/pipeline.hpp"
+#include "octo_server/viewer/pose_path.hpp"
 #include "radar_io/core/live_source.hpp"
 #include "radar_io/core/source.hpp"
 
@@ -72,6 +73,8 @@ class LiveMapper {
   const Source& source() const { return source_; }
   // Clears the latency window (after POST /reset, say).
   void clear_latency() { latency_.clear(); }
+  // The base poses of the frames mapped so far (thinned and bounded: octo_server/viewer/pose_path.hpp).
+  PosePath path() const;
 
  private:
   void read_loop();
@@ -100,6 +103,8 @@ class LiveMapper {
   double last_stamp_s_ = 0.0;
   long mapping_errors_ = 0;
   std::string mapping_error_;
+  mutable std::mutex path_mutex_;
+  PosePath path_;  // guarded by path_mutex_
 
   std::thread reader_, mapper_;
   bool started_ = false, stopped_ = false;

@@ -15,6 +15,7 @@
 #include "octo_server/map/slice.hpp"
 #include "octo_server/pipeline/pipeline.hpp"
 #include "octo_server/run/progress.hpp"
+#include "octo_server/viewer/pose_path.hpp"
 #include "radar_io/core/source.hpp"
 
 namespace omni {
@@ -32,6 +33,7 @@ struct RunResult {
   std::optional<Quality> quality;
   std::optional<LidarComparison> lidar;  // when the source has a lidar map (a bag's /map)
   nlohmann::json report;
+  PosePath path;  // the base poses of the frames fed to the pipeline (for PREFIX.html)
   bool interrupted = false;
 };
 

@@ -1,0 +1,106 @@
+// The 3D view: the occupied voxels as instanced cubes coloured by height, the robot's path as a
+// line, a metre grid on z = 0, orbit controls (three.js, bundled at build time).
+import * as THREE from 'three';
+import {OrbitControls} from 'three/addons/controls/OrbitControls.js';
+
+export class VoxelView {
+  constructor(canvas, note) {
+    this.canvas = canvas;
+    this.note = note;
+    this.frames = 0;
+    this.count = 0;
+    // preserveDrawingBuffer: the frame stays readable after it is shown (screenshots, tests).
+    this.renderer = new THREE.WebGLRenderer({canvas, antialias: true, preserveDrawingBuffer: true});
+    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    this.renderer.setSize(canvas.clientWidth || canvas.width, canvas.clientHeight || canvas.height, false);
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0x20262b);
+    this.camera = new THREE.PerspectiveCamera(50, (canvas.clientWidth || 4) / (canvas.clientHeight || 3), 0.05, 2000);
+    this.camera.up.set(0, 0, 1);  // the map's z is up
+    this.camera.position.set(-6, -8, 7);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.addEventListener('change', () => this.render());
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x444444, 2.0));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.5);
+    sun.position.set(3, -5, 10);
+    this.scene.add(sun);
+    const grid = new THREE.GridHelper(40, 40, 0x555555, 0x3a3a3a);
+    grid.rotation.x = Math.PI / 2;  // into the xy plane
+    this.scene.add(grid);
+    this.scene.add(new THREE.AxesHelper(1));
+    this.mesh = null;
+    this.pathLine = null;
+    this.framed = false;
+    this.render();
+  }
+
+  // voxels: Float32Array of [x, y, z, intensity] per voxel; size_m: the edge of one voxel.
+  setVoxels(voxels, size_m) {
+    const n = Math.floor(voxels.length / 4);
+    if (!this.mesh || this.mesh.instanceMatrix.count < n || this.size_m !== size_m) {
+      if (this.mesh) {
+        this.scene.remove(this.mesh);
+        this.mesh.geometry.dispose();
+        this.mesh.material.dispose();
+        this.mesh.dispose();
+      }
+      const capacity = Math.max(1024, 2 ** Math.ceil(Math.log2(Math.max(n, 1))));
+      const geometry = new THREE.BoxGeometry(size_m * 0.92, size_m * 0.92, size_m * 0.92);
+      this.mesh = new THREE.InstancedMesh(geometry, new THREE.MeshLambertMaterial(), capacity);
+      this.mesh.frustumCulled = false;
+      this.size_m = size_m;
+      this.scene.add(this.mesh);
+    }
+    let zMin = Infinity, zMax = -Infinity;
+    for (let i = 0; i < n; i++) {
+      zMin = Math.min(zMin, voxels[4 * i + 2]);
+      zMax = Math.max(zMax, voxels[4 * i + 2]);
+    }
+    const span = zMax > zMin ? zMax - zMin : 1;
+    const m = new THREE.Matrix4(), colour = new THREE.Color();
+    for (let i = 0; i < n; i++) {
+      m.makeTranslation(voxels[4 * i], voxels[4 * i + 1], voxels[4 * i + 2]);
+      this.mesh.setMatrixAt(i, m);
+      colour.setHSL(0.66 * (1 - (voxels[4 * i + 2] - zMin) / span), 0.85, 0.5);  // blue low .. red high
+      this.mesh.setColorAt(i, colour);
+    }
+    this.mesh.count = n;
+    this.mesh.instanceMatrix.needsUpdate = true;
+    if (this.mesh.instanceColor) this.mesh.instanceColor.needsUpdate = true;
+    this.count = n;
+    if (this.note) this.note.textContent = n ? `${n} occupied voxels, z ${zMin.toFixed(2)} .. ${zMax.toFixed(2)} m` : 'no occupied voxels yet';
+    if (!this.framed && n) this.frame(voxels, n);
+    this.render();
+  }
+
+  // poses: [[stamp_s, x, y, z, yaw], ...]
+  setPath(poses) {
+    if (this.pathLine) {
+      this.scene.remove(this.pathLine);
+      this.pathLine.geometry.dispose();
+    }
+    const points = poses.map((p) => new THREE.Vector3(p[1], p[2], p[3]));
+    if (points.length >= 2) {
+      this.pathLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points),
+                                     new THREE.LineBasicMaterial({color: 0xff7f0e}));
+      this.scene.add(this.pathLine);
+    }
+    this.render();
+  }
+
+  // Points the camera at the voxels' centre once.
+  frame(voxels, n) {
+    const box = new THREE.Box3();
+    for (let i = 0; i < n; i++) box.expandByPoint(new THREE.Vector3(voxels[4 * i], voxels[4 * i + 1], voxels[4 * i + 2]));
+    const centre = box.getCenter(new THREE.Vector3()), size = box.getSize(new THREE.Vector3()).length();
+    this.controls.target.copy(centre);
+    this.camera.position.copy(centre).add(new THREE.Vector3(-0.5, -0.8, 0.6).multiplyScalar(Math.max(size, 2)));
+    this.controls.update();
+    this.framed = true;
+  }
+
+  render() {
+    this.renderer.render(this.scene, this.camera);
+    this.frames++;
+  }
+}
