@@ -53,6 +53,9 @@ try {
     watch(page, 'live');
     page.on('dialog', (d) => d.accept());
     await page.goto(job.live_url, {waitUntil: 'load'});
+    // Subscribed and greeted: the test starts the radar now, so the page sees the map grow.
+    await page.waitForFunction(() => window.omniViewer && window.omniViewer.statusEvents > 0, {timeout: 120000});
+    console.log('page ready');
     // Until the source ended, everything is mapped and the views show the final version.
     await page.waitForFunction(() => {
       const v = window.omniViewer, s = v && v.lastStatus;

@@ -18,6 +18,7 @@
 
 #include "octo_server/config/loader.hpp"
 #include "octo_server/run/source_factory.hpp"
+#include "radar_io/link/socket.hpp"
 #include "support/process_helper.hpp"
 
 // Last: httplib.h pulls in <resolv.h>, whose _res macro breaks Eigen headers included after it.
@@ -71,14 +72,15 @@ int dark_pixels_near(const Rgb& img, std::pair<double, double> at, double radius
   return n;
 }
 
-// Pixels of the 3D view coloured like voxels (saturated blue to red, not the grey grid or background).
+// Pixels of the 3D view coloured like voxels: saturated (blue to red by height), where the background,
+// the grid and the path are grey or white (voxel_view.js).
 int voxel_pixels(const Rgb& img) {
   int n = 0;
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       const unsigned char* p = img.at(x, y);
       const int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
-      if (hi - lo > 80 && !(p[0] > 200 && p[1] > 90 && p[2] < 60)) ++n;  // not the orange path
+      if (hi - lo > 80) ++n;
     }
   return n;
 }
@@ -98,8 +100,9 @@ class ViewerBrowser : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "chromium");
   }
+  // The screenshots stay for a look when the test failed or OMNI_KEEP_SCREENSHOTS is set.
   void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
+    if (!HasFailure() && !std::getenv("OMNI_KEEP_SCREENSHOTS")) fs::remove_all(dir_);
   }
   std::string log(const char* name) const { return (dir_ / name).string(); }
   fs::path dir_;
@@ -122,12 +125,16 @@ TEST_F(ViewerBrowser, LivePageAndOfflineHtmlShowTheMap) {
   ASSERT_EQ(run.wait(300), 0) << run.log();
   ASSERT_TRUE(fs::exists(offline + ".html")) << run.log();
 
-  test::ChildProcess emulator({kBin + "radar_emulator", "--config", kConfig, "--listen", "127.0.0.1:0", "--speed", "4"},
-                              log("emulator.log"));
-  const auto radar_port = emulator.wait_for_log(R"(listening on 127\.0\.0\.1:(\d+))", 60);
-  ASSERT_TRUE(radar_port) << emulator.log();
-  test::ChildProcess server({kBin + "octo_server", "--config", kConfig, "--source", "tcp:127.0.0.1:" + *radar_port,
-                             "--http", "127.0.0.1:0", "--out", (dir_ / "live").string()},
+  // The server first, on a radar port nobody listens on yet (its tcp: source retries): the
+  // emulator starts streaming only once the page is open, so the page sees the map grow.
+  std::uint16_t radar_port = 0;
+  {
+    net::Socket probe = net::listen_tcp(net::parse_endpoint("127.0.0.1:0"));
+    radar_port = net::local_port(probe);
+  }
+  const std::string radar = "127.0.0.1:" + std::to_string(radar_port);
+  test::ChildProcess server({kBin + "octo_server", "--config", kConfig, "--source", "tcp:" + radar, "--http",
+                             "127.0.0.1:0", "--out", (dir_ / "live").string()},
                             log("server.log"));
   const auto http_port = server.wait_for_log(R"(listening on http://127\.0\.0\.1:(\d+))", 60);
   ASSERT_TRUE(http_port) << server.log();
@@ -150,6 +157,9 @@ TEST_F(ViewerBrowser, LivePageAndOfflineHtmlShowTheMap) {
       {"/usr/bin/setsid", NODE_EXECUTABLE, kRoot + "/tests/browser/viewer_check.mjs", (dir_ / "job.json").string()},
       log("node.log"));
   GroupKiller killer{node.pid()};
+  ASSERT_TRUE(node.wait_for_log("(page ready)", 180)) << node.log();
+  test::ChildProcess emulator({kBin + "radar_emulator", "--config", kConfig, "--listen", radar, "--speed", "4"},
+                              log("emulator.log"));
   const int node_rc = node.wait(600);
   std::ifstream result_file(dir_ / "result.json");
   ASSERT_TRUE(result_file) << node.log();

@@ -1,5 +1,5 @@
-// The 3D view: the occupied voxels as instanced cubes coloured by height, the robot's path as a
-// line, a metre grid on z = 0, orbit controls (three.js, bundled at build time).
+// The 3D view: the occupied voxels as instanced cubes coloured by height (the only saturated
+// colours: the path is a white line, the metre grid on z = 0 grey), orbit controls (three.js, bundled at build time).
 import * as THREE from 'three';
 import {OrbitControls} from 'three/addons/controls/OrbitControls.js';
 
@@ -24,10 +24,9 @@ export class VoxelView {
     const sun = new THREE.DirectionalLight(0xffffff, 1.5);
     sun.position.set(3, -5, 10);
     this.scene.add(sun);
-    const grid = new THREE.GridHelper(40, 40, 0x555555, 0x3a3a3a);
+    const grid = new THREE.GridHelper(40, 40, 0x7a7a7a, 0x4a5257);
     grid.rotation.x = Math.PI / 2;  // into the xy plane
     this.scene.add(grid);
-    this.scene.add(new THREE.AxesHelper(1));
     this.mesh = null;
     this.pathLine = null;
     this.framed = false;
@@ -82,7 +81,7 @@ export class VoxelView {
     const points = poses.map((p) => new THREE.Vector3(p[1], p[2], p[3]));
     if (points.length >= 2) {
       this.pathLine = new THREE.Line(new THREE.BufferGeometry().setFromPoints(points),
-                                     new THREE.LineBasicMaterial({color: 0xff7f0e}));
+                                     new THREE.LineBasicMaterial({color: 0xf0f0f0}));
       this.scene.add(this.pathLine);
     }
     this.render();

@@ -176,7 +176,7 @@ TEST(ViewerPage, InlinesScriptAndStyleAndNothingElse) {
   EXPECT_GT(page.size(), viewer_asset("viewer.js").size());
   EXPECT_TRUE(embedded_of(page).is_null());
   // Nothing is loaded from elsewhere: no external script, style sheet or image.
-  for (const char* ref : {"src=\"http", "href=\"http", "src=\"//", "<link "})
+  for (const char* ref : {"src=\"http", "href=\"http", "src=\"//", "href=\"//", "stylesheet"})
     EXPECT_EQ(page.find(ref), std::string::npos) << ref;
   // Exactly the page's own two scripts close.
   std::size_t closes = 0;
