@@ -122,7 +122,7 @@ radar_add_test(test_octo_viewer SOURCES octo_server/viewer/test_viewer.cpp LIBS 
 # e2e: the programs as processes
 radar_add_test(test_e2e
   SOURCES e2e/test_server_cli.cpp e2e/test_figures_cli.cpp e2e/test_bag_mapping.cpp
-          e2e/test_live_e2e.cpp e2e/test_calibrate.cpp support/bag_test_support.cpp
+          e2e/test_live_e2e.cpp e2e/test_calibrate.cpp e2e/test_viewer_cli.cpp support/bag_test_support.cpp
   LIBS octo_run octo_figures PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG yaml-cpp
   PROGRAMS octo_server radar_plot radar_emulator radar_calibrate radar_bench)
 radar_add_test(test_e2e_usb  # octo_server on the emulated kit, in process and as a command
