@@ -110,6 +110,7 @@ radar_add_test(test_octo_figures_with_sources  # the figures of mapped scenes, c
   LIBS octo_figures octo_run PNG::PNG)
 radar_add_test(test_octo_live
   SOURCES octo_server/live/test_live.cpp octo_server/live/test_live_persist.cpp octo_server/live/test_live_http.cpp
+          octo_server/live/test_live_access.cpp octo_server/live/test_live_limits.cpp
   LIBS octo_live PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 
 # e2e: the programs as processes
@@ -139,3 +140,9 @@ if(RADAR_SOAK)
   gtest_discover_tests(test_live_soak WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS soak TIMEOUT 900 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
 endif()
+
+# The live server under load (bench/http_load.cpp), briefly: 50 clients while a 10x stream maps;
+# every answer complete and valid and the stream mapped to its end (label "load"). Its rates and
+# latencies are figures, printed, never checked: `radar_http_load` alone runs the full 60 s.
+add_test(NAME http_load_check COMMAND radar_http_load --clients 50 --seconds 4 --check)
+set_tests_properties(http_load_check PROPERTIES LABELS load TIMEOUT 900)

@@ -3,6 +3,7 @@
 
 #include <spdlog/spdlog.h>
 #include <csignal>
+#include <cstdio>
 
 #include "command.hpp"
 #include "octo_server/live/run.hpp"
@@ -26,6 +27,14 @@ int run_live_command(Invocation& run) {
   live.progress = run.progress;
   live.info = [](const std::string& line) { spdlog::info("{}", line); };
   live.warn = [](const std::string& line) { spdlog::warn("{}", line); };
+  // Straight to stderr, once: not through the logger, whose sinks may be files.
+  live.announce_token = [](const std::string& token) {
+    std::fprintf(stderr,
+                 "octo_server: --http listens beyond loopback: POST /save, /reset, /clear_bbox need this token "
+                 "(Authorization: Bearer TOKEN, or ?token=): %s\n",
+                 token.c_str());
+    std::fflush(stderr);
+  };
   std::signal(SIGPIPE, SIG_IGN);
   int status = 0;
   try {

@@ -2,6 +2,8 @@
 add_library(octo_live
   src/export_cache.cpp
   src/http.cpp
+  src/http_access.cpp
+  src/http_server.cpp
   src/http_routes.cpp
   src/map.cpp
   src/mapper.cpp

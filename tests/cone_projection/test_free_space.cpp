@@ -149,6 +149,7 @@ TEST(FreeSpace, Side2dFreesOnlyTheMountedSide) {
   const auto all = free_space_misses(s, T, std::vector<bool>(kBins, false), 1.0);
   const auto left = free_space_misses(s, T, std::vector<bool>(kBins, false), 1.0, normal);
   EXPECT_LT(left.size(), all.size());
+  ASSERT_FALSE(left.empty());  // the mounted side is freed (the loop below must check something)
   for (const auto& m : left) EXPECT_GE((voxel_centre(m.key, 0.02) - T.translation()).dot(*normal), 0.0);
   EXPECT_FALSE(side_half_plane_normal(Vec3::UnitZ(), 1));
   EXPECT_FALSE(side_half_plane_normal(v, 0));

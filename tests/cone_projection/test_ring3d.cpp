@@ -100,7 +100,16 @@ TEST_P(Ring3dGeometry, ArcVoxelsAreDistinctVisibleAndWeightedByArcLength) {
     const auto voxels = arc_voxels(c, intervals, res);
     double total_angle = 0.0;
     for (const AngleInterval& iv : intervals) total_angle += iv.length();
-    if (total_angle * c.radius < 1e-9) continue;
+    if (total_angle * c.radius < 1e-9) {
+      // Nothing of the arc is visible: no voxel, and no sample of the circle in the FOV (the
+      // skip must be earned, not a run that checks nothing).
+      EXPECT_TRUE(voxels.empty());
+      int visible = 0;
+      for (int i = 0; i < 8000; ++i)
+        visible += sees(T.inverse() * circle_point(c, (i + 0.5) * 2.0 * M_PI / 8000), fov.az_deg, fov.el_deg) ? 1 : 0;
+      EXPECT_EQ(visible, 0);
+      continue;
+    }
     ASSERT_FALSE(voxels.empty());
     double sum = 0.0;
     for (std::size_t i = 0; i < voxels.size(); ++i) {

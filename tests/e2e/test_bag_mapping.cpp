@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -139,11 +140,26 @@ TEST_F(PythonScene, MapsTheTargetsWhereTheTruthSays) {
 }
 
 // Without the map -> odom correction the same bag maps the targets 0.5 m off: the correction is
-// what puts them where the truth says.
+// what puts them where the truth says. They are mapped (a run that maps nothing would pass the
+// first check alone), at the truth seen through the inverse correction: p_odom = T_map_odom^-1 p_map
+// with T_map_odom at the time the radar (driving along x at 0.25 m/s) passes the target.
 TEST_F(PythonScene, WithoutTheCorrectionTheTargetsAreOff) {
   const Mapped m = map_bag(bag_, {"bag.tf_topic=/not_there"});
-  for (const auto& target : spec_["targets"])
-    EXPECT_EQ(occupied_near(m.result.slice, target["x"], target["y"], 0.1).cells, 0);
+  const auto& mo = spec_["map_odom"];
+  ASSERT_GT(m.counts.at("sweeps_mapped"), 0);
+  for (const auto& target : spec_["targets"]) {
+    const double x = target["x"], y = target["y"];
+    EXPECT_EQ(occupied_near(m.result.slice, x, y, 0.1).cells, 0) << "target at " << x << ", " << y;
+    const double t = std::clamp(x / 0.25, 0.0, 7.92);
+    const double ox = mo["x"].get<double>() + mo["dx_per_s"].get<double>() * t;
+    const double oy = mo["y"].get<double>() + mo["dy_per_s"].get<double>() * t;
+    const double yaw = (mo["yaw_deg"].get<double>() + mo["dyaw_deg_per_s"].get<double>() * t) * M_PI / 180.0;
+    const Vec2 d(x - ox, y - oy);
+    const Vec2 expected(std::cos(yaw) * d.x() + std::sin(yaw) * d.y(), -std::sin(yaw) * d.x() + std::cos(yaw) * d.y());
+    const Near near = occupied_near(m.result.slice, expected.x(), expected.y(), 0.15);
+    ASSERT_GT(near.cells, 0) << "target at " << x << ", " << y << " expected at " << expected.transpose();
+    EXPECT_LT((near.centroid - expected).norm(), 0.06) << "target at " << x << ", " << y;
+  }
 }
 
 bool same_tree(const octomap::OcTree& a, const octomap::OcTree& b) {

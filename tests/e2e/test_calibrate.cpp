@@ -1,6 +1,7 @@
 // radar_calibrate end to end: a simulated turn on the spot past a reflector gives back the
 // simulator's own beam pattern as the angle-compensation table (thesis 4.7.5).
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -19,7 +20,8 @@ const std::string kRoot = OMNI_SOURCE_DIR;
 const std::string kCalibrate = std::string(OMNI_BINARY_DIR) + "/octo_server/apps/radar_calibrate";
 
 TEST(RadarCalibrate, SimulatedTurnRecoversTheBeamPattern) {
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "omni_test_calibrate.yaml";
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / ("omni_test_calibrate_" + std::to_string(::getpid()) + ".yaml");
   std::filesystem::remove(out);
   const std::string cmd = kCalibrate + " --config " + kRoot + "/config/default.yaml --source sim:" + kRoot +
                           "/config/scenes/calibration_turn.yaml --range 0.6:1.0 --out " + out.string() +

@@ -97,7 +97,9 @@ TEST(LiveSoak, AMinuteOfFaultsCrashesNothingLosesNothing) {
   net::Socket listener = net::listen_tcp(net::parse_endpoint("127.0.0.1:0"));
   const std::string port = std::to_string(net::local_port(listener));
   AppConfig config =
-      load_config(kRoot + "/config/default.yaml", {"output.prefix=" + (dir / "soak").string(), "live.autosave_s=5"});
+      load_config(kRoot + "/config/default.yaml", {"output.prefix=" + (dir / "soak").string(), "live.autosave_s=5",
+                                                   // longer than the stream: nothing may be dropped
+                                                   "live.queue_frames=100000"});
 
   std::vector<Frame> frames;
   {
@@ -166,8 +168,9 @@ TEST(LiveSoak, AMinuteOfFaultsCrashesNothingLosesNothing) {
   EXPECT_EQ(s.link->rejected, link.corrupt_sent);  // every corrupt packet, and nothing else
   EXPECT_GE(link.corrupt_sent, 50);
   EXPECT_EQ(s.link->sweeps_without_pose, 0);
-  EXPECT_EQ(s.received, link.sweeps_sent);         // every intact sweep arrived ...
-  EXPECT_EQ(s.processed + s.dropped, s.received);  // ... and was mapped or dropped whole
+  EXPECT_EQ(s.received, link.sweeps_sent);  // every intact sweep arrived ...
+  EXPECT_EQ(s.dropped, 0);                  // ... none was dropped (the queue holds the whole stream) ...
+  EXPECT_EQ(s.processed, s.received);       // ... and every one was mapped
   EXPECT_EQ(s.mapping_errors, 0);
   EXPECT_GT(answers.load(), 10);
   EXPECT_GE(saver.status().autosaves, 1);

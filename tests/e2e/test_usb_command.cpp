@@ -86,6 +86,16 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&files);
+  // Killed and reaped however the test leaves (an assertion returns early).
+  struct Reaper {
+    pid_t pid;
+    bool reaped = false;
+    ~Reaper() {
+      if (reaped) return;
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+    }
+  } reaper{pid};
 
   const int sock = socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in to{};
@@ -116,6 +126,7 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
     }
     std::this_thread::sleep_for(20ms);
   }
+  reaper.reaped = true;
   close(sock);
   const std::string text = read_file(log);
   ASSERT_TRUE(WIFEXITED(status)) << text;
@@ -124,6 +135,7 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
   const nlohmann::json report = nlohmann::json::parse(read_file(dir / "usb_report.json"));
   EXPECT_EQ(report["source"].get<std::string>(), "usb:RDK00042 + poses " + poses);
   EXPECT_GT(report["counts"]["frames"].get<long>(), 0) << report.dump(2);
+  EXPECT_GT(report["counts"]["mapped"].get<long>(), 0) << report.dump(2);
   EXPECT_TRUE(fs::exists(dir / "usb.bt"));
   fs::remove_all(dir);
 }

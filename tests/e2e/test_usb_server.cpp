@@ -42,7 +42,8 @@ void send_udp(std::uint16_t port, const std::string& text) {
 
 class UsbConfig : public ::testing::Test {
  protected:
-  std::filesystem::path file = std::filesystem::temp_directory_path() / "omni_test_usb_config.yaml";
+  std::filesystem::path file =
+      std::filesystem::temp_directory_path() / ("omni_test_usb_config_" + std::to_string(::getpid()) + ".yaml");
   AppConfig load(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
     std::ofstream(file) << yaml;
     return load_config(file, overrides);

@@ -1,5 +1,6 @@
 // Scene files: the shipped scenes load and simulate; bad files fail naming file and key path.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -97,7 +98,9 @@ TEST(Scene, RejectsBadValuesNamingTheKeyPath) {
 }
 
 TEST(Scene, LoadFileErrorsNameTheFile) {
-  const std::string path = (std::filesystem::temp_directory_path() / "omni_test_bad_scene.yaml").string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("omni_test_bad_scene_" + std::to_string(::getpid()) + ".yaml"))
+          .string();
   {
     std::ofstream out(path);
     out << replaced(kGood, "z_max_m: 0.6", "z_max_m: -1");

@@ -9,6 +9,7 @@
 
 #include "cone_projection/option_keys.hpp"
 #include "doppler/option_keys.hpp"
+#include "octo_server/live/http_option_keys.hpp"
 #include "octo_server/live/option_keys.hpp"
 #include "octo_server/map/option_keys.hpp"
 #include "radar_io/bag/option_keys.hpp"
@@ -75,6 +76,7 @@ const OptionKeys<AppConfig>& app_keys() {
     keys::nest(t, "map.", map_option_keys(), OMNI_APP(map));
     add_app_keys(t);
     keys::nest(t, "live.", live_option_keys(), OMNI_APP(live));
+    keys::nest(t, "http.", http_option_keys(), OMNI_APP(http));
     keys::nest(t, "bag.", bag_option_keys(), OMNI_APP(bag));
     keys::nest(t, "radar.usb.", usb_kit_option_keys(), OMNI_APP(usb));
     return t;

@@ -77,7 +77,9 @@ HttpReply LiveRoutes::status(const HttpRequest&) {
   facts.snapshots = map_.snapshot_counts();
   facts.bodies_made = exports_.made();
   facts.bodies_reused = exports_.reused();
-  return json_reply(200, live_status_json(mapper_.source().describe(), mapper_.status(), saver_.status(), facts));
+  nlohmann::json j = live_status_json(mapper_.source().describe(), mapper_.status(), saver_.status(), facts);
+  if (http_facts_) j["http"] = http_facts_();
+  return json_reply(200, j);
 }
 
 HttpReply LiveRoutes::map_file(const HttpRequest&, MapFile file) {
@@ -171,6 +173,31 @@ HttpReply LiveRoutes::clear_bbox(const HttpRequest& r) {
   if ((lo.array() > hi.array()).any()) throw HttpError(400, "'min' must be <= 'max' on every axis");
   const std::size_t n = map_.write([&](RadarMap& m) { return m.clear_box(lo, hi); });
   return json_reply(200, {{"cleared_voxels", n}});
+}
+
+const std::vector<LiveRoute>& live_route_table() {
+  using A = RouteAccess;
+  static const std::vector<LiveRoute> table = {
+      {"GET", "/status", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.status(r); }},
+      {"GET", "/map.bt", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::Bt); }},
+      {"GET", "/map.ot", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::Ot); }},
+      {"GET", "/map.pcd", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::Pcd); }},
+      {"GET", "/slice.pgm", A::ReadOnly,
+       [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::SlicePgm); }},
+      {"GET", "/slice.yaml", A::ReadOnly,
+       [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::SliceYaml); }},
+      {"GET", "/occupancy", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.occupancy(r); }},
+      {"POST", "/save", A::Mutating, [](LiveRoutes& l, const HttpRequest& r) { return l.save(r); }},
+      {"POST", "/reset", A::Mutating, [](LiveRoutes& l, const HttpRequest& r) { return l.reset(r); }},
+      {"POST", "/clear_bbox", A::Mutating, [](LiveRoutes& l, const HttpRequest& r) { return l.clear_bbox(r); }},
+  };
+  return table;
+}
+
+const LiveRoute* find_live_route(std::string_view method, std::string_view path) {
+  for (const LiveRoute& r : live_route_table())
+    if (method == r.method && path == r.path) return &r;
+  return nullptr;
 }
 
 }  // namespace omni

@@ -2,13 +2,17 @@
 // The handlers behind the live HTTP API (octo_server/live/http.hpp), free of the HTTP library: each takes the
 // request's query parameters and body and returns the reply, or throws HttpError (4xx).
 
+#include <functional>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "export_cache.hpp"
+#include "octo_server/live/http_access.hpp"
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
@@ -55,12 +59,31 @@ class LiveRoutes {
   // Body {"min": [x, y, z], "max": [x, y, z]}.
   HttpReply clear_bbox(const HttpRequest& r);
 
+  // The connection facts GET /status shows under "http" (none until set).
+  void set_http_facts(std::function<nlohmann::json()> facts) { http_facts_ = std::move(facts); }
+
  private:
+  std::function<nlohmann::json()> http_facts_;
   LiveMapper& mapper_;
   LiveMap& map_;
   MapSaver& saver_;
   MapOptions options_;
   ExportCache exports_;
 };
+
+// One route of the API: its method and path, whether it changes the map or writes files (and so
+// needs the token beyond loopback), and its handler.
+struct LiveRoute {
+  const char* method;  // "GET" or "POST"
+  const char* path;
+  RouteAccess access;
+  std::function<HttpReply(LiveRoutes&, const HttpRequest&)> handle;
+};
+
+// Every route of the live API: the one place saying which are read-only and which mutate. A new
+// route goes here (octo_server/live/http.cpp registers them all).
+const std::vector<LiveRoute>& live_route_table();
+// The route of the table for method and path, or nullptr.
+const LiveRoute* find_live_route(std::string_view method, std::string_view path);
 
 }  // namespace omni

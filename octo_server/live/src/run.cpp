@@ -40,9 +40,13 @@ int run_live(const AppConfig& config, Source& source, std::unique_ptr<RadarMap> 
     return j;
   };
   MapSaver saver(config, live_map, report);
-  LiveHttpServer http(mapper, live_map, saver, config.map);
+  LiveHttpServer http(mapper, live_map, saver, config.map, config.http);
   const std::uint16_t port = http.bind(o.http_host, o.http_port);
   say(o.info, "listening on http://" + o.http_host + ":" + std::to_string(port) + " (GET /status)");
+  if (http.token_generated() && o.announce_token)
+    o.announce_token(http.token());
+  else if (!http.token().empty())
+    say(o.info, "POST /save, /reset, /clear_bbox require the token of http.token");
 
   mapper.start();
   http.start();

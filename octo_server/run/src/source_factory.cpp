@@ -38,6 +38,7 @@ std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& con
   if (scheme == "tcp") {
     TcpSourceOptions options;
     options.pose_match = config.live.pose_match;
+    options.idle_timeout_s = config.live.link_timeout_s;
     try {
       // Raw echo packets go through the same raw chain as bags and the kit.
       return std::make_unique<TcpSource>(net::parse_endpoint(rest), options,

@@ -60,6 +60,7 @@ bool TcpSource::connect() {
     return false;
   }
   decoder_.reset();
+  last_data_ = Clock::now();
   backoff_s_ = options_.reconnect_min_s;
   std::lock_guard lock(mutex_);
   status_.connected = true;
@@ -80,11 +81,17 @@ void TcpSource::read_some() {
   std::size_t n = 0;
   std::string error;
   const net::IoStatus st = net::receive_some(socket_, buffer_, kPollS, n, error);
-  if (st == net::IoStatus::Timeout) return;
+  if (st == net::IoStatus::Timeout) {
+    const double silent_s = std::chrono::duration<double>(Clock::now() - last_data_).count();
+    if (options_.idle_timeout_s > 0 && silent_s > options_.idle_timeout_s)
+      lose_connection("no data for " + std::to_string(silent_s) + " s: peer gone without closing?");
+    return;
+  }
   if (st == net::IoStatus::Closed || st == net::IoStatus::Error) {
     lose_connection(st == net::IoStatus::Closed ? "closed by the peer" : error);
     return;
   }
+  last_data_ = Clock::now();
   decoder_.feed({buffer_.data(), n});
   while (!ended_) {
     std::optional<wire::Packet> packet = decoder_.next();

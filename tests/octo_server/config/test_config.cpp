@@ -141,8 +141,16 @@ TEST(ConfigKeys, EveryContractKeyIsAcceptedAsOverride) {
       "radar.mount.x=0.5",          "radar.mount.y=0.25",      "radar.mount.z=0.125",   "radar.mount.roll_deg=180",
       "radar.mount.pitch_deg=10",   "radar.mount.yaw_deg=-90", "radar.inverted=true",   "map.resolution_m=0.02"};
   const AppConfig c = load_config(file, contract);
+  // Each of the 12, not a sample: a key accepted but stored nowhere would pass a sample.
+  EXPECT_DOUBLE_EQ(c.radar.sample_rate_hz, 2.5e7);
+  EXPECT_DOUBLE_EQ(c.radar.bandwidth_hz, 7e9);
+  EXPECT_DOUBLE_EQ(c.radar.carrier_hz, 6e10);
+  EXPECT_DOUBLE_EQ(c.radar.rx_spacing_m, 0.00116);
   EXPECT_DOUBLE_EQ(c.mount.x, 0.5);
+  EXPECT_DOUBLE_EQ(c.mount.y, 0.25);
+  EXPECT_DOUBLE_EQ(c.mount.z, 0.125);
   EXPECT_DOUBLE_EQ(c.mount.roll_deg, 180.0);
+  EXPECT_DOUBLE_EQ(c.mount.pitch_deg, 10.0);
   EXPECT_DOUBLE_EQ(c.mount.yaw_deg, -90.0);
   EXPECT_TRUE(c.mount.inverted);
   EXPECT_DOUBLE_EQ(c.map.resolution_m, 0.02);

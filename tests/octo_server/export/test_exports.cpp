@@ -273,11 +273,12 @@ TEST_F(Exports, DirectoryThatIsAFileThrows) {
   EXPECT_FALSE(has_temp_files(dir_));
 }
 
-TEST_F(Exports, ReadOnlyDirectoryThrowsAndLeavesNoTempFile) {
-  const fs::path ro = dir_ / "ro";
-  fs::create_directories(ro);
-  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
-  if (::access(ro.c_str(), W_OK) == 0) GTEST_SKIP() << "running as root: permissions not enforced";
+// An unwritable folder, made so that root (CI) cannot write it either: its path runs through a
+// plain file. No output and no temporary file is left anywhere.
+TEST_F(Exports, UnwritableFolderThrowsAndLeavesNoTempFile) {
+  const fs::path file = dir_ / "not_a_folder";
+  std::ofstream(file) << "x";
+  const fs::path ro = file / "maps";
   try {
     const RadarMap map = make_map();
     export_all(map, make_slice(map.tree(), 0.0, 0.5), test_options(), (ro / "out").string(), nlohmann::json{});
@@ -285,8 +286,8 @@ TEST_F(Exports, ReadOnlyDirectoryThrowsAndLeavesNoTempFile) {
   } catch (const ExportError& e) {
     EXPECT_NE(std::string(e.what()).find(ro.string()), std::string::npos) << e.what();
   }
-  fs::permissions(ro, fs::perms::owner_all);
-  EXPECT_TRUE(fs::is_empty(ro));
+  EXPECT_FALSE(has_temp_files(dir_));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);  // the file alone
 }
 
 TEST_F(Exports, UnknownGreyReadAsFreeIsRejectedBeforeWriting) {

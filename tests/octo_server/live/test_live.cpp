@@ -61,29 +61,43 @@ QueuedFrame arriving_now(double t) {
   return q;
 }
 
-// An idle consumer waits for the batch or the hold, then drains the queue frame by frame.
+// Waits up to a generous 60 s for pred(); true once it holds.
+template <class Pred>
+bool eventually(Pred pred) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!pred() && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  return pred();
+}
+
+// An idle consumer waits for the batch or the hold, then drains the queue frame by frame. No
+// upper bound on a wait: the batch wake is told from the hold by a hold far longer than any wait.
 TEST(FrameQueue, IdleConsumerWakesForABatchOrAfterTheHold) {
   using namespace std::chrono;
+  {
+    FrameQueue q(64, 4, hours(1));
+    std::atomic<int> taken{0};
+    std::thread consumer([&] {
+      while (q.pop()) ++taken;
+    });
+    q.push(arriving_now(0), true);
+    q.push(arriving_now(1), true);
+    std::this_thread::sleep_for(milliseconds(50));
+    EXPECT_EQ(taken.load(), 0);  // 2 of 4, and the hour not over: still held
+    q.push(arriving_now(2), true);
+    q.push(arriving_now(3), true);  // the batch is complete: woken long before the hold
+    EXPECT_TRUE(eventually([&] { return taken.load() == 4; }));
+    q.close();
+    consumer.join();
+  }
+  // A lone frame goes after the hold, never before it.
   FrameQueue q(64, 4, milliseconds(200));
   std::atomic<int> taken{0};
   std::thread consumer([&] {
     while (q.pop()) ++taken;
   });
-  q.push(arriving_now(0), true);
-  q.push(arriving_now(1), true);
-  std::this_thread::sleep_for(milliseconds(50));
-  EXPECT_EQ(taken.load(), 0);  // 2 of 4, 50 of 200 ms: still held
-  q.push(arriving_now(2), true);
-  q.push(arriving_now(3), true);  // the batch is complete
-  const auto t0 = steady_clock::now();
-  while (taken.load() < 4 && steady_clock::now() - t0 < seconds(5)) std::this_thread::sleep_for(milliseconds(1));
-  EXPECT_EQ(taken.load(), 4);
-  EXPECT_LT(steady_clock::now() - t0, milliseconds(150));
-  // A lone frame goes after the hold.
   const auto t1 = steady_clock::now();
   q.push(arriving_now(4), true);
-  while (taken.load() < 5 && steady_clock::now() - t1 < seconds(5)) std::this_thread::sleep_for(milliseconds(1));
-  EXPECT_EQ(taken.load(), 5);
+  EXPECT_TRUE(eventually([&] { return taken.load() == 1; }));
   EXPECT_GE(steady_clock::now() - t1, milliseconds(190));
   q.close();
   consumer.join();
@@ -201,16 +215,17 @@ TEST(LiveMapper, WhenMappingIsBlockedTheOldestFramesAreDroppedWhole) {
 
 TEST(LiveMapper, StopInterruptsALiveSourceAndFlushes) {
   const AppConfig config = load_config(kRoot + "/config/default.yaml", {});
-  MemorySource source(sim_frames(config, 20));
+  MemorySource source(sim_frames(config, 600));
   LiveMap live(std::make_unique<RadarMap>(config.map));
-  LiveMapper mapper(config, source, live, true);  // realtime: 10 ms per frame
+  LiveMapper mapper(config, source, live, true);  // realtime: 10 ms per frame, 6 s in all
   mapper.start();
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(eventually([&] { return mapper.status().received >= 1; }));
   mapper.stop();
   const MapperStatus s = mapper.status();
   EXPECT_TRUE(s.mapping_done);
   EXPECT_EQ(s.processed, s.received);
-  EXPECT_LT(s.received, 20);
+  EXPECT_GE(s.received, 1);
+  EXPECT_LT(s.received, 600);
   EXPECT_EQ(s.source_state, SourceState::Stopped);
 }
 

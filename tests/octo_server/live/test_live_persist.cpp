@@ -139,7 +139,8 @@ TEST_F(Persist, SnapshotIsADeepCopy) {
   EXPECT_EQ(bt_bytes(snap.map->tree()), live.read([](const RadarMap& m) { return bt_bytes(m.tree()); }));
   live.write([](RadarMap& m) { m.clear(); });
   EXPECT_GT(snap.map->tree().size(), 50u);
-  EXPECT_GE(live.last_snapshot_ms(), 0.0);
+  EXPECT_GT(snap.copy_ms, 0.0);  // a copy was made (and timed)
+  EXPECT_EQ(live.last_snapshot_ms(), snap.copy_ms);
 }
 
 TEST_F(Persist, SharedSnapshotIsReusedUntilTheMapChanges) {

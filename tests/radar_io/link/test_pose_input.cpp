@@ -3,6 +3,8 @@
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <atomic>
@@ -203,13 +205,13 @@ TEST(PosedSource, PairsSweepsWithInterpolatedPosesAndCountsTheRest) {
 class ClockedFeed : public SweepFeed {
  public:
   std::optional<StampedSweep> next() override {
-    if (stop_ || n_ >= 200) return std::nullopt;
+    if (stop_ || n_ >= kSweeps) return std::nullopt;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    ++n_;
     StampedSweep s;
     s.stamp_s = now_s();
     s.profile.bin_m = 0.02;
     s.profile.rx1_up.assign(4, {1.0f, 0.0f});
+    ++n_;
     return s;
   }
   void request_stop() override { stop_ = true; }
@@ -217,6 +219,8 @@ class ClockedFeed : public SweepFeed {
   static double now_s() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   }
+  int acquired() const { return n_; }
+  static constexpr int kSweeps = 200;
 
  private:
   std::atomic<int> n_{0};
@@ -224,16 +228,29 @@ class ClockedFeed : public SweepFeed {
 };
 
 TEST(PosedSource, WaitingForPosesDoesNotStallTheAcquisitions) {
-  // Poses at 20 Hz, sweeps at 200 Hz: every sweep waits up to 50 ms for the pose after it. Read
-  // on the caller's thread, the feed would only be polled after each wait (about 20 sweeps/s);
-  // on its own thread every sweep is kept and mapped.
-  PosedSource source(std::make_unique<ClockedFeed>(), "udp:127.0.0.1:0", PoseMatchOptions{});
+  // Each pose is sent only once the feed has acquired 10 more sweeps, stamped after them. Read on
+  // the caller's thread, the feed would not be polled while a sweep waits for the pose after it,
+  // so that pose would never come: the sweeps would time out. On its own thread the feed runs on
+  // and every sweep is paired. No clock decides: the waits are for events (generous time-outs).
+  PoseMatchOptions match;
+  match.wait_s = 30.0;
+  match.max_gap_s = 60.0;
+  auto feed = std::make_unique<ClockedFeed>();
+  const ClockedFeed& clocked = *feed;
+  PosedSource source(std::move(feed), "udp:127.0.0.1:0", match);
+  const auto pose_at = [&](double stamp_s, int i) {
+    send_udp(source.pose_udp_port(), std::to_string(stamp_s) + " odom " + std::to_string(0.01 * i) + " 0 0 0 0 0 1\n");
+  };
+  pose_at(ClockedFeed::now_s() - 1.0, 0);  // before any sweep
   std::atomic<bool> done{false};
   std::thread poses([&] {
-    for (int i = 0; i < 60 && !done; ++i) {
-      send_udp(source.pose_udp_port(),
-               std::to_string(ClockedFeed::now_s()) + " odom " + std::to_string(0.01 * i) + " 0 0 0 0 0 1\n");
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    for (int i = 1; !done && std::chrono::steady_clock::now() < give_up; ++i) {
+      const int want = std::min(10 * i, ClockedFeed::kSweeps);
+      while (!done && clocked.acquired() < want && std::chrono::steady_clock::now() < give_up)
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      pose_at(ClockedFeed::now_s(), i);
+      if (want == ClockedFeed::kSweeps) break;
     }
   });
   std::vector<Frame> frames;
@@ -241,8 +258,8 @@ TEST(PosedSource, WaitingForPosesDoesNotStallTheAcquisitions) {
   done = true;
   poses.join();
   const LinkStatus s = source.link_status();
-  EXPECT_EQ(static_cast<long>(frames.size()) + s.sweeps_without_pose, 200);
-  EXPECT_GE(frames.size(), 190u);  // the first sweeps may come before the first pose
+  EXPECT_EQ(frames.size(), static_cast<std::size_t>(ClockedFeed::kSweeps));
+  EXPECT_EQ(s.sweeps_without_pose, 0);
   EXPECT_EQ(s.counters.at("sweeps_dropped_queue_full"), 0);
 }
 

@@ -92,6 +92,45 @@ TEST(TcpSource, PairsSweepsWithPosesAcrossCorruptionAndAReconnect) {
   EXPECT_FALSE(s.connected);
 }
 
+// A peer that goes without closing (power lost, cable pulled: the connection stays half-open and
+// no FIN or RST ever comes) is noticed by its silence and the link is connected again.
+TEST(TcpSource, AHalfOpenPeerIsDetectedBySilenceAndReconnected) {
+  net::Socket listener = net::listen_tcp(net::parse_endpoint("127.0.0.1:0"));
+  const std::uint16_t port = net::local_port(listener);
+  std::thread link([&] {
+    std::uint32_t seq = 0;
+    auto pose = [&](double t) {
+      PoseSample p;
+      p.stamp_s = t;
+      return wire::encode(p, seq++);
+    };
+    auto sweep = [&](double t) { return wire::encode(wire::SweepPacket{t, 0, small_profile(1.0f)}, seq++); };
+    net::Socket first = net::accept_tcp(listener, 60.0);
+    ASSERT_TRUE(first.valid());
+    send(first, pose(1.0));
+    send(first, sweep(1.05));
+    send(first, pose(1.1));
+    // Silent from here on, and never closed while the source reconnects.
+    net::Socket second = net::accept_tcp(listener, 60.0);
+    ASSERT_TRUE(second.valid()) << "the source did not reconnect to a silent peer";
+    send(second, sweep(1.15));
+    send(second, pose(1.2));
+    send(second, wire::encode(wire::EndOfStream{}, seq++));
+  });
+  TcpSourceOptions o;
+  o.reconnect_min_s = 0.02;
+  o.idle_timeout_s = 0.3;
+  TcpSource source(net::parse_endpoint("127.0.0.1:" + std::to_string(port)), o);
+  std::vector<double> stamps;
+  while (auto f = source.next()) stamps.push_back(f->stamp_s);
+  link.join();
+  EXPECT_EQ(stamps, (std::vector<double>{1.05, 1.15}));
+  const LinkStatus s = source.link_status();
+  EXPECT_EQ(s.disconnects, 1);
+  EXPECT_EQ(s.reconnects, 1);
+  EXPECT_NE(s.last_error.find("no data for"), std::string::npos) << s.last_error;
+}
+
 TEST(TcpSource, InterruptReturnsWhileNoServerIsThere) {
   const net::Socket listener = net::listen_tcp(net::parse_endpoint("127.0.0.1:0"));
   const std::uint16_t port = net::local_port(listener);  // listening, never accepting or sending

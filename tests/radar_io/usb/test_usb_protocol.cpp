@@ -2,6 +2,7 @@
 // values, the FTDI open sequence, the RIC configuration string and the VCO table.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -118,7 +119,8 @@ TEST(UsbVco, UploadOrderEnableLengthSamplesThenDone) {
 
 class VcoFile : public ::testing::Test {
  protected:
-  std::filesystem::path path = std::filesystem::temp_directory_path() / "omni_test_vco_table.txt";
+  std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("omni_test_vco_table_" + std::to_string(::getpid()) + ".txt");
   void write(const std::string& text) { std::ofstream(path) << text; }
   void TearDown() override { std::filesystem::remove(path); }
 };

@@ -7,6 +7,7 @@
 
 #include "cone_projection/options.hpp"
 #include "doppler/options.hpp"
+#include "octo_server/live/http_options.hpp"
 #include "octo_server/live/options.hpp"
 #include "octo_server/map/options.hpp"
 #include "octo_server/pipeline/pipeline.hpp"
@@ -29,6 +30,7 @@ struct AppConfig {
   ProjectionOptions geometry;           // geometry.*
   MapOptions map;                       // map.*
   LiveOptions live;                     // live.*: the live server (--http)
+  HttpOptions http;                     // http.*: its HTTP API: token, CORS, timeouts, connections
   BagOptions bag;                       // bag.*: topic and frame names of ROS bags (bag: sources, --record)
   UsbKitOptions usb;                    // radar.usb.*: the RIC60A kit (usb[:SERIAL] sources; serial from the URI)
   std::string source_uri;               // source.uri, e.g. "sim:scenes/side_cans.yaml" (relative to the config file)

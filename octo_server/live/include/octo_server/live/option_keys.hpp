@@ -34,6 +34,9 @@ inline const OptionKeys<LiveOptions>& live_option_keys() {
                                 "live: poses further apart are not interpolated between; such sweeps are dropped (s)"),
       keys::number<LiveOptions>("pose_wait_s", OMNI_KEY_FIELD(pose_match.wait_s), key_range::at_least(0),
                                 "live: how long a sweep waits for a pose at or after its stamp (s)"),
+      keys::number<LiveOptions>("link_timeout_s", OMNI_KEY_FIELD(link_timeout_s), key_range::at_least(0),
+                                "live: a tcp: link silent this long is taken as lost (half-open) and reconnected (s), "
+                                "0 = never"),
   };
   return table;
 }

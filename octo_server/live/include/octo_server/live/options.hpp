@@ -16,6 +16,7 @@ struct LiveOptions {
   double wake_hold_ms = 1.0;
   double autosave_s = 30.0;     // save the map every this many seconds while it changes; 0 = never
   PoseMatchOptions pose_match;  // live.pose_max_gap_s, live.pose_wait_s (tcp: and --poses)
+  double link_timeout_s = 5.0;  // tcp: a link silent this long is taken as lost and reconnected; 0 = never
 };
 
 }  // namespace omni

@@ -23,6 +23,8 @@ struct LiveRunOptions {
   std::string config_file;                  // for the reports
   ProgressLine* progress = nullptr;
   std::function<void(const std::string&)> info, warn;  // log lines (may be empty)
+  // Told the generated HTTP token once at start (a line for the operator, not for a log file).
+  std::function<void(const std::string&)> announce_token;
 };
 
 // Serves and maps until *options.stop, then stops reading, maps what was received, flushes the

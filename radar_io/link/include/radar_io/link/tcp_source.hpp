@@ -2,8 +2,8 @@
 // The `tcp:HOST:PORT` source: connects to a radar link (radar_emulator, or a bridge speaking the
 // wire format of radar_io/link/wire.hpp) and turns its sweep, echo and pose packets into frames. Poses come
 // on the same link; each sweep gets the pose interpolated at its stamp (radar_io/pose/stream.hpp). Corrupt
-// packets are counted and skipped; a lost connection is retried with backoff; an end-of-stream
-// packet ends the source.
+// packets are counted and skipped; a lost connection (closed, or silent for idle_timeout_s) is
+// retried with backoff; an end-of-stream packet ends the source.
 
 #include <atomic>
 #include <chrono>
@@ -28,6 +28,9 @@ struct TcpSourceOptions {
   double reconnect_min_s = 0.1;           // first wait after a failed or lost connection; doubles
   double reconnect_max_s = 2.0;           // longest wait between attempts
   std::size_t max_pending_sweeps = 4096;  // sweeps waiting for a pose; the oldest go beyond
+  // A connected link silent this long is taken as lost (a half-open peer: gone without closing)
+  // and reconnected; 0 = wait forever.
+  double idle_timeout_s = 5.0;
 };
 
 class TcpSource : public LiveSource {
@@ -78,6 +81,7 @@ class TcpSource : public LiveSource {
   std::vector<std::uint8_t> buffer_;
   std::vector<StampedSweep> echo_sweeps_;
   double backoff_s_;
+  std::chrono::steady_clock::time_point last_data_;
   bool ended_ = false;
   bool ever_connected_ = false;
   std::atomic<bool> stop_{false};
