@@ -55,3 +55,11 @@ bag:
 
 output:
   prefix: maps/kobuki      # relative to the current directory; --out replaces it
+
+http:                      # the live server's HTTP API (--http), docs/command-line.md#http-api-access-and-limits
+  # Bound beyond loopback (--http 0.0.0.0:8080) POST /save, /reset, /clear_bbox need a token:
+  # token: "..."           # unset: one is generated at start and printed once to stderr
+  read_requires_token: false  # true: the GET routes need the token too
+  cors_origin: ""          # e.g. "http://laptop.local:8080": the one other origin allowed
+  read_timeout_s: 10.0     # a request's line, headers and body within this (s)
+  max_connections: 64      # more at once get 503

@@ -194,7 +194,7 @@ TEST_F(LiveE2e, BeyondLoopbackAGeneratedTokenIsPrintedOnceAndRequired) {
                             log("open.log"));
   const auto port = server.wait_for_log(R"(listening on http://0\.0\.0\.0:(\d+))", 60);
   ASSERT_TRUE(port) << server.log();
-  const auto token = server.wait_for_log(R"(need this token[^:]*: ([0-9a-f]{64}))", 60);
+  const auto token = server.wait_for_log(R"(need this token.*: ([0-9a-f]{64}))", 60);
   ASSERT_TRUE(token) << server.log();
   httplib::Client client("127.0.0.1", std::stoi(*port));
   client.set_read_timeout(60, 0);

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -29,6 +30,17 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kRoot = OMNI_SOURCE_DIR;
+
+// Yields until pred() holds or a generous 60 s have passed; false then (the test fails, not hangs).
+template <class Pred>
+bool yield_until(Pred pred) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
 
 class LiveHttp : public ::testing::Test {
  protected:
@@ -266,7 +278,7 @@ TEST_F(LiveHttp, ConcurrentReadersGetWholeVersionsWhileTheMapChanges) {
   };
   std::vector<std::thread> readers;
   for (int i = 0; i < kReaders; ++i) readers.emplace_back(reader, i);
-  while (answers.load() < kReaders) std::this_thread::yield();  // version 1 was read
+  EXPECT_TRUE(yield_until([&] { return answers.load() >= kReaders; }));  // version 1 was read
   for (int k = 0; k < kWrites; ++k) {
     map_->write([&](RadarMap& m) {
       for (int j = 0; j < kPerWrite; ++j) {

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -61,6 +62,17 @@ class Persist : public ::testing::Test {
   fs::path dir_;
   AppConfig config_;
 };
+
+// Yields until pred() holds or a generous 60 s have passed; false then (the test fails, not hangs).
+template <class Pred>
+bool yield_until(Pred pred) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!pred()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::yield();
+  }
+  return true;
+}
 
 TEST_F(Persist, ResumedMapEqualsTheSavedOneAndContinuesTheSame) {
   RadarMap original(config_.map);
@@ -204,14 +216,14 @@ TEST_F(Persist, ConcurrentReadersGetWholeVersions) {
   };
   std::vector<std::thread> readers;
   for (int i = 0; i < kReaders; ++i) readers.emplace_back(reader);
-  while (calls.load() < kReaders) std::this_thread::yield();  // readers are running
+  EXPECT_TRUE(yield_until([&] { return calls.load() >= kReaders; }));  // readers are running
   for (int k = 0; k < kWrites; ++k) {
     live.write([&](RadarMap& m) {
       for (int j = 0; j < kPerWrite; ++j) m.add_evidence(voxel(k * kPerWrite + j), 1.0, 1.0f);
     });
     if (k % 10 == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));  // let readers in
   }
-  while (calls.load() < 50) std::this_thread::yield();
+  EXPECT_TRUE(yield_until([&] { return calls.load() >= 50; }));
   done = true;
   for (std::thread& t : readers) t.join();
   EXPECT_TRUE(failures.empty()) << failures.size() << " torn snapshots, first: " << failures.front();
