@@ -3,6 +3,8 @@ add_library(octo_live
   src/event_hub.cpp
   src/export_cache.cpp
   src/http.cpp
+  src/http_access.cpp
+  src/http_server.cpp
   src/http_routes.cpp
   src/map.cpp
   src/mapper.cpp

@@ -85,6 +85,7 @@ nlohmann::json LiveRoutes::status_json() {
   facts.bodies_reused = exports_.reused();
   nlohmann::json j = live_status_json(mapper_.source().describe(), mapper_.status(), saver_.status(), facts);
   j["events"] = events_.stats();
+  if (http_facts_) j["http"] = http_facts_();
   return j;
 }
 
@@ -227,6 +228,37 @@ HttpReply LiveRoutes::path(const HttpRequest&) {
   HttpReply reply = json_reply(200, mapper_.path().to_json());
   reply.headers["Cache-Control"] = "no-store";
   return reply;
+}
+
+const std::vector<LiveRoute>& live_route_table() {
+  using A = RouteAccess;
+  static const std::vector<LiveRoute> table = {
+      {"GET", "/status", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.status(r); }},
+      {"GET", "/map.bt", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::Bt); }},
+      {"GET", "/map.ot", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::Ot); }},
+      {"GET", "/map.pcd", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::Pcd); }},
+      {"GET", "/slice.pgm", A::ReadOnly,
+       [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::SlicePgm); }},
+      {"GET", "/slice.yaml", A::ReadOnly,
+       [](LiveRoutes& l, const HttpRequest& r) { return l.map_file(r, MapFile::SliceYaml); }},
+      {"GET", "/occupancy", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.occupancy(r); }},
+      {"GET", "/", A::Public, [](LiveRoutes& l, const HttpRequest& r) { return l.page(r); }},
+      {"GET", "/slice.png", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.slice_png(r); }},
+      {"GET", "/voxels.bin", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.voxels(r); }},
+      {"GET", "/path.json", A::ReadOnly, [](LiveRoutes& l, const HttpRequest& r) { return l.path(r); }},
+      // The event stream is served by the server itself (a chunked reply), not by a handler here.
+      {"GET", "/events", A::ReadOnly, nullptr},
+      {"POST", "/save", A::Mutating, [](LiveRoutes& l, const HttpRequest& r) { return l.save(r); }},
+      {"POST", "/reset", A::Mutating, [](LiveRoutes& l, const HttpRequest& r) { return l.reset(r); }},
+      {"POST", "/clear_bbox", A::Mutating, [](LiveRoutes& l, const HttpRequest& r) { return l.clear_bbox(r); }},
+  };
+  return table;
+}
+
+const LiveRoute* find_live_route(std::string_view method, std::string_view path) {
+  for (const LiveRoute& r : live_route_table())
+    if (method == r.method && path == r.path) return &r;
+  return nullptr;
 }
 
 }  // namespace omni

@@ -8,11 +8,14 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "export_cache.hpp"
 #include "octo_server/live/event_hub.hpp"
+#include "octo_server/live/http_access.hpp"
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
@@ -74,8 +77,11 @@ class LiveRoutes {
   unsigned long map_version() const { return map_.version(); }
   // The server-sent event clients of GET /events.
   EventHub& events() { return events_; }
+  // The connection facts GET /status shows under "http" (none until set).
+  void set_http_facts(std::function<nlohmann::json()> facts) { http_facts_ = std::move(facts); }
 
  private:
+  std::function<nlohmann::json()> http_facts_;
   LiveMapper& mapper_;
   LiveMap& map_;
   MapSaver& saver_;
@@ -91,5 +97,20 @@ class LiveRoutes {
   ViewBody slice_png_, voxels_;
   EventHub events_;
 };
+
+// One route of the API: its method and path, whether it changes the map or writes files (and so
+// needs the token beyond loopback), and its handler.
+struct LiveRoute {
+  const char* method;  // "GET" or "POST"
+  const char* path;
+  RouteAccess access;
+  std::function<HttpReply(LiveRoutes&, const HttpRequest&)> handle;  // empty for a stream
+};
+
+// Every route of the live API: the one place saying which are read-only and which mutate. A new
+// route goes here (octo_server/live/http.cpp registers them all).
+const std::vector<LiveRoute>& live_route_table();
+// The route of the table for method and path, or nullptr.
+const LiveRoute* find_live_route(std::string_view method, std::string_view path);
 
 }  // namespace omni

@@ -109,7 +109,8 @@ async function refresh(announced) {
   }
   inFlight = true;
   try {
-    const [sliceRes, voxelRes, pathRes] = await Promise.all([fetch('slice.png'), fetch('voxels.bin'), fetch('path.json')]);
+    const [sliceRes, voxelRes, pathRes] = await Promise.all(
+        ['slice.png', 'voxels.bin', 'path.json'].map((p) => fetch(p, {headers: authHeaders})));
     for (const r of [sliceRes, voxelRes, pathRes]) if (!r.ok) throw new Error(`${r.url}: HTTP ${r.status}`);
     const h = sliceRes.headers;
     const url = URL.createObjectURL(await sliceRes.blob());
