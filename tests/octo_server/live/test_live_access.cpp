@@ -32,7 +32,10 @@ const std::vector<Call> kReadOnly = {{"GET", "/status", ""},
                                      {"GET", "/map.pcd", ""},
                                      {"GET", "/slice.pgm", ""},
                                      {"GET", "/slice.yaml", ""},
-                                     {"GET", "/occupancy?x=1.01&y=2.01&z=0.11", ""}};
+                                     {"GET", "/occupancy?x=1.01&y=2.01&z=0.11", ""},
+                                     {"GET", "/slice.png", ""},
+                                     {"GET", "/voxels.bin", ""},
+                                     {"GET", "/path.json", ""}};
 
 class LiveAccess : public test::LiveServerFixture {
  protected:
@@ -120,6 +123,14 @@ TEST_F(LiveAccess, ReadRequiresTokenGuardsTheReadOnlyRoutesToo) {
                   std::string(std::string(call.path).find('?') == std::string::npos ? "?" : "&") + "token=" + kToken),
         200);
   }
+}
+
+// The viewer page's shell holds no map data: it loads without the token, then its data routes need it.
+TEST_F(LiveAccess, TheViewerPageLoadsWithoutTheTokenItsDataDoesNot) {
+  start("0.0.0.0", {"http.token=" + kToken, "http.read_requires_token=true"});
+  EXPECT_EQ(status_of({"GET", "/", ""}), 200);
+  EXPECT_EQ(status_of({"GET", "/voxels.bin", ""}), 401);
+  EXPECT_EQ(status_of({"GET", "/voxels.bin", ""}, bearer(kToken)), 200);
 }
 
 TEST_F(LiveAccess, WithoutAConfiguredTokenOneIsGeneratedBeyondLoopback) {
