@@ -1,7 +1,7 @@
 # octo_server: the OctoMap/PCL edge and the programs, one library per folder:
 #   map <- export <- eval;  pipeline (doppler, cone_projection, map);  config (every module's
 #   options, and what the pipeline takes of them);  run (sources from the configuration, the offline run, the report);  figures;
-#   live (the --http server);  apps (one short main per program).
+#   live (the --http server);  ros (the ROS 1 node, --source ros; the only roscpp user);  apps (one short main per program).
 add_subdirectory(map)
 add_subdirectory(export)
 add_subdirectory(eval)
@@ -10,4 +10,5 @@ add_subdirectory(config)
 add_subdirectory(run)
 add_subdirectory(figures)
 add_subdirectory(live)
+add_subdirectory(ros)
 add_subdirectory(apps)

@@ -6,11 +6,11 @@
 # programs as processes; tests/support/ holds the shared helpers; tests/data/ the fixtures.
 include(GoogleTest)
 
-# radar_add_test(NAME SOURCES... LIBS libs... [LAUNCHER prog] [PROGRAMS targets...]): one GoogleTest
+# radar_add_test(NAME SOURCES... LIBS libs... [LAUNCHER prog] [PROGRAMS targets...] [PROPERTIES ...]): one GoogleTest
 # binary registered with CTest; LAUNCHER runs it (listing and every test) through a wrapper such as
 # umockdev-wrapper; PROGRAMS are built first because the tests run them.
 function(radar_add_test name)
-  cmake_parse_arguments(T "" "LAUNCHER" "SOURCES;LIBS;PROGRAMS" ${ARGN})
+  cmake_parse_arguments(T "" "LAUNCHER" "SOURCES;LIBS;PROGRAMS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,7 +23,11 @@ function(radar_add_test name)
   if(T_PROGRAMS)
     add_dependencies(${name} ${T_PROGRAMS})
   endif()
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(T_PROPERTIES)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES ${T_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 find_package(PkgConfig REQUIRED)
@@ -118,6 +122,13 @@ radar_add_test(test_e2e
           e2e/test_live_e2e.cpp e2e/test_calibrate.cpp support/bag_test_support.cpp
   LIBS octo_run octo_figures PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG yaml-cpp
   PROGRAMS octo_server radar_plot radar_emulator radar_calibrate radar_bench)
+# --source ros against a real master (rosmaster, rosbag play, rosservice, rosnode; a rospy probe),
+# CTest label "ros" (ctest -L ros runs them alone, -LE ros skips them).
+radar_add_test(test_e2e_ros
+  SOURCES e2e/test_ros_node.cpp
+  LIBS octo_map octo_ros_io nlohmann_json::nlohmann_json
+  PROPERTIES LABELS ros TIMEOUT 1800
+  PROGRAMS octo_server)
 radar_add_test(test_e2e_usb  # octo_server on the emulated kit, in process and as a command
   SOURCES e2e/test_usb_server.cpp e2e/test_usb_command.cpp ${USB_KIT}
   LIBS octo_run PkgConfig::UMOCKDEV nlohmann_json::nlohmann_json

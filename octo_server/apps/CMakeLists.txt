@@ -7,8 +7,8 @@ function(radar_add_program name)
 endfunction()
 
 # octo_server --config FILE [--source URI] [--out PREFIX] ...: maps offline or live (--http).
-radar_add_program(octo_server octo_server.cpp offline_command.cpp live_command.cpp)
-target_link_libraries(octo_server PRIVATE octo_live octo_run octo_figures)
+radar_add_program(octo_server octo_server.cpp offline_command.cpp live_command.cpp ros_command.cpp)
+target_link_libraries(octo_server PRIVATE octo_live octo_run octo_figures octo_ros)
 
 # radar_plot PREFIX: redraws the run figures from PREFIX_figdata.cbor (written by --figures).
 radar_add_program(radar_plot radar_plot.cpp)

@@ -27,6 +27,7 @@ struct Invocation {
   std::unique_ptr<Source> source;
   std::unique_ptr<RadarMap> map;
   std::unique_ptr<BagWriter> record;  // --record; null: none
+  std::vector<std::string> ros_args;  // name:=value arguments (ROS remappings, roslaunch's __name:=...)
   std::atomic<bool>* stop = nullptr;  // set by SIGINT / SIGTERM
   ProgressLine* progress = nullptr;
 };
@@ -36,6 +37,9 @@ int run_offline_command(Invocation& run);
 
 // Maps live and serves the map over HTTP until stopped, then saves.
 int run_live_command(Invocation& run);
+
+// Runs the ROS node (--source ros) until stopped, then saves.
+int run_ros_command(Invocation& run);
 
 // Closes the --record bag, if any; false (logged) when that fails.
 bool close_recording(Invocation& run);

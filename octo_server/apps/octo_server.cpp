@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
   bool realtime = false, figures = false;
   app.add_option("--config", config_file, "YAML configuration (e.g. config/default.yaml)")->required();
   app.add_option("--source", source_uri,
-                 "sim:SCENE.yaml | bag:FILE.bag | tcp:HOST:PORT | usb[:SERIAL] (overrides source.uri)");
+                 "sim:SCENE.yaml | bag:FILE.bag | tcp:HOST:PORT | usb[:SERIAL] | ros (the ROS node; overrides "
+                 "source.uri)");
   app.add_option("--out", out_prefix, "output prefix: PREFIX.bt .ot .pcd _slice.pgm/.yaml _views.bin _report.json");
   omni::app::add_set_option(app, overrides);
   app.add_flag("--realtime", realtime, "pace the source at its own time stamps");
@@ -49,7 +50,16 @@ int main(int argc, char** argv) {
   omni::app::add_version_flag(app, "octo_server");
   app.footer("Configuration keys (YAML path = --set KEY):\n" + omni::config_keys_help() +
              "\nExit status: 0 done, 2 bad usage or configuration, 1 failure at run time.");
-  if (const auto rc = omni::app::parse(app, argc, argv)) return *rc;
+  // name:=value arguments are ROS remappings (roslaunch adds __name:= and __log:=): for ros::init.
+  std::vector<std::string> ros_args;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0 && std::string(argv[i]).find(":=") != std::string::npos)
+      ros_args.emplace_back(argv[i]);
+    else
+      args.push_back(argv[i]);
+  }
+  if (const auto rc = omni::app::parse(app, static_cast<int>(args.size()), args.data())) return *rc;
 
   // --source, --out and --poses are validated like any other override.
   if (!source_uri.empty()) overrides.push_back("source.uri=" + source_uri);
@@ -59,6 +69,7 @@ int main(int argc, char** argv) {
   run.config_file = config_file;
   run.realtime = realtime;
   run.http = http;
+  run.ros_args = ros_args;
   try {
     run.config = omni::load_config(config_file, overrides);
   } catch (const omni::ConfigError& e) {
@@ -84,6 +95,22 @@ int main(int argc, char** argv) {
       spdlog::error("--figures: {}", e.what());
       return 2;
     }
+  }
+  if (run.config.source_uri == "ros") {
+    if (figures || !record_path.empty()) {
+      spdlog::error("--source ros: --figures and --record work with the other sources (use rosbag record)");
+      return 2;
+    }
+    try {
+      run.map =
+          resume.empty() ? std::make_unique<omni::RadarMap>(run.config.map) : omni::load_map_ot(resume, run.config.map);
+    } catch (const std::exception& e) {
+      spdlog::error("{}", e.what());
+      return 2;
+    }
+    omni::app::stop_on_signals();
+    run.stop = &omni::app::stop_flag();
+    return omni::app::run_ros_command(run);
   }
   try {
     run.source =

@@ -92,6 +92,7 @@ int run_offline_command(Invocation& run) {
   } catch (const std::exception& e) {
     // Keep what was mapped: export it, then report the failure.
     spdlog::error("{}: {} (exporting what was mapped so far)", run.source->describe(), e.what());
+    run.map->prune();
     result.slice = make_slice(run.map->tree(), config.map.slice_z_min_m, config.map.slice_z_max_m);
     result.report = {{"source", run.source->describe()}, {"error", e.what()}};
     status = 1;

@@ -11,6 +11,7 @@
 #include "doppler/option_keys.hpp"
 #include "octo_server/live/option_keys.hpp"
 #include "octo_server/map/option_keys.hpp"
+#include "octo_server/ros/option_keys.hpp"
 #include "radar_io/bag/option_keys.hpp"
 #include "radar_io/config/yaml_keys.hpp"
 #include "radar_io/core/option_key_builders.hpp"
@@ -49,7 +50,7 @@ void add_app_keys(OptionKeys<AppConfig>& t) {
       "source.uri", "string",
       [](AppConfig& c, const std::string& text, const fs::path& base) { c.source_uri = resolve_source(text, base); },
       [](const AppConfig& c) { return "\"" + c.source_uri + "\""; },
-      "sim:SCENE.yaml | bag:FILE.bag | usb[:SERIAL] | tcp:HOST:PORT; relative paths from the file are taken from its "
+      "sim:SCENE.yaml | bag:FILE.bag | usb[:SERIAL] | tcp:HOST:PORT | ros; relative paths from the file are taken from its "
       "directory"));
   t.push_back(keys::text<AppConfig>("output.prefix", OMNI_APP(out_prefix),
                                     "output path prefix, relative to the current directory"));
@@ -76,6 +77,7 @@ const OptionKeys<AppConfig>& app_keys() {
     add_app_keys(t);
     keys::nest(t, "live.", live_option_keys(), OMNI_APP(live));
     keys::nest(t, "bag.", bag_option_keys(), OMNI_APP(bag));
+    keys::nest(t, "ros.", ros_option_keys(), OMNI_APP(ros));
     keys::nest(t, "radar.usb.", usb_kit_option_keys(), OMNI_APP(usb));
     return t;
   }();

@@ -20,9 +20,11 @@ MapSnapshot LiveMap::shared_snapshot() const {
   std::shared_lock lock(mutex_);
   const auto t0 = std::chrono::steady_clock::now();
   const unsigned long version = version_.load();  // no write() can run while the lock is held
-  std::shared_ptr<const RadarMap> copy = std::make_shared<const RadarMap>(*map_);
+  auto pruned = std::make_shared<RadarMap>(*map_);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   lock.unlock();
+  pruned->prune();  // what is served, published and saved is pruned (outside the lock: mapping goes on)
+  std::shared_ptr<const RadarMap> copy = std::move(pruned);
   last_snapshot_ms_.store(ms);
   replaced = std::exchange(cached_, copy);
   cached_version_ = version;

@@ -56,6 +56,7 @@ RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, co
     watcher.join();
   }
   pipeline.finish();
+  map.prune();  // saved pruned, as octomap_server saves (lossless)
 
   result.slice = make_slice(map.tree(), config.map.slice_z_min_m, config.map.slice_z_max_m);
   if (const GroundTruth* truth = source.truth())

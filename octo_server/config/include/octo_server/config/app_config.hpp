@@ -10,6 +10,7 @@
 #include "octo_server/live/options.hpp"
 #include "octo_server/map/options.hpp"
 #include "octo_server/pipeline/pipeline.hpp"
+#include "octo_server/ros/options.hpp"
 #include "radar_io/bag/options.hpp"
 #include "radar_io/core/mount.hpp"
 #include "radar_io/core/types.hpp"
@@ -30,6 +31,7 @@ struct AppConfig {
   MapOptions map;                       // map.*
   LiveOptions live;                     // live.*: the live server (--http)
   BagOptions bag;                       // bag.*: topic and frame names of ROS bags (bag: sources, --record)
+  RosOptions ros;                       // ros.*: the ROS node (--source ros; topics and frames from bag.*)
   UsbKitOptions usb;                    // radar.usb.*: the RIC60A kit (usb[:SERIAL] sources; serial from the URI)
   std::string source_uri;               // source.uri, e.g. "sim:scenes/side_cans.yaml" (relative to the config file)
   std::string poses_uri;                // source.poses (--poses): pose input of a pose-less radar (usb)

@@ -52,8 +52,9 @@ class LiveMap {
 
   // The map as of the current version, shared and never modified: the cached copy while the
   // version is the one it was taken at, otherwise a new deep copy (tree, intensities, counters)
-  // taken under the shared lock, which then replaces the cached one. Concurrent callers after a
-  // change wait for the one copy instead of making their own. Thread-safe.
+  // taken under the shared lock and pruned after it (RadarMap::prune), which then replaces the
+  // cached one. Concurrent callers after a change wait for the one copy instead of making their
+  // own. Thread-safe.
   MapSnapshot shared_snapshot() const;
 
   // The map itself, for code that runs while no other thread uses it (set-up, the final

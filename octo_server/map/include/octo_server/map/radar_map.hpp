@@ -52,9 +52,13 @@ class RadarMap {
   // applied (counted in n_misses_out_of_view). Returns true when applied.
   bool add_miss(const Vec3& p_world, double weight, const Vec3& view_world);
 
-  // The live tree. Only leaves with 8 identical children are ever merged (OctoMap's own lossless
-  // pruning inside updateNode); prune() is never called.
+  // The tree. Updates merge only the nodes they touch (OctoMap's lossless pruning inside updateNode);
+  // prune() merges the rest.
   const octomap::OcTree& tree() const { return tree_; }
+  // Merges every node whose 8 children are identical leaves into one leaf, as octomap_server does
+  // before it publishes or saves (lossless: every voxel keeps its log-odds, later updates split
+  // leaves again as needed). Called on what is published, served and saved.
+  void prune() { tree_.prune(); }
   const MapOptions& options() const { return options_; }
 
   // Weighted mean intensity of the max-depth voxel key; 0 when it never received a hit.
