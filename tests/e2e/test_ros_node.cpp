@@ -23,6 +23,7 @@
 #include <tuple>
 #include <vector>
 
+#include "octo_server/map/options.hpp"
 #include "octo_server/map/slice.hpp"
 #include "octo_server/ros/node.hpp"
 #include "support/process_helper.hpp"
@@ -97,6 +98,8 @@ std::unique_ptr<octomap::OcTree> read_ot(const std::string& path) {
   auto* tree = dynamic_cast<octomap::OcTree*>(t.get());
   if (!tree) return nullptr;
   t.release();
+  // .ot files do not hold the occupancy threshold: the map's (default.yaml keeps MapOptions').
+  tree->setOccupancyThres(MapOptions().occupancy_thresh);
   return std::unique_ptr<octomap::OcTree>(tree);
 }
 
@@ -190,10 +193,12 @@ class RosNodeTest : public ::testing::Test {
     ASSERT_TRUE(node_->wait_for_log("ros: node (/octo_server) running", kLong_s)) << node_->log();
   }
 
-  // rosbag play (the real tool), waiting 2 s after advertising so the node's subscriptions connect.
+  // rosbag play (the real tool), waiting 2 s after advertising so the node's subscriptions connect;
+  // then the node's flush once the radar topic is idle (ros.flush_idle_s).
   void play_bag(const std::string& rate) {
     ASSERT_EQ(run({"/usr/bin/rosbag", "play", "-q", "-d", "2", "-r", rate, bag()}, dir_ + "/play.log"), 0)
         << read_text(dir_ + "/play.log");
+    ASSERT_TRUE(node_->wait_for_log("(pipeline flushed after [0-9]+ sweeps)", kLong_s)) << node_->log();
   }
 
   // The probe's capture of the settled map (ros_probe.py capture).

@@ -106,8 +106,22 @@ void LiveMapper::read_loop() {
   queue_.close();
 }
 
+void LiveMapper::request_flush() {
+  QueuedFrame marker;
+  marker.arrival = Clock::now();
+  marker.flush = true;
+  queue_.push(std::move(marker), true);
+}
+
 void LiveMapper::map_loop() {
   while (std::optional<QueuedFrame> item = queue_.pop()) {
+    if (item->flush) {
+      map_.write([&](RadarMap&) { pipeline_.finish(); });
+      const PipelineStats s = pipeline_.stats();
+      std::lock_guard lock(mutex_);
+      stats_ = s;
+      continue;
+    }
     try {
       map_.write([&](RadarMap&) { pipeline_.process(item->frame); });
     } catch (const std::exception& e) {  // a frame the pipeline refuses (e.g. another bin count)

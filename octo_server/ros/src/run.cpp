@@ -86,12 +86,20 @@ int run_ros(const AppConfig& config, std::unique_ptr<RadarMap> map, const RosRun
   say(o.info, "ros: node " + source.node().name() + " running; publishing at " + ms(config.ros.publish_rate_hz) +
                   " Hz in frame " + config.bag.map_frame);
   bool ros_ended = false;
+  long flushed_at = 0;  // sweeps handed out when the pipeline was last flushed
   while (!(o.stop && o.stop->load())) {
     if (!source.node().ok()) {
       ros_ended = true;
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const long mapped = source.counts().sweeps_mapped;
+    if (config.ros.flush_idle_s > 0 && mapped > flushed_at && source.idle_s() > config.ros.flush_idle_s) {
+      mapper.request_flush();
+      flushed_at = mapped;
+      say(o.info, "ros: no radar message for " + ms(config.ros.flush_idle_s) + " s: pipeline flushed after " +
+                      std::to_string(mapped) + " sweeps");
+    }
   }
   say(o.info, ros_ended ? "ros: the node was shut down (rosnode kill?): saving" : "stopping: saving");
   source.node().stop_spinning();  // no service call reaches the map from here on

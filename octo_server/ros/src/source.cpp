@@ -1,6 +1,5 @@
 #include "octo_server/ros/source.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -76,6 +75,7 @@ void RosSource::on_echo(RadarEcho&& echo, Clock::time_point arrived) {
   {
     std::lock_guard lock(mutex_);
     ++counts_.radar_messages;
+    last_echo_at_ = arrived;
     if (inbox_.size() >= inbox_capacity_) {
       inbox_.pop_front();
       ++counts_.radar_inbox_dropped;
@@ -279,6 +279,11 @@ double RosSource::data_seconds() const {
 
 std::string RosSource::describe() const {
   return "ros:" + config_.bag.radar_topic;
+}
+
+double RosSource::idle_s() const {
+  std::lock_guard lock(mutex_);
+  return std::chrono::duration<double>(Clock::now() - last_echo_at_).count();
 }
 
 RosSourceCounts RosSource::counts() const {

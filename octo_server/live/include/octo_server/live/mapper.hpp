@@ -63,6 +63,11 @@ class LiveMapper {
   // Stops reading (interrupting a live source), maps what is queued, flushes the pipeline and
   // joins both threads. Idempotent.
   void stop();
+  // Flushes the pipeline (its last range line and undecided tracks, as at the end of a stream)
+  // once the frames queued before this call are mapped, and keeps mapping: for a live stream that
+  // paused (a played bag ended), so the map holds everything received. Frames after it start a
+  // new range line. Thread-safe.
+  void request_flush();
   // Waits up to timeout_s for the mapping to be done (the source ended and everything it
   // delivered is mapped); returns whether it is.
   bool wait_done(double timeout_s) const;

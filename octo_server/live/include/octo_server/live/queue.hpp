@@ -17,6 +17,7 @@ namespace omni {
 struct QueuedFrame {
   Frame frame;
   std::chrono::steady_clock::time_point arrival;  // when the source delivered it
+  bool flush = false;                             // no frame: flush the pipeline here (LiveMapper::request_flush)
 };
 
 class FrameQueue {

@@ -17,6 +17,8 @@ inline const OptionKeys<RosOptions>& ros_option_keys() {
                                "ros: the map topics are published at most this often, when the map changed (Hz)"),
       keys::number<RosOptions>("tf_timeout_s", OMNI_KEY_FIELD(tf_timeout_s), key_range::closed(0, 60),
                                "ros: longest a sweep waits for the transforms at its stamp (s, wall time)"),
+      keys::number<RosOptions>("flush_idle_s", OMNI_KEY_FIELD(flush_idle_s), key_range::closed(0, 3600),
+                               "ros: the pipeline is flushed after this long without radar messages (s; 0: never)"),
       keys::text<RosOptions>("base_frame", OMNI_KEY_FIELD(base_frame),
                              "ros: the robot's base frame, child of bag.odom_frame (odometry, tf)"),
       keys::text<RosOptions>("radar_frame", OMNI_KEY_FIELD(radar_frame),

@@ -6,8 +6,8 @@
 // is ever published, which the log says once) times odom -> base (odometry screened like a bag's:
 // repeats and broken poses dropped, radar_io/pose/filter.hpp). A sweep waits up to ros.tf_timeout_s
 // for these, in time order; for a correction after its stamp also only until odometry runs that
-// far past it (a bag's sweep waits 1 s of bag time, radar_io/bag/source.hpp). Sweeps stamped at or before one already handed out (a restarted
-// rosbag play) are dropped and counted, so nothing mapped is touched.
+// far past it (a bag's sweep waits 1 s of bag time, radar_io/bag/source.hpp). Sweeps stamped at or before one already
+// handed out (a restarted rosbag play) are dropped and counted, so nothing mapped is touched.
 
 #include <chrono>
 #include <condition_variable>
@@ -63,6 +63,8 @@ class RosSource : public LiveSource {
 
   ros_io::RosNode& node() { return *node_; }
   RosSourceCounts counts() const;
+  // Seconds since the last radar message arrived, and the frames handed out so far.
+  double idle_s() const;
   // Arrival times of the frames handed out with stamps <= stamp_s, oldest first, forgotten once taken
   // (for the arrival -> publish latency).
   std::vector<std::chrono::steady_clock::time_point> take_arrivals(double stamp_s);
@@ -106,6 +108,7 @@ class RosSource : public LiveSource {
   bool stop_ = false;
   RosSourceCounts counts_;
   std::optional<double> first_stamp_s_, newest_stamp_s_;
+  std::chrono::steady_clock::time_point last_echo_at_ = std::chrono::steady_clock::now();
   std::deque<std::pair<double, std::chrono::steady_clock::time_point>> arrivals_;
   std::set<std::string> warned_;
   std::vector<std::string> warnings_;
