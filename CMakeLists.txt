@@ -8,6 +8,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TargetOptions)
 include(RadarAsan)  # AddressSanitizer copies of the libraries for the soak test
+include(RadarFuzz)  # -DRADAR_FUZZ=ON: the libFuzzer build of the parsers (tests/fuzz)
 
 # Third-party libraries, all from Debian (see README "Dependencies").
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -31,7 +32,9 @@ add_subdirectory(octo_server)
 add_subdirectory(bench)
 
 include(CTest)
-if(BUILD_TESTING)
+if(RADAR_FUZZ)
+  add_subdirectory(tests/fuzz)  # the fuzz build holds only the harnesses (no GoogleTest tests)
+elseif(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

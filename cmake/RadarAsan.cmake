@@ -1,11 +1,14 @@
-# AddressSanitizer copies of the project's libraries, for the soak test (label "soak"):
+# Sanitizer copies of the project's libraries, for the soak test (label "soak"):
 # radar_asan_clone(TARGET) creates TARGET_asan, a static library compiled from TARGET's own
 # sources with TARGET's include directories, definitions, options and language settings, plus
-# -fsanitize=address. It links what TARGET links, with the same PUBLIC / PRIVATE split; libraries
+# ${RADAR_SOAK_SANITIZE_FLAGS}: AddressSanitizer and UndefinedBehaviorSanitizer in one build (one
+# copy of the libraries, not two; UB is fatal, so it fails the soak). It links what TARGET links, with the same PUBLIC / PRIVATE split; libraries
 # that have an _asan clone are replaced by that clone, so clone dependencies first. Call it at
 # the end of the CMakeLists.txt that defines TARGET (its imported dependencies are visible only
 # there). Nothing here changes the original targets; the clones are built only when a test links
 # them.
+
+set(RADAR_SOAK_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined)
 
 # The clone of a link item: NAME_asan when that target exists (also inside $<LINK_ONLY:...>).
 function(radar_asan_link_item item out)
@@ -58,6 +61,6 @@ function(radar_asan_clone target)
       set_property(TARGET ${clone} PROPERTY ${prop} "${mapped}")
     endif()
   endforeach()
-  target_compile_options(${clone} PRIVATE -fsanitize=address -fno-omit-frame-pointer)
-  target_link_options(${clone} PUBLIC -fsanitize=address)
+  target_compile_options(${clone} PRIVATE ${RADAR_SOAK_SANITIZE_FLAGS} -fno-omit-frame-pointer)
+  target_link_options(${clone} PUBLIC ${RADAR_SOAK_SANITIZE_FLAGS})
 endfunction()

@@ -124,18 +124,29 @@ radar_add_test(test_e2e_usb  # octo_server on the emulated kit, in process and a
   LAUNCHER ${UMOCKDEV_WRAPPER}
   PROGRAMS octo_server)
 
-# The soak: the same sources built with AddressSanitizer (the *_asan library copies), about a
-# minute of faults over loopback; label "soak" (ctest -L soak runs it alone, -LE soak skips it).
-# Off by default: the ASan copies double the build on a 2-core machine (-DRADAR_SOAK=ON).
-option(RADAR_SOAK "Build the AddressSanitizer soak test of the live server" OFF)
+# The soak: the same sources built with AddressSanitizer and UndefinedBehaviorSanitizer (the *_asan
+# library copies, cmake/RadarAsan.cmake; UB aborts), about a minute of faults over loopback; label
+# "soak" (ctest -L soak runs it alone, -LE soak skips it).
+# Off by default: the sanitizer copies double the build on a 2-core machine (-DRADAR_SOAK=ON).
+option(RADAR_SOAK "Build the AddressSanitizer + UBSan soak test of the live server" OFF)
 if(RADAR_SOAK)
   add_executable(test_live_soak e2e/test_live_soak.cpp)
   target_link_libraries(test_live_soak PRIVATE octo_live_asan PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
                                                GTest::gtest_main)
   target_include_directories(test_live_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_live_soak PRIVATE OMNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_compile_options(test_live_soak PRIVATE -fsanitize=address -fno-omit-frame-pointer)
+  target_compile_options(test_live_soak PRIVATE ${RADAR_SOAK_SANITIZE_FLAGS} -fno-omit-frame-pointer)
   radar_set_target_options(test_live_soak)
   gtest_discover_tests(test_live_soak WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS soak TIMEOUT 900 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
+                       PROPERTIES LABELS soak TIMEOUT 900 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
+
+# The libFuzzer harnesses (tests/fuzz) are built in a clang build folder of their own
+# (scripts/fuzz --build); given that folder, CTest runs them here among the other tests (label
+# "fuzz", a bounded number of executions each), scheduled on the same cores. scripts/test does.
+set(RADAR_FUZZ_BUILD_DIR "" CACHE PATH "Build folder of the fuzz harnesses whose CTest runs join these tests")
+if(RADAR_FUZZ_BUILD_DIR)
+  get_filename_component(fuzz_dir "${RADAR_FUZZ_BUILD_DIR}" ABSOLUTE BASE_DIR "${PROJECT_SOURCE_DIR}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tests.cmake "include(\"${fuzz_dir}/tests/fuzz/CTestTestfile.cmake\" OPTIONAL)\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tests.cmake)
 endif()

@@ -4,6 +4,7 @@
 include(RosbagStorage)
 add_library(radar_bag_ros STATIC
   src/ros/codec.cpp
+  src/ros/message_decoder.cpp
   src/ros/scan.cpp
   src/ros/reader.cpp
   src/ros/writer.cpp

@@ -1,4 +1,4 @@
-// A bounded soak of the live server, built with AddressSanitizer (CTest label "soak"): a radar
+// A bounded soak of the live server, built with AddressSanitizer and UBSan (CTest label "soak"): a radar
 // link streams the default scene at real time for about a minute, injecting a corrupt packet and
 // some garbage every second and dropping the connection once, while HTTP clients poll, export
 // and save. Nothing may crash or leak; every intact sweep is mapped; corrupt packets are counted;

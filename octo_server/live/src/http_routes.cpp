@@ -1,8 +1,5 @@
 #include "http_routes.hpp"
 
-#include <charconv>
-#include <cmath>
-
 #include "octo_server/export/atomic_file.hpp"
 #include "octo_server/export/exports.hpp"
 #include "octo_server/live/status.hpp"
@@ -11,43 +8,15 @@
 namespace omni {
 namespace {
 
-// Query parameter `name` as a finite number; HttpError 400 when missing, repeated or bad.
+// The request's reading (octo_server/live/http_parse.hpp).
 double number_param(const HttpRequest& r, const std::string& name) {
-  if (r.params.count(name) != 1) throw HttpError(400, "query parameter '" + name + "' must be given once");
-  const std::string& s = r.params.find(name)->second;
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v))
-    throw HttpError(400, "query parameter '" + name + "' = '" + s + "' is not a finite number");
-  return v;
+  return query_number(r.params, name);
 }
-
-// The body as a JSON object ({} when empty), with only the allowed keys.
 nlohmann::json body_object(const HttpRequest& r, std::initializer_list<const char*> allowed) {
-  if (r.body.find_first_not_of(" \t\r\n") == std::string::npos) return nlohmann::json::object();
-  nlohmann::json j = nlohmann::json::parse(r.body, nullptr, false);
-  if (j.is_discarded()) throw HttpError(400, "request body is not valid JSON");
-  if (!j.is_object()) throw HttpError(400, "request body must be a JSON object");
-  for (const auto& [key, value] : j.items()) {
-    bool ok = false;
-    for (const char* a : allowed) ok = ok || key == a;
-    if (!ok) throw HttpError(400, "unknown key '" + key + "' in the request body");
-  }
-  return j;
+  return omni::body_object(r.body, allowed);
 }
-
 Vec3 point_of(const nlohmann::json& j, const char* name) {
-  if (!j.contains(name)) throw HttpError(400, std::string("'") + name + "' is missing: give [x, y, z] in metres");
-  const nlohmann::json& v = j[name];
-  if (!v.is_array() || v.size() != 3) throw HttpError(400, std::string("'") + name + "' must be [x, y, z]");
-  Vec3 p;
-  for (int i = 0; i < 3; ++i) {
-    if (!v[static_cast<std::size_t>(i)].is_number())
-      throw HttpError(400, std::string("'") + name + "' must hold numbers");
-    p[i] = v[static_cast<std::size_t>(i)].get<double>();
-  }
-  if (!p.allFinite()) throw HttpError(400, std::string("'") + name + "' must be finite");
-  return p;
+  return body_point(j, name);
 }
 
 HttpReply bytes_reply(std::string body, const char* type) {

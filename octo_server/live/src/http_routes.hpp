@@ -3,12 +3,12 @@
 // request's query parameters and body and returns the reply, or throws HttpError (4xx).
 
 #include <map>
-#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "export_cache.hpp"
+#include "octo_server/live/http_parse.hpp"
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
@@ -25,16 +25,6 @@ struct HttpReply {
   std::string content_type = "application/json";
   std::string body;
   std::map<std::string, std::string> headers;  // besides Content-Type
-};
-
-// A bad request; what() is the reason sent back as {"error": ...}.
-class HttpError : public std::runtime_error {
- public:
-  HttpError(int status, const std::string& reason) : std::runtime_error(reason), status_(status) {}
-  int status() const { return status_; }
-
- private:
-  int status_;
 };
 
 HttpReply json_reply(int status, const nlohmann::json& body);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
 
@@ -27,6 +28,57 @@ bool deserialize(const std::uint8_t* data, std::uint32_t size, Msg& msg) {
   } catch (const ros::serialization::StreamOverrunException&) {
     return false;
   }
+}
+
+// Walks the length prefixes of a serialized message without allocating. roscpp's deserializer
+// resizes a vector to the length read from the bytes before it checks that the bytes hold that
+// many elements, so a corrupt length (up to 2^32 elements) would allocate gigabytes before the
+// StreamOverrunException; this check rejects such lengths first. Strings need no check (roscpp
+// checks their bytes before copying).
+class LengthWalk {
+ public:
+  LengthWalk(const std::uint8_t* data, std::uint32_t size) : data_(data), left_(size) {}
+  bool skip(std::uint64_t n) {
+    if (n > left_) return false;
+    data_ += n;
+    left_ -= n;
+    return true;
+  }
+  bool length(std::uint32_t& n) {
+    if (left_ < 4) return false;
+    std::memcpy(&n, data_, 4);
+    return skip(4);
+  }
+  bool string() {
+    std::uint32_t n = 0;
+    return length(n) && skip(n);
+  }
+  bool header() { return skip(12) && string(); }  // seq, stamp (sec, nsec), frame_id
+  // A vector length whose elements (at least element_bytes each when serialized) fit.
+  bool vector(std::uint64_t element_bytes) {
+    std::uint32_t n = 0;
+    return length(n) && n * element_bytes <= left_;
+  }
+
+ private:
+  const std::uint8_t* data_;
+  std::uint64_t left_;
+};
+
+// Whether every vector length in a message of `kind` fits in its `size` bytes.
+bool vector_lengths_fit(BagTopicKind kind, const std::uint8_t* data, std::uint32_t size) {
+  LengthWalk w(data, size);
+  switch (kind) {
+    case BagTopicKind::Radar:  // header, ric_config, n_sweeps (u8), t_sweep (f64), packed_echo (u32[])
+      return w.header() && w.string() && w.skip(1 + 8) && w.vector(4);
+    case BagTopicKind::Odometry:  // fixed-size fields and strings only
+      return true;
+    case BagTopicKind::Tf:  // TransformStamped[]: header (>= 16 bytes), child_frame_id (>= 4), 7 f64
+      return w.vector(16 + 4 + 56);
+    case BagTopicKind::Map:  // header, info (time 8, f32 4, u32 w, u32 h, pose 56), data (int8[])
+      return w.header() && w.skip(8 + 4 + 4 + 4 + 56) && w.vector(1);
+  }
+  return false;
 }
 
 template <class Header>
@@ -83,6 +135,7 @@ ros::Time to_ros_time(double stamp_s) {
 
 bool Decoder::decode(BagTopicKind kind, const std::uint8_t* data, std::uint32_t size, BagMessage& out) {
   out.kind = kind;
+  if (!vector_lengths_fit(kind, data, size)) return false;
   switch (kind) {
     case BagTopicKind::Radar: {
       if (!deserialize(data, size, echo_)) return false;

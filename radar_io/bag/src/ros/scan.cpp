@@ -17,6 +17,9 @@ namespace {
 using Fields = std::map<std::string, std::string>;
 constexpr char kVersionLine[] = "#ROSBAG V2.0\n";
 constexpr std::uint32_t kMaxHeaderBytes = 1u << 26;
+// Largest uncompressed chunk accepted from a compressed chunk's size field (rosbag record writes
+// 768 KiB chunks; --chunksize is given in KiB): a corrupt size must not allocate gigabytes.
+constexpr std::uint32_t kMaxChunkBytes = 1u << 28;
 
 // Header bytes (repeated u32 length + "name=value") into fields, via cpp_common's parser.
 bool parse_fields(const std::uint8_t* data, std::uint32_t size, Fields& out) {
@@ -119,6 +122,10 @@ bool BagScanner::load_next_chunk() {
                     compression + " chunk cut short (the recording stopped inside it): its messages are lost"),
                false;
       if (!field(fields, rosbag::SIZE_FIELD_NAME, size)) return stop(record_pos, "chunk without size field"), false;
+      if (size > kMaxChunkBytes)
+        return stop(record_pos, compression + " chunk of " + std::to_string(size) + " bytes uncompressed (over " +
+                                    std::to_string(kMaxChunkBytes) + ": corrupt size field)"),
+               false;
       compressed_.resize(data_len);
       file_.read(reinterpret_cast<char*>(compressed_.data()), data_len);
       chunk_.resize(size);

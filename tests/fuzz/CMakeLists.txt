@@ -1,0 +1,44 @@
+# libFuzzer harnesses of every parser that reads bytes from outside (issue 18), built only in the
+# fuzz build (-DRADAR_FUZZ=ON with clang, cmake/RadarFuzz.cmake; scripts/fuzz). Each harness
+# tests/fuzz/NAME/fuzz_NAME.cpp calls the function the product calls; NAME/corpus/ holds its seeds
+# (valid inputs, written by fuzz_make_seeds or copied from config/) and the regression inputs of
+# what it found, NAME/NAME.dict its dictionary when it has one.
+#
+# CTest runs each harness for RADAR_FUZZ_RUNS_<NAME> executions (label "fuzz"; after its whole
+# corpus) through run_harness.sh, which fails on a crash, leak, undefined behaviour or timeout.
+add_custom_target(fuzz_harnesses)
+set(RADAR_FUZZ_RUNS_SCALE 1 CACHE STRING "Multiplier of every harness's CTest execution count")
+
+# radar_add_fuzzer(NAME RUNS N LIBS libs...): fuzz_NAME from NAME/fuzz_NAME.cpp, run N times in CTest.
+function(radar_add_fuzzer name)
+  cmake_parse_arguments(F "" "RUNS" "LIBS" ${ARGN})
+  add_executable(fuzz_${name} ${name}/fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  radar_set_target_options(fuzz_${name})
+  add_dependencies(fuzz_harnesses fuzz_${name})
+  math(EXPR runs "${F_RUNS} * ${RADAR_FUZZ_RUNS_SCALE}")
+  add_test(NAME fuzz_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_harness.sh $<TARGET_FILE:fuzz_${name}>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${CMAKE_CURRENT_BINARY_DIR}/work/${name} -runs=${runs})
+  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 900)
+endfunction()
+
+# RUNS: about 20 s each on one loaded core (measured; the whole set takes about 2 min on 2 cores).
+radar_add_fuzzer(wire RUNS 200000 LIBS radar_link)
+radar_add_fuzzer(echo RUNS 200000 LIBS radar_link radar_signal)
+radar_add_fuzzer(bag_message RUNS 200000 LIBS radar_bag radar_signal)
+radar_add_fuzzer(bag RUNS 20000 LIBS radar_bag)
+radar_add_fuzzer(pose RUNS 200000 LIBS radar_pose)
+radar_add_fuzzer(config RUNS 5000 LIBS octo_config)
+radar_add_fuzzer(scene RUNS 20000 LIBS radar_sim)
+radar_add_fuzzer(views RUNS 50000 LIBS octo_export)
+radar_add_fuzzer(ot RUNS 20000 LIBS octo_export)
+radar_add_fuzzer(vco RUNS 50000 LIBS radar_usb)
+radar_add_fuzzer(usb RUNS 200000 LIBS radar_usb)
+radar_add_fuzzer(http RUNS 200000 LIBS octo_live_parse)
+
+# The seed writer (not a fuzzer): scripts/fuzz --seeds runs it into this folder.
+add_executable(fuzz_make_seeds make_seeds.cpp)
+target_link_libraries(fuzz_make_seeds PRIVATE octo_export radar_bag radar_link radar_pose radar_usb)
+radar_set_target_options(fuzz_make_seeds)
