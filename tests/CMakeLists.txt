@@ -56,7 +56,7 @@ radar_add_test(test_radar_usb_kit  # the usb source against the emulated kit
   LAUNCHER ${UMOCKDEV_WRAPPER})
 # Test bags come from tests/support/make_test_bag.py on Debian's python3-rosbag.
 radar_add_test(test_radar_bag
-  SOURCES radar_io/bag/test_bag_io.cpp support/bag_test_support.cpp
+  SOURCES radar_io/bag/test_bag_io.cpp radar_io/bag/test_bag_fuzz_regressions.cpp support/bag_test_support.cpp
   LIBS radar_bag nlohmann_json::nlohmann_json)
 radar_add_test(test_radar_bag_with_sources  # the poses of a recording as the Doppler binner sees them
   SOURCES radar_io/bag/test_bag_poses.cpp

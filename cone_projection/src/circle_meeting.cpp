@@ -69,7 +69,10 @@ std::vector<CircleApproach> closest_approaches(const Circle3& a, const Circle3& 
   if (a.radius <= 0.0) {
     return {{a.centre, nearest_point_on_circle(a.centre, b), point_circle_distance(a.centre, b)}};
   }
-  const auto [e1, e2] = circle_basis(a.normal);
+  // Named variables, not a structured binding: clang 14 (the fuzz build) cannot capture those.
+  const std::pair<Vec3, Vec3> basis = circle_basis(a.normal);
+  const Vec3& e1 = basis.first;
+  const Vec3& e2 = basis.second;
   auto point_a = [&](double phi) { return a.centre + a.radius * (std::cos(phi) * e1 + std::sin(phi) * e2); };
   auto f = [&](double phi) {
     const double dist = point_circle_distance(point_a(phi), b);

@@ -64,6 +64,9 @@ class Reader {
         std::fill(words.begin(), words.end(), 0u);
         return;
       }
+      // An empty vector's data() may be null, and memcpy's pointers must not be (even for 0
+      // bytes): fuzz_echo's find, an echo packet of 0 words (UBSan nonnull-attribute).
+      if (words.empty()) return;
       std::memcpy(words.data(), in_.data() + pos_ - words.size_bytes(), words.size_bytes());
     } else {
       for (std::uint32_t& w : words) w = u32();

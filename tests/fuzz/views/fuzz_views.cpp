@@ -7,8 +7,9 @@
 #include "octo_server/export/hit_views_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  omni::MapOptions options;
-  omni::RadarMap map(options);
+  // One map, emptied before each input (building an OcTree costs more than reading the file).
+  static omni::RadarMap map{omni::MapOptions{}};
+  map.clear();
   try {
     omni::load_hit_views(omni::fuzz::as_text(data, size), "fuzz_views.bin", map);
   } catch (const omni::HitViewsError&) {

@@ -107,6 +107,26 @@ TEST(WireFormat, EchoAndPoseRoundTrip) {
   EXPECT_EQ(d.stats().rejected, 0);
 }
 
+TEST(WireFormat, AnEchoWithoutWordsDecodesToAnEmptyEcho) {
+  // fuzz_echo's find (tests/fuzz/echo/corpus/regression_zero_words_memcpy_null): the payload of
+  // an echo of 0 words made the reader memcpy into an empty vector's null data() (UB, caught by
+  // UBSan); now it decodes to an echo without words, which the echo decoder then rejects.
+  RadarEcho e;
+  e.stamp_s = 2.0;
+  e.n_sweeps = 1;
+  e.t_sweep_s = 0.005;
+  const std::vector<std::uint8_t> bytes = wire::encode(e, 0);
+  const wire::HeaderResult h = wire::parse_header(bytes);
+  ASSERT_EQ(h.error, "");
+  const wire::PayloadResult r =
+      wire::parse_payload(h.header, std::span<const std::uint8_t>(bytes).subspan(wire::kHeaderBytes));
+  ASSERT_EQ(r.error, "");
+  const auto& echo = std::get<RadarEcho>(r.packet);
+  EXPECT_TRUE(echo.packed_echo.empty());
+  EXPECT_EQ(echo.ric_config, "");
+  EXPECT_EQ(echo.n_sweeps, 1);
+}
+
 TEST(WireFormat, EncodeRefusesWhatTheFormatCannotCarry) {
   wire::SweepPacket s{0.0, 0, test_profile(4, false, 1)};
   s.profile.rx2_up.pop_back();

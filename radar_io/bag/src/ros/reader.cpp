@@ -157,7 +157,10 @@ class ScanImpl : public BagReader::Impl {
 
 BagReader::BagReader(const std::string& path, const BagOptions& options) : path_(path) {
   const Wanted wanted = wanted_topics(options);
+  // Records rosbag_storage would read without checking their lengths send the bag to the scanner.
+  const std::string damaged = index_record_problem(path);
   try {
+    if (!damaged.empty()) throw rosbag::BagFormatException(damaged);
     impl_ = std::make_unique<IndexedImpl>(path, wanted, topics_);
   } catch (const rosbag::BagException& e) {
     topics_.clear();

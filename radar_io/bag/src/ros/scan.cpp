@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <set>
 
 #include "radar_io/bag/reader.hpp"
 
@@ -46,6 +47,54 @@ std::uint32_t u32_at(const std::uint8_t* p) {
 
 }  // namespace
 
+std::string index_record_problem(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return "";
+  file.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(file.tellg());
+  std::uint64_t pos = sizeof kVersionLine - 1;
+  std::uint64_t index_pos = 0;
+  std::set<std::uint64_t> starts, chunk_positions;
+  std::vector<std::uint8_t> header;
+  for (bool first = true; pos < size; first = false) {
+    std::uint8_t len[4];
+    file.seekg(static_cast<std::streamoff>(pos));
+    if (size - pos < 8 || !file.read(reinterpret_cast<char*>(len), 4))
+      return "a record at byte " + std::to_string(pos) + " is cut off by the end of the file";
+    const std::uint32_t header_len = u32_at(len);
+    if (header_len > kMaxHeaderBytes || size - pos - 8 < header_len)
+      return "the record at byte " + std::to_string(pos) + " has a header of " + std::to_string(header_len) +
+             " bytes, beyond the file or 64 MiB";
+    header.resize(header_len + 4u);
+    if (!file.read(reinterpret_cast<char*>(header.data()), static_cast<std::streamsize>(header.size())))
+      return "read error at byte " + std::to_string(pos);
+    const std::uint32_t data_len = u32_at(header.data() + header_len);
+    if (size - pos - 8 - header_len < data_len)
+      return "the record at byte " + std::to_string(pos) + " has data running past the end of the file";
+    Fields fields;
+    std::uint8_t op = 0;
+    if (!parse_fields(header.data(), header_len, fields) || !field(fields, rosbag::OP_FIELD_NAME, op))
+      return "the record at byte " + std::to_string(pos) + " has a malformed header";
+    if (first) {
+      if (op != rosbag::OP_FILE_HEADER || !field(fields, rosbag::INDEX_POS_FIELD_NAME, index_pos)) return "";
+      if (index_pos == 0 || index_pos >= size) return "";  // no index: rosbag_storage says so itself
+    }
+    std::uint32_t chunk_size = 0;
+    if (op == rosbag::OP_CHUNK && field(fields, rosbag::SIZE_FIELD_NAME, chunk_size) && chunk_size > kMaxChunkBytes)
+      return "the chunk at byte " + std::to_string(pos) + " claims " + std::to_string(chunk_size) +
+             " bytes uncompressed";
+    std::uint64_t chunk_pos = 0;
+    if (op == rosbag::OP_CHUNK_INFO && field(fields, rosbag::CHUNK_POS_FIELD_NAME, chunk_pos))
+      chunk_positions.insert(chunk_pos);
+    starts.insert(pos);
+    pos += 8ull + header_len + data_len;
+  }
+  if (!starts.count(index_pos)) return "index_pos " + std::to_string(index_pos) + " is not the start of a record";
+  for (const std::uint64_t c : chunk_positions)
+    if (!starts.count(c)) return "chunk_pos " + std::to_string(c) + " is not the start of a record";
+  return "";
+}
+
 BagScanner::BagScanner(const std::string& path) : path_(path) {
   file_.open(path, std::ios::binary);
   if (!file_) throw BagError(path + ": cannot open: " + std::strerror(errno));
@@ -62,7 +111,14 @@ BagScanner::BagScanner(const std::string& path) : path_(path) {
   std::uint8_t op = 0;
   if (!read_top_record(fields, data_len) || !field(fields, rosbag::OP_FIELD_NAME, op) || op != rosbag::OP_FILE_HEADER)
     throw BagError(path + ": no bag file header record after the version line");
-  pos_ += data_len;  // padding
+  // Its data is padding; a file cut inside it holds no records (fuzz_bag's find: skipping past
+  // the end made progress() exceed 1 and the size checks below wrap around).
+  if (data_len > file_size_ - pos_) {
+    pos_ = file_size_;
+    stop(pos_, "the file ends inside the bag file header record (no records follow)");
+  } else {
+    pos_ += data_len;
+  }
 }
 
 void BagScanner::stop(std::uint64_t at, const std::string& why) {
