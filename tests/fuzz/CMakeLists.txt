@@ -4,10 +4,12 @@
 # (valid inputs, written by fuzz_make_seeds or copied from config/) and the regression inputs of
 # what it found, NAME/NAME.dict its dictionary when it has one.
 #
-# CTest runs each harness for RADAR_FUZZ_RUNS_<NAME> executions (label "fuzz"; after its whole
-# corpus) through run_harness.sh, which fails on a crash, leak, undefined behaviour or timeout.
+# CTest runs each harness over its whole corpus and then for RUNS more executions, at most
+# RADAR_FUZZ_MAX_S seconds (label "fuzz"), through run_harness.sh, which fails on a crash, a
+# leak, undefined behaviour or an input slower than 30 s.
 add_custom_target(fuzz_harnesses)
 set(RADAR_FUZZ_RUNS_SCALE 1 CACHE STRING "Multiplier of every harness's CTest execution count")
+set(RADAR_FUZZ_MAX_S 90 CACHE STRING "Upper bound of each harness's CTest run in seconds")
 
 # radar_add_fuzzer(NAME RUNS N LIBS libs...): fuzz_NAME from NAME/fuzz_NAME.cpp, run N times in CTest.
 function(radar_add_fuzzer name)
@@ -20,23 +22,26 @@ function(radar_add_fuzzer name)
   math(EXPR runs "${F_RUNS} * ${RADAR_FUZZ_RUNS_SCALE}")
   add_test(NAME fuzz_${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_harness.sh $<TARGET_FILE:fuzz_${name}>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${CMAKE_CURRENT_BINARY_DIR}/work/${name} -runs=${runs})
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${CMAKE_CURRENT_BINARY_DIR}/work/${name} -runs=${runs}
+                   -max_total_time=${RADAR_FUZZ_MAX_S})
   set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 900)
 endfunction()
 
-# RUNS: about 20 s each on one loaded core (measured; the whole set takes about 2 min on 2 cores).
-radar_add_fuzzer(wire RUNS 200000 LIBS radar_link)
-radar_add_fuzzer(echo RUNS 200000 LIBS radar_link radar_signal)
-radar_add_fuzzer(bag_message RUNS 200000 LIBS radar_bag radar_signal)
-radar_add_fuzzer(bag RUNS 20000 LIBS radar_bag)
-radar_add_fuzzer(pose RUNS 200000 LIBS radar_pose)
-radar_add_fuzzer(config RUNS 5000 LIBS octo_config)
-radar_add_fuzzer(scene RUNS 20000 LIBS radar_sim)
-radar_add_fuzzer(views RUNS 50000 LIBS octo_export)
-radar_add_fuzzer(ot RUNS 20000 LIBS octo_export)
-radar_add_fuzzer(vco RUNS 50000 LIBS radar_usb)
-radar_add_fuzzer(usb RUNS 200000 LIBS radar_usb)
-radar_add_fuzzer(http RUNS 200000 LIBS octo_live_parse)
+# RUNS: about 20 s each at the rates measured on the loaded 2-core machine (executions per
+# second: bag_message 4900, echo 2500, views 460, pose 370, usb 300, wire 220, http 120, vco 45,
+# ot 20, scene 6, config 5, bag 4), the whole set within a few minutes on 2 cores.
+radar_add_fuzzer(wire RUNS 4000 LIBS radar_link)
+radar_add_fuzzer(echo RUNS 40000 LIBS radar_link radar_signal)
+radar_add_fuzzer(bag_message RUNS 80000 LIBS radar_bag radar_signal)
+radar_add_fuzzer(bag RUNS 60 LIBS radar_bag)
+radar_add_fuzzer(pose RUNS 6000 LIBS radar_pose)
+radar_add_fuzzer(config RUNS 80 LIBS octo_config)
+radar_add_fuzzer(scene RUNS 100 LIBS radar_sim)
+radar_add_fuzzer(views RUNS 8000 LIBS octo_export)
+radar_add_fuzzer(ot RUNS 300 LIBS octo_export)
+radar_add_fuzzer(vco RUNS 800 LIBS radar_usb)
+radar_add_fuzzer(usb RUNS 5000 LIBS radar_usb)
+radar_add_fuzzer(http RUNS 2000 LIBS octo_live_parse)
 
 # The seed writer (not a fuzzer): scripts/fuzz --seeds runs it into this folder.
 add_executable(fuzz_make_seeds make_seeds.cpp)

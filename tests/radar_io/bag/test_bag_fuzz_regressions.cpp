@@ -147,6 +147,40 @@ TEST(BagFuzzRegressions, FileCutInsideItsHeaderRecordEndsAtOnceWithProgressOne) 
       << reader.status().stop_reason;
 }
 
+TEST(BagFuzzRegressions, AHeaderFieldRunningPastItsRecordIsMalformedNotReadPastTheBuffer) {
+  // fuzz_bag's find (tests/fuzz/bag/corpus/regression_header_field_overread.bag): cpp_common's
+  // ros::Header::parse trusted a field length and copied 5636 bytes past a 3371-byte buffer
+  // (ASan heap-buffer-overflow). The scanner's own field parser refuses such a field: here a
+  // connection record whose header says 5000 bytes where 12 follow is not registered, and a
+  // chunk whose record header does the same stops the scan as malformed.
+  std::string bag = "#ROSBAG V2.0\n";
+  bag += record({std::string("index_pos=") + std::string(8, '\0'), field_u32("conn_count", 1),
+                 field_u32("chunk_count", 0), "op=\x03"},
+                std::string(64, ' '));
+  std::string bad_header;
+  put_u32(bad_header, 5000);
+  bad_header += "type=a/b";
+  bag += record({"topic=/odom", field_u32("conn", 0), "op=\x07"}, bad_header);
+  std::string bad_field;
+  put_u32(bad_field, 5000);
+  bad_field += "op=\x05";
+  std::string chunk;
+  put_u32(chunk, static_cast<std::uint32_t>(bad_field.size()));
+  chunk += bad_field;
+  put_u32(chunk, 0);
+  bag += chunk;
+  const std::string path = test::test_folder() + "/overread.bag";
+  std::ofstream(path, std::ios::binary) << bag;
+  BagReader reader(path, BagOptions{});
+  EXPECT_FALSE(reader.status().indexed);
+  EXPECT_TRUE(reader.topics().empty());
+  BagMessage m;
+  EXPECT_FALSE(reader.next(m));
+  EXPECT_TRUE(reader.status().stopped_early);
+  EXPECT_NE(reader.status().stop_reason.find("malformed record header"), std::string::npos)
+      << reader.status().stop_reason;
+}
+
 TEST(BagFuzzRegressions, TheSeedBagsStillReadThroughTheirIndexOrToTheirCut) {
   // The record check refuses nothing whole: the seed bag written by BagWriter reads through its
   // index, the bz2 one (python3-rosbag) too, with all 10 messages.

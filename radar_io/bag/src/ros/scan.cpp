@@ -1,6 +1,5 @@
 #include "scan.hpp"
 
-#include <ros/header.h>
 #include <rosbag/chunked_file.h>
 #include <rosbag/constants.h>
 #include <rosbag/exceptions.h>
@@ -8,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <set>
+#include <string_view>
 
 #include "radar_io/bag/reader.hpp"
 
@@ -22,12 +22,24 @@ constexpr std::uint32_t kMaxHeaderBytes = 1u << 26;
 // 768 KiB chunks; --chunksize is given in KiB): a corrupt size must not allocate gigabytes.
 constexpr std::uint32_t kMaxChunkBytes = 1u << 28;
 
-// Header bytes (repeated u32 length + "name=value") into fields, via cpp_common's parser.
+// Header bytes (repeated u32 length + "name=value") into fields; false for a field that runs past
+// the header or has no '='. Not cpp_common's ros::Header::parse, which trusts each field's length
+// and reads past the buffer (fuzz_bag's find: a heap-buffer-overflow on a corrupt connection record).
 bool parse_fields(const std::uint8_t* data, std::uint32_t size, Fields& out) {
-  ros::Header header;
-  std::string error;
-  if (!header.parse(const_cast<std::uint8_t*>(data), size, error)) return false;
-  out = *header.getValues();
+  out.clear();
+  std::size_t pos = 0;
+  while (pos < size) {
+    if (size - pos < 4) return false;
+    std::uint32_t len = 0;
+    std::memcpy(&len, data + pos, 4);
+    pos += 4;
+    if (len > size - pos) return false;
+    const std::string_view f(reinterpret_cast<const char*>(data + pos), len);
+    pos += len;
+    const std::size_t eq = f.find('=');
+    if (eq == std::string_view::npos) return false;
+    out[std::string(f.substr(0, eq))] = std::string(f.substr(eq + 1));
+  }
   return true;
 }
 
