@@ -90,6 +90,7 @@ radar_add_test(test_cone_projection
 radar_add_test(test_octo_map SOURCES octo_server/map/test_slice.cpp octo_server/map/test_map_options.cpp LIBS octo_map)
 radar_add_test(test_octo_export
   SOURCES octo_server/export/test_exports.cpp octo_server/export/test_hit_views.cpp
+          octo_server/export/test_map_resume_fuzz.cpp
   LIBS octo_export ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} yaml-cpp)
 radar_add_test(test_octo_eval SOURCES octo_server/eval/test_quality.cpp LIBS octo_eval)
 radar_add_test(test_octo_eval_with_sources  # the lidar comparison on the /map of recorded bags
