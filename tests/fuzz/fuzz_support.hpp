@@ -30,7 +30,8 @@ inline const std::filesystem::path& write_input_file(const char* harness, std::s
   }();
   static std::filesystem::path path;
   path = dir / (std::string("input") + suffix);
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   return path;
 }
 

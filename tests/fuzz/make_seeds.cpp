@@ -32,7 +32,8 @@ fs::path g_root;
 void put(const std::string& harness, const std::string& name, const std::string& bytes) {
   const fs::path dir = g_root / harness / "corpus";
   fs::create_directories(dir);
-  std::ofstream(dir / name, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  std::ofstream(dir / name, std::ios::binary | std::ios::trunc)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 std::string str(const std::vector<std::uint8_t>& v) {
@@ -46,7 +47,8 @@ RadarEcho small_echo(double stamp_s, int n_sweeps) {
   e.n_sweeps = static_cast<std::uint8_t>(n_sweeps);
   e.t_sweep_s = 0.5e-3;  // 32 samples per sweep at 64 kHz (the harnesses' slow rate)
   e.packed_echo.resize(static_cast<std::size_t>(4 * n_sweeps));
-  for (std::size_t i = 0; i < e.packed_echo.size(); ++i) e.packed_echo[i] = 0x9E3779B9u * static_cast<std::uint32_t>(i + 1);
+  for (std::size_t i = 0; i < e.packed_echo.size(); ++i)
+    e.packed_echo[i] = 0x9E3779B9u * static_cast<std::uint32_t>(i + 1);
   return e;
 }
 
@@ -85,13 +87,15 @@ void wire_seeds() {
   put("wire", "stream_corrupt", std::string(1, '\0') + bad);
 
   // Payloads alone (byte 0 = 0x80 | type - 1), for parse_payload.
-  const std::pair<int, wire::Packet> singles[] = {{0, small_sweep(3.0, 4)}, {0, small_sweep(3.1, 6)},
-                                                  {1, small_echo(3.2, 2)}, {2, pose_at(2.0, true)},
+  const std::pair<int, wire::Packet> singles[] = {{0, small_sweep(3.0, 4)},
+                                                  {0, small_sweep(3.1, 6)},
+                                                  {1, small_echo(3.2, 2)},
+                                                  {2, pose_at(2.0, true)},
                                                   {2, pose_at(2.5, false)}};
   int k = 0;
   for (const auto& [type, p] : singles)
-    put("wire", "payload_" + std::to_string(k++), std::string(1, static_cast<char>(0x80 | type)) +
-                                                       str(wire::encode(p, 0)).substr(wire::kHeaderBytes));
+    put("wire", "payload_" + std::to_string(k++),
+        std::string(1, static_cast<char>(0x80 | type)) + str(wire::encode(p, 0)).substr(wire::kHeaderBytes));
 
   for (int n : {1, 3}) {
     const std::string packet = str(wire::encode(small_echo(5.0, n), 0));
@@ -130,8 +134,9 @@ void bag_seeds() {
 }
 
 void pose_seeds() {
-  put("pose", "lines", format_pose_line(pose_at(0.0, false)) + "\n" + format_pose_line(pose_at(1.5, true)) + "\r\n" +
-                           "# a comment\n\n1700000002.0\tmap\t1 2 0 0 0 0.7071067811865476 0.7071067811865476\n");
+  put("pose", "lines",
+      format_pose_line(pose_at(0.0, false)) + "\n" + format_pose_line(pose_at(1.5, true)) + "\r\n" +
+          "# a comment\n\n1700000002.0\tmap\t1 2 0 0 0 0.7071067811865476 0.7071067811865476\n");
   put("pose", "bad_quaternion", "1700000000.0 odom 0 0 0 0 0 0 2\n");
 }
 
@@ -181,8 +186,8 @@ void usb_seeds() {
     stream.append(reinterpret_cast<const char*>(fifo.data() + i), n);
   }
   put("usb", "three_sweeps", stream);
-  put("usb", "register_reply_and_ric", std::string("\0\0\0\xFF\x04\x03\x02\x01", 8) +
-                                           "06-FE-00-69-00-00-00-00-00-00-00-00-00-00-00-00-00-00-00");
+  put("usb", "register_reply_and_ric",
+      std::string("\0\0\0\xFF\x04\x03\x02\x01", 8) + "06-FE-00-69-00-00-00-00-00-00-00-00-00-00-00-00-00-00-00");
 }
 
 void http_seeds() {
