@@ -64,7 +64,7 @@ radar_add_test(test_radar_usb_kit  # the usb source against the emulated kit
   LAUNCHER ${UMOCKDEV_WRAPPER})
 # Test bags come from tests/support/make_test_bag.py on Debian's python3-rosbag.
 radar_add_test(test_radar_bag
-  SOURCES radar_io/bag/test_bag_io.cpp support/bag_test_support.cpp
+  SOURCES radar_io/bag/test_bag_io.cpp radar_io/bag/test_bag_fuzz_regressions.cpp support/bag_test_support.cpp
   LIBS radar_bag nlohmann_json::nlohmann_json)
 radar_add_test(test_radar_bag_with_sources  # the poses of a recording as the Doppler binner sees them
   SOURCES radar_io/bag/test_bag_poses.cpp
@@ -98,6 +98,7 @@ radar_add_test(test_cone_projection
 radar_add_test(test_octo_map SOURCES octo_server/map/test_slice.cpp octo_server/map/test_map_options.cpp LIBS octo_map)
 radar_add_test(test_octo_export
   SOURCES octo_server/export/test_exports.cpp octo_server/export/test_hit_views.cpp
+          octo_server/export/test_map_resume_fuzz.cpp
   LIBS octo_export ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} yaml-cpp)
 radar_add_test(test_octo_eval SOURCES octo_server/eval/test_quality.cpp LIBS octo_eval)
 radar_add_test(test_octo_eval_with_sources  # the lidar comparison on the /map of recorded bags
@@ -151,20 +152,31 @@ radar_add_test(test_e2e_browser
   LABELS browser)
 target_compile_definitions(test_e2e_browser PRIVATE NODE_EXECUTABLE="${NODE_EXECUTABLE}")
 
-# The soak: the same sources built with AddressSanitizer (the *_asan library copies), about a
-# minute of faults over loopback; label "soak" (ctest -L soak runs it alone, -LE soak skips it).
-# Off by default: the ASan copies double the build on a 2-core machine (-DRADAR_SOAK=ON).
-option(RADAR_SOAK "Build the AddressSanitizer soak test of the live server" OFF)
+# The soak: the same sources built with AddressSanitizer and UndefinedBehaviorSanitizer (the *_asan
+# library copies, cmake/RadarAsan.cmake; UB aborts), about a minute of faults over loopback; label
+# "soak" (ctest -L soak runs it alone, -LE soak skips it).
+# Off by default: the sanitizer copies double the build on a 2-core machine (-DRADAR_SOAK=ON).
+option(RADAR_SOAK "Build the AddressSanitizer + UBSan soak test of the live server" OFF)
 if(RADAR_SOAK)
   add_executable(test_live_soak e2e/test_live_soak.cpp)
   target_link_libraries(test_live_soak PRIVATE octo_live_asan PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
                                                GTest::gtest_main)
   target_include_directories(test_live_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(test_live_soak PRIVATE OMNI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_compile_options(test_live_soak PRIVATE -fsanitize=address -fno-omit-frame-pointer)
+  target_compile_options(test_live_soak PRIVATE ${RADAR_SOAK_SANITIZE_FLAGS} -fno-omit-frame-pointer)
   radar_set_target_options(test_live_soak)
   gtest_discover_tests(test_live_soak WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS soak TIMEOUT 900 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
+                       PROPERTIES LABELS soak TIMEOUT 900 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
+
+# The libFuzzer harnesses (tests/fuzz) are built in a clang build folder of their own
+# (scripts/fuzz --build); given that folder, CTest runs them here among the other tests (label
+# "fuzz", a bounded number of executions each), scheduled on the same cores. scripts/test does.
+set(RADAR_FUZZ_BUILD_DIR "" CACHE PATH "Build folder of the fuzz harnesses whose CTest runs join these tests")
+if(RADAR_FUZZ_BUILD_DIR)
+  get_filename_component(fuzz_dir "${RADAR_FUZZ_BUILD_DIR}" ABSOLUTE BASE_DIR "${PROJECT_SOURCE_DIR}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tests.cmake "include(\"${fuzz_dir}/tests/fuzz/CTestTestfile.cmake\" OPTIONAL)\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzz_tests.cmake)
 endif()
 
 # The live server under load (bench/http_load.cpp), briefly: 50 clients while a 10x stream maps;

@@ -1,12 +1,13 @@
 #include "scan.hpp"
 
-#include <ros/header.h>
 #include <rosbag/chunked_file.h>
 #include <rosbag/constants.h>
 #include <rosbag/exceptions.h>
 
 #include <cerrno>
 #include <cstring>
+#include <set>
+#include <string_view>
 
 #include "radar_io/bag/reader.hpp"
 
@@ -17,13 +18,28 @@ namespace {
 using Fields = std::map<std::string, std::string>;
 constexpr char kVersionLine[] = "#ROSBAG V2.0\n";
 constexpr std::uint32_t kMaxHeaderBytes = 1u << 26;
+// Largest uncompressed chunk accepted from a compressed chunk's size field (rosbag record writes
+// 768 KiB chunks; --chunksize is given in KiB): a corrupt size must not allocate gigabytes.
+constexpr std::uint32_t kMaxChunkBytes = 1u << 28;
 
-// Header bytes (repeated u32 length + "name=value") into fields, via cpp_common's parser.
+// Header bytes (repeated u32 length + "name=value") into fields; false for a field that runs past
+// the header or has no '='. Not cpp_common's ros::Header::parse, which trusts each field's length
+// and reads past the buffer (fuzz_bag's find: a heap-buffer-overflow on a corrupt connection record).
 bool parse_fields(const std::uint8_t* data, std::uint32_t size, Fields& out) {
-  ros::Header header;
-  std::string error;
-  if (!header.parse(const_cast<std::uint8_t*>(data), size, error)) return false;
-  out = *header.getValues();
+  out.clear();
+  std::size_t pos = 0;
+  while (pos < size) {
+    if (size - pos < 4) return false;
+    std::uint32_t len = 0;
+    std::memcpy(&len, data + pos, 4);
+    pos += 4;
+    if (len > size - pos) return false;
+    const std::string_view f(reinterpret_cast<const char*>(data + pos), len);
+    pos += len;
+    const std::size_t eq = f.find('=');
+    if (eq == std::string_view::npos) return false;
+    out[std::string(f.substr(0, eq))] = std::string(f.substr(eq + 1));
+  }
   return true;
 }
 
@@ -43,6 +59,54 @@ std::uint32_t u32_at(const std::uint8_t* p) {
 
 }  // namespace
 
+std::string index_record_problem(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return "";
+  file.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(file.tellg());
+  std::uint64_t pos = sizeof kVersionLine - 1;
+  std::uint64_t index_pos = 0;
+  std::set<std::uint64_t> starts, chunk_positions;
+  std::vector<std::uint8_t> header;
+  for (bool first = true; pos < size; first = false) {
+    std::uint8_t len[4];
+    file.seekg(static_cast<std::streamoff>(pos));
+    if (size - pos < 8 || !file.read(reinterpret_cast<char*>(len), 4))
+      return "a record at byte " + std::to_string(pos) + " is cut off by the end of the file";
+    const std::uint32_t header_len = u32_at(len);
+    if (header_len > kMaxHeaderBytes || size - pos - 8 < header_len)
+      return "the record at byte " + std::to_string(pos) + " has a header of " + std::to_string(header_len) +
+             " bytes, beyond the file or 64 MiB";
+    header.resize(header_len + 4u);
+    if (!file.read(reinterpret_cast<char*>(header.data()), static_cast<std::streamsize>(header.size())))
+      return "read error at byte " + std::to_string(pos);
+    const std::uint32_t data_len = u32_at(header.data() + header_len);
+    if (size - pos - 8 - header_len < data_len)
+      return "the record at byte " + std::to_string(pos) + " has data running past the end of the file";
+    Fields fields;
+    std::uint8_t op = 0;
+    if (!parse_fields(header.data(), header_len, fields) || !field(fields, rosbag::OP_FIELD_NAME, op))
+      return "the record at byte " + std::to_string(pos) + " has a malformed header";
+    if (first) {
+      if (op != rosbag::OP_FILE_HEADER || !field(fields, rosbag::INDEX_POS_FIELD_NAME, index_pos)) return "";
+      if (index_pos == 0 || index_pos >= size) return "";  // no index: rosbag_storage says so itself
+    }
+    std::uint32_t chunk_size = 0;
+    if (op == rosbag::OP_CHUNK && field(fields, rosbag::SIZE_FIELD_NAME, chunk_size) && chunk_size > kMaxChunkBytes)
+      return "the chunk at byte " + std::to_string(pos) + " claims " + std::to_string(chunk_size) +
+             " bytes uncompressed";
+    std::uint64_t chunk_pos = 0;
+    if (op == rosbag::OP_CHUNK_INFO && field(fields, rosbag::CHUNK_POS_FIELD_NAME, chunk_pos))
+      chunk_positions.insert(chunk_pos);
+    starts.insert(pos);
+    pos += 8ull + header_len + data_len;
+  }
+  if (!starts.count(index_pos)) return "index_pos " + std::to_string(index_pos) + " is not the start of a record";
+  for (const std::uint64_t c : chunk_positions)
+    if (!starts.count(c)) return "chunk_pos " + std::to_string(c) + " is not the start of a record";
+  return "";
+}
+
 BagScanner::BagScanner(const std::string& path) : path_(path) {
   file_.open(path, std::ios::binary);
   if (!file_) throw BagError(path + ": cannot open: " + std::strerror(errno));
@@ -59,7 +123,14 @@ BagScanner::BagScanner(const std::string& path) : path_(path) {
   std::uint8_t op = 0;
   if (!read_top_record(fields, data_len) || !field(fields, rosbag::OP_FIELD_NAME, op) || op != rosbag::OP_FILE_HEADER)
     throw BagError(path + ": no bag file header record after the version line");
-  pos_ += data_len;  // padding
+  // Its data is padding; a file cut inside it holds no records (fuzz_bag's find: skipping past
+  // the end made progress() exceed 1 and the size checks below wrap around).
+  if (data_len > file_size_ - pos_) {
+    pos_ = file_size_;
+    stop(pos_, "the file ends inside the bag file header record (no records follow)");
+  } else {
+    pos_ += data_len;
+  }
 }
 
 void BagScanner::stop(std::uint64_t at, const std::string& why) {
@@ -119,6 +190,10 @@ bool BagScanner::load_next_chunk() {
                     compression + " chunk cut short (the recording stopped inside it): its messages are lost"),
                false;
       if (!field(fields, rosbag::SIZE_FIELD_NAME, size)) return stop(record_pos, "chunk without size field"), false;
+      if (size > kMaxChunkBytes)
+        return stop(record_pos, compression + " chunk of " + std::to_string(size) + " bytes uncompressed (over " +
+                                    std::to_string(kMaxChunkBytes) + ": corrupt size field)"),
+               false;
       compressed_.resize(data_len);
       file_.read(reinterpret_cast<char*>(compressed_.data()), data_len);
       chunk_.resize(size);
