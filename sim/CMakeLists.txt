@@ -8,6 +8,7 @@ add_library(radar_sim
   src/occlusion.cpp
   src/odometry_drift.cpp
   src/profile_render.cpp
+  src/random_layout.cpp
   src/raw_sim.cpp
   src/scene_keys.cpp
   src/scene_loader.cpp

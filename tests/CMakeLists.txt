@@ -112,6 +112,9 @@ radar_add_test(test_octo_live
   SOURCES octo_server/live/test_live.cpp octo_server/live/test_live_persist.cpp octo_server/live/test_live_http.cpp
   LIBS octo_live PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 
+# bench: the random-scene quality benchmark's floors on a few fixed seeds (issue 17)
+radar_add_test(test_radar_quality SOURCES bench/test_radar_quality.cpp LIBS radar_quality_score)
+
 # e2e: the programs as processes
 radar_add_test(test_e2e
   SOURCES e2e/test_server_cli.cpp e2e/test_figures_cli.cpp e2e/test_bag_mapping.cpp

@@ -99,7 +99,7 @@ double mean_distance(const std::vector<Vec2>& from, const NearestPoints& to) {
 
 // Found / position error of a cylinder, bar or point from the mapped cells around its centre.
 ObjectQuality compact_object(const TruthObject& o, const SliceGrid& g, const MappedCells& m) {
-  ObjectQuality q{o.name, o.kind, false, -1.0, -1.0};
+  ObjectQuality q{o.name, o.kind, false, -1.0, -1.0, 0};
   const double res = g.resolution_m;
   const double reach = o.radius_m + 3.0 * res + kSlack_m;
   Vec2 sum = Vec2::Zero();
@@ -128,7 +128,7 @@ ObjectQuality compact_object(const TruthObject& o, const SliceGrid& g, const Map
 // Recall over the wall's truth cells, found, and mean surface distance of nearby mapped cells.
 ObjectQuality wall_object(std::size_t index, const TruthObject& o, const SliceGrid& g, const MappedCells& m,
                           const std::vector<TruthCell>& truth) {
-  ObjectQuality q{o.name, o.kind, false, -1.0, -1.0};
+  ObjectQuality q{o.name, o.kind, false, -1.0, -1.0, 0};
   int n_seen = 0, n_recalled = 0;
   for (const TruthCell& t : truth) {
     if (std::find(t.objects.begin(), t.objects.end(), index) == t.objects.end()) continue;
@@ -159,7 +159,8 @@ nlohmann::json Quality::to_json() const {
     nlohmann::json j = {{"name", o.name},
                         {"kind", std::string(object_kind_name(o.kind))},
                         {"found", o.found},
-                        {"position_error_m", o.position_error_m}};
+                        {"position_error_m", o.position_error_m},
+                        {"n_truth_cells", o.n_truth_cells}};
     if (o.kind == ObjectKind::Wall) j["wall_recall"] = o.wall_recall;
     objs.push_back(std::move(j));
   }
@@ -219,6 +220,10 @@ Quality evaluate_quality(const SliceGrid& grid, const GroundTruth& truth, double
     const TruthObject& o = truth.objects[i];
     q.objects.push_back(o.kind == ObjectKind::Wall ? wall_object(i, o, grid, mapped, truth_cells)
                                                    : compact_object(o, grid, mapped));
+    q.objects.back().n_truth_cells =
+        static_cast<int>(std::count_if(truth_cells.begin(), truth_cells.end(), [i](const TruthCell& t) {
+          return std::find(t.objects.begin(), t.objects.end(), i) != t.objects.end();
+        }));
   }
   std::vector<double> errors;
   for (const ObjectQuality& o : q.objects)

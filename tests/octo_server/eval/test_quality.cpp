@@ -111,6 +111,11 @@ TEST(Quality, PerfectMapScoresOne) {
   EXPECT_EQ(j["objects"][1]["kind"], "wall");
   EXPECT_DOUBLE_EQ(j["objects"][1]["wall_recall"].get<double>(), 1.0);
   EXPECT_FALSE(j["objects"][0].contains("wall_recall"));
+  // Every object counts its truth cells (all of them are in view here), in the report too.
+  EXPECT_GT(can.n_truth_cells, 0);
+  EXPECT_GT(wall.n_truth_cells, can.n_truth_cells);
+  EXPECT_EQ(can.n_truth_cells + wall.n_truth_cells, q.n_truth_cells);
+  EXPECT_EQ(j["objects"][0]["n_truth_cells"].get<int>(), can.n_truth_cells);
   expect_no_nan(j);
 }
 

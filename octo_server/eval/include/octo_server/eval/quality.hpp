@@ -22,6 +22,8 @@
 // - walls: wall_recall = recall over the truth cells of that wall (-1 without any);
 //   found = wall_recall >= 0.5; position_error_m = mean distance_to_surface_xy of the mapped
 //   cells within 3 res of the wall, -1 when not found.
+// - every object: n_truth_cells = truth cells holding seen points of it (0: never seen in the
+//   observed region, so it cannot be found; the quality benchmark's object recall skips it).
 
 #include <string>
 #include <vector>
@@ -39,6 +41,7 @@ struct ObjectQuality {
   bool found = false;
   double position_error_m = -1.0;
   double wall_recall = -1.0;  // walls only
+  int n_truth_cells = 0;      // truth cells of this object in the observed region
 };
 
 struct Quality {
@@ -52,7 +55,7 @@ struct Quality {
   std::vector<ObjectQuality> objects;
 
   // {"precision", "recall", "f1", "chamfer_m", "position_error_median_m", "n_mapped_cells", "n_truth_cells",
-  //  "objects": [{"name", "kind", "found", "position_error_m"[, "wall_recall"]}]}
+  //  "objects": [{"name", "kind", "found", "position_error_m", "n_truth_cells"[, "wall_recall"]}]}
   nlohmann::json to_json() const;
 };
 

@@ -1,0 +1,123 @@
+// The random-scene quality benchmark (bench/quality/layout_score.hpp) on a small fixed set of
+// seeds: the layouts are deterministic and valid, and the method keeps its floors on them. The
+// floors sit a little below what the method achieves on these seeds (docs/quality.md has the
+// tables over 20 layouts), so a regression fails here; radar_quality prints the figures over more.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include "quality/layout_score.hpp"
+
+namespace omni {
+namespace {
+
+using quality::LayoutScore;
+using quality::Summary;
+
+constexpr LayoutGeometry kAll[] = {LayoutGeometry::Side, LayoutGeometry::Forward, LayoutGeometry::Ring,
+                                   LayoutGeometry::TwoSensor};
+
+TEST(RandomLayout, SameSeedSameSceneAndSeedsDiffer) {
+  for (LayoutGeometry g : kAll) {
+    std::set<std::string> texts;
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      const RandomLayout a = random_layout(g, seed), b = random_layout(g, seed);
+      EXPECT_EQ(a.yaml, b.yaml) << layout_geometry_name(g) << " seed " << seed;
+      texts.insert(a.yaml);
+      // Valid and populated: parsed by the scene loader, a wall or panel and >= 2 other objects.
+      int walls = 0;
+      for (const SceneObject& o : a.scene.objects) walls += o.kind == ObjectKind::Wall;
+      EXPECT_EQ(walls, 1) << a.yaml;
+      EXPECT_GE(a.scene.objects.size(), 3u) << a.yaml;
+      EXPECT_TRUE(a.scene.odometry_noise) << a.yaml;
+      EXPECT_EQ(a.scene.radar_mounts.size(), g == LayoutGeometry::TwoSensor ? 2u : 1u);
+    }
+    EXPECT_EQ(texts.size(), 40u) << layout_geometry_name(g);
+  }
+}
+
+TEST(RandomLayout, ObjectsApartAndOffThePath) {
+  for (LayoutGeometry g : kAll) {
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+      const RandomLayout l = random_layout(g, seed);
+      for (std::size_t i = 0; i < l.scene.objects.size(); ++i) {
+        for (std::size_t j = 0; j < i; ++j) {
+          const SceneObject &a = l.scene.objects[i], &b = l.scene.objects[j];
+          if (a.kind == ObjectKind::Wall || b.kind == ObjectKind::Wall) continue;
+          EXPECT_GE((a.center_xy - b.center_xy).norm(), 0.35 - 1e-9) << l.yaml;
+        }
+      }
+      // The robot never drives through an object: its path keeps 0.25 m (ground) to every one.
+      const Trajectory path(l.scene.trajectory);
+      for (double t = 0.0; t <= path.duration_s(); t += 0.5) {
+        const Vec2 p(path.at(t).x_m, path.at(t).y_m);
+        for (const SceneObject& o : l.scene.objects)
+          EXPECT_GE(distance_to_surface_xy(o, p), 0.2) << l.scene.name << " " << o.name << " t " << t;
+      }
+    }
+  }
+}
+
+// Floors per geometry over the fixed seeds: mean F1, worst F1, mean object recall, mean
+// precision, mean side accuracy (planar only), median position error (m).
+struct Floors {
+  LayoutGeometry geometry;
+  double f1_mean, f1_worst, object_recall_mean, precision_mean, side_mean, position_error_max_m;
+  std::vector<std::string> overrides;  // two_sensor3d: free space off, 30x cheaper (F1 within 0.03)
+};
+
+class QualityFloors : public ::testing::TestWithParam<Floors> {};
+
+constexpr std::uint64_t kSeeds[] = {1, 2, 3};
+
+TEST_P(QualityFloors, HoldOnFixedSeeds) {
+  const Floors f = GetParam();
+  std::vector<LayoutScore> scores;
+  for (std::uint64_t seed : kSeeds)
+    scores.push_back(quality::score_layout(f.geometry, seed, std::string(OMNI_SOURCE_DIR) + "/config", f.overrides));
+  const Summary s = quality::summarize(scores);
+  std::string detail;
+  for (const LayoutScore& x : scores) {
+    detail += "\n  seed " + std::to_string(x.seed) + ": F1 " + std::to_string(x.f1) + " P " +
+              std::to_string(x.precision) + " objects " + std::to_string(x.objects_found) + "/" +
+              std::to_string(x.objects_seen) + " side " + std::to_string(x.side_accuracy());
+  }
+  SCOPED_TRACE(std::string(layout_geometry_name(f.geometry)) + detail);
+  std::printf("%s\n", quality::table_row(f.geometry, s).c_str());
+  EXPECT_GE(s.f1_mean, f.f1_mean);
+  EXPECT_GE(s.f1_worst, f.f1_worst);
+  EXPECT_GE(s.object_recall_mean, f.object_recall_mean);
+  EXPECT_GE(s.precision_mean, f.precision_mean);
+  if (f.side_mean > 0.0) EXPECT_GE(s.side_mean, f.side_mean);
+  EXPECT_GE(s.position_error_median_m, 0.0);
+  EXPECT_LE(s.position_error_median_m, f.position_error_max_m);
+}
+
+// Set a little below the figures of the current method on kSeeds (docs/quality.md).
+INSTANTIATE_TEST_SUITE_P(
+    Geometries, QualityFloors,
+    // measured on kSeeds: side2d 0.789 [0.729] P 0.747 objects 1.000 side 1.000 pos 0.013;
+    // forward2d 0.777 [0.693] P 0.733 objects 0.748 side 0.999 pos 0.006; ring3d 0.281 [0.135]
+    // P 0.350 objects 0.694 pos 0.017; two_sensor3d 0.477 [0.409] P 0.334 objects 1.000 pos 0.012
+    ::testing::Values(
+        Floors{LayoutGeometry::Side, 0.76, 0.70, 0.99, 0.72, 0.99, 0.025},
+        Floors{LayoutGeometry::Forward, 0.75, 0.66, 0.70, 0.70, 0.98, 0.015},
+        Floors{LayoutGeometry::Ring, 0.25, 0.11, 0.65, 0.32, 0.0, 0.025},
+        Floors{LayoutGeometry::TwoSensor, 0.45, 0.38, 0.99, 0.30, 0.0, 0.025, {"geometry.free_space=false"}}),
+    [](const auto& info) { return std::string(layout_geometry_name(info.param.geometry)); });
+
+TEST(QualityScore, SameSeedSameNumbers) {
+  const LayoutScore a = quality::score_layout(LayoutGeometry::Side, 7, std::string(OMNI_SOURCE_DIR) + "/config");
+  const LayoutScore b = quality::score_layout(LayoutGeometry::Side, 7, std::string(OMNI_SOURCE_DIR) + "/config");
+  EXPECT_EQ(a.f1, b.f1);
+  EXPECT_EQ(a.precision, b.precision);
+  EXPECT_EQ(a.mapped, b.mapped);
+  EXPECT_EQ(a.objects_found, b.objects_found);
+  EXPECT_EQ(a.side_right, b.side_right);
+  EXPECT_GT(a.mapped, 0);
+}
+
+}  // namespace
+}  // namespace omni
