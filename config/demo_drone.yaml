@@ -41,6 +41,9 @@ geometry:
   mode: ring3d             # a detection lies on a circle about the radar's velocity (cone rim)
   fov_azimuth_deg: 80.0    # half-angle of the azimuth field of view about the boresight (deg)
   fov_elevation_deg: 15.0  # half-angle in elevation (deg): clips the rim to the fan beam
+  ring_elevation_sigma_deg: 1.0  # a detection's evidence along its rim: Gaussian in elevation about the
+                           # beam plane (vertical structures echo from the radar's height); measured on
+                           # 20 random layouts (docs/quality.md): F1 0.418 (off), 0.502 (3), 0.560 (2), 0.661 (1)
   free_space: false        # measured: F1 0.530 -> 0.532 with it (unchanged at seeds 2, 3) for 17x the time
 
 map:

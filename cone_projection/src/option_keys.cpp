@@ -36,6 +36,10 @@ const OptionKeys<ProjectionOptions>& projection_option_keys() {
       keys::number<ProjectionOptions>(
           "side_doa_sigma_deg", OMNI_KEY_FIELD(side_doa_sigma_deg), key_range::closed(0, 45),
           "forward2d, side_decision track: bearing error added to the DOA's phase noise (deg)"),
+      keys::number<ProjectionOptions>("ring_elevation_sigma_deg", OMNI_KEY_FIELD(ring_elevation_sigma_deg),
+                                      key_range::closed(0, 90),
+                                      "ring3d: a detection's evidence along its arc falls off as a Gaussian in "
+                                      "elevation about the beam plane with this sigma (deg; 0 = by arc length only)"),
       keys::number<ProjectionOptions>("spread_max_arc_m", OMNI_KEY_FIELD(spread_max_arc_m), key_range::closed(0, 10),
                                       "forward2d: a detection over max_cross_range_sigma_m is spread over its possible "
                                       "arc when that is at most this long (m; 0 = rejected)"),

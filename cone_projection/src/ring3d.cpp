@@ -112,6 +112,22 @@ std::vector<AngleInterval> clip_arc_to_fov(const Circle3& circle, const Iso3& T_
   return clip_arc(circle, T_world_radar, fov_window(fov_azimuth_deg, fov_elevation_deg));
 }
 
+void weight_by_elevation(std::vector<WeightedVoxel>& voxels, const Iso3& T_world_radar, double sigma_rad,
+                         double resolution_m) {
+  if (!(sigma_rad > 0.0) || voxels.empty()) return;
+  const Iso3 T_radar_world = T_world_radar.inverse();
+  std::vector<double> w(voxels.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < voxels.size(); ++i) {
+    const Vec3 q = T_radar_world * voxel_centre(voxels[i].key, resolution_m);
+    const double el = std::atan2(q.z(), q.head<2>().norm()) / sigma_rad;
+    w[i] = voxels[i].weight * std::exp(-0.5 * el * el);
+    sum += w[i];
+  }
+  if (!(sum > 0.0)) return;
+  for (std::size_t i = 0; i < voxels.size(); ++i) voxels[i].weight = w[i] / sum;
+}
+
 Ring3dResult project_ring3d(const Detection& detection, const ProjectionOptions& options, double resolution_m,
                             std::optional<double> azimuth_doa_rad, std::optional<double> elevation_doa_rad) {
   Ring3dResult result;
@@ -126,6 +142,7 @@ Ring3dResult project_ring3d(const Detection& detection, const ProjectionOptions&
                                             azimuth_doa_rad, elevation_doa_rad, options.doa_tolerance_deg * kDeg);
   const std::vector<AngleInterval> arc = clip_arc(circle, detection_pose(detection), window);
   result.voxels = arc_voxels(circle, arc, resolution_m);
+  weight_by_elevation(result.voxels, detection_pose(detection), options.ring_elevation_sigma_deg * kDeg, resolution_m);
   for (const AngleInterval& i : arc) result.arc_length_m += circle.radius * i.length();
   if (result.voxels.empty()) result.reject = ProjectionReject::OutsideFov;
   return result;

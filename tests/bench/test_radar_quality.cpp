@@ -99,12 +99,13 @@ TEST_P(QualityFloors, HoldOnFixedSeeds) {
 INSTANTIATE_TEST_SUITE_P(
     Geometries, QualityFloors,
     // measured on kSeeds: side2d 0.789 [0.729] P 0.747 objects 1.000 side 1.000 pos 0.013;
-    // forward2d 0.777 [0.693] P 0.733 objects 0.748 side 0.999 pos 0.006; ring3d 0.281 [0.135]
-    // P 0.350 objects 0.694 pos 0.017; two_sensor3d 0.477 [0.409] P 0.334 objects 1.000 pos 0.012
+    // forward2d 0.777 [0.693] P 0.733 objects 0.748 side 0.999 pos 0.006; ring3d 0.542 [0.356]
+    // P 0.439 objects 0.917 pos 0.008 (0.281 [0.135] P 0.350 objects 0.694 before
+    // geometry.ring_elevation_sigma_deg); two_sensor3d 0.477 [0.409] P 0.334 objects 1.000 pos 0.012
     ::testing::Values(
         Floors{LayoutGeometry::Side, 0.76, 0.70, 0.99, 0.72, 0.99, 0.025},
         Floors{LayoutGeometry::Forward, 0.75, 0.66, 0.70, 0.70, 0.98, 0.015},
-        Floors{LayoutGeometry::Ring, 0.25, 0.11, 0.65, 0.32, 0.0, 0.025},
+        Floors{LayoutGeometry::Ring, 0.51, 0.33, 0.9, 0.41, 0.0, 0.015},
         Floors{LayoutGeometry::TwoSensor, 0.45, 0.38, 0.99, 0.30, 0.0, 0.025, {"geometry.free_space=false"}}),
     [](const auto& info) { return std::string(layout_geometry_name(info.param.geometry)); });
 

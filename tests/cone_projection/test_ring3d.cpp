@@ -187,6 +187,38 @@ TEST(Ring3d, ElevationDoaNarrowsTheArcAroundTheTarget) {
   EXPECT_EQ(r.voxels.size(), voxels.size());
 }
 
+TEST(Ring3d, ElevationWeightingFavoursTheBeamPlaneAndKeepsOneHit) {
+  // A left-looking radar flying along +x; a detection at 90 deg: the ring is the circle of
+  // radius 2 in the plane x = 0, its visible arc +-15 deg about the beam plane z = 0.
+  const Eigen::Quaterniond q_left(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
+  const Detection d = detection_at(2.0, 90.0, Vec3::Zero(), q_left, Vec3::UnitX());
+  ProjectionOptions opt;
+  const double res = 0.025;
+  const Ring3dResult uniform = project_ring3d(d, opt, res);
+  opt.ring_elevation_sigma_deg = 2.0;
+  const Ring3dResult weighted = project_ring3d(d, opt, res);
+  ASSERT_FALSE(uniform.voxels.empty());
+  ASSERT_EQ(weighted.voxels.size(), uniform.voxels.size());  // the same voxels, other weights
+  double sum = 0.0, at_plane_uniform = 0.0, at_plane_weighted = 0.0, far_weighted = 0.0;
+  for (std::size_t i = 0; i < weighted.voxels.size(); ++i) {
+    EXPECT_EQ(weighted.voxels[i].key, uniform.voxels[i].key);
+    sum += weighted.voxels[i].weight;
+    const double z = voxel_centre(weighted.voxels[i].key, res).z();
+    if (std::abs(z) < res) {
+      at_plane_uniform += uniform.voxels[i].weight;
+      at_plane_weighted += weighted.voxels[i].weight;
+    }
+    if (std::abs(z) > 2.0 * std::tan(8.0 * M_PI / 180.0)) far_weighted += weighted.voxels[i].weight;
+  }
+  EXPECT_NEAR(sum, 1.0, 1e-9);  // still one hit per detection
+  EXPECT_GT(at_plane_weighted, 3.0 * at_plane_uniform);
+  EXPECT_LT(far_weighted, 1e-3);  // beyond 4 sigma
+  // sigma 0 leaves the arc-length weights.
+  std::vector<WeightedVoxel> same = uniform.voxels;
+  weight_by_elevation(same, detection_pose(d), 0.0, res);
+  for (std::size_t i = 0; i < same.size(); ++i) EXPECT_EQ(same[i].weight, uniform.voxels[i].weight);
+}
+
 TEST(Ring3d, ZeroRadiusRingIsOneVoxel) {
   const Detection d = detection_at(1.5, 0.0, Vec3(0.1, 0.2, 0.3), Eigen::Quaterniond::Identity(), Vec3::UnitX());
   const Circle3 c = ring_circle(d);

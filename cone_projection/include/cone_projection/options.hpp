@@ -52,6 +52,13 @@ struct ProjectionOptions {
   // possible is at most this long (m), spread over that arc (forward2d.hpp); 0 = always rejected.
   double spread_max_arc_m = 0.0;
 
+  // ring3d: a detection's unit of evidence is shared along its visible arc by arc length times a
+  // Gaussian in the elevation about the sensor's beam plane with this standard deviation (deg;
+  // 0 = by arc length alone). Vertical structures (walls, poles, panels) echo from their point
+  // at the radar's own height and the fan beam favours that plane: the 2D case of thesis 3.4 is
+  // the 3D circle cut by that plane.
+  double ring_elevation_sigma_deg = 0.0;
+
   // DOA: ring3d narrows its arc to a measured azimuth / elevation +- this; two_sensor3d drops an
   // intersection candidate whose predicted angle differs from a measured DOA by more; forward2d
   // drops a detection whose Doppler angle lies further than this from its DOA bearing.

@@ -56,8 +56,15 @@ struct Ring3dResult {
   ProjectionReject reject = ProjectionReject::None;  // OutsideFov when no part of the arc is visible
 };
 
+// Reweights arc voxels (weights summing to 1) by exp(-el^2 / (2 sigma^2)), el the elevation of
+// each voxel's centre in the sensor frame at T_world_radar, and renormalizes them to sum 1.
+// Leaves them as they are when sigma_rad <= 0 or every factor underflows.
+void weight_by_elevation(std::vector<WeightedVoxel>& voxels, const Iso3& T_world_radar, double sigma_rad,
+                         double resolution_m);
+
 // One ring3d detection: ring_circle, clipped to options' field of view narrowed by the optional
-// DOA angles (sensor frame, radians; +- options.doa_tolerance_deg), then arc_voxels.
+// DOA angles (sensor frame, radians; +- options.doa_tolerance_deg), then arc_voxels, weighted
+// by elevation when options.ring_elevation_sigma_deg > 0 (weight_by_elevation).
 Ring3dResult project_ring3d(const Detection& detection, const ProjectionOptions& options, double resolution_m,
                             std::optional<double> azimuth_doa_rad = std::nullopt,
                             std::optional<double> elevation_doa_rad = std::nullopt);

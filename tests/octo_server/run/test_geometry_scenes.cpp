@@ -104,9 +104,23 @@ TEST(GeometryScenes, Ring3dDroneFindsThePolesAfterThreePasses) {
   EXPECT_GE(r.report["quality"]["position_error_median_m"].get<double>(), 0.0);
 }
 
+TEST(GeometryScenes, Ring3dElevationWeightFindsThePanelSeenByOnePass) {
+  // The drywall panel faces one pass only; with the rim's evidence spread by arc length alone it
+  // never reaches the occupancy threshold; weighted towards the beam plane it is mapped.
+  const RunResult off = map_config(kRoot + "/config/demo_drone.yaml", {"geometry.ring_elevation_sigma_deg=0"});
+  const RunResult on = map_config(kRoot + "/config/demo_drone.yaml");
+  ASSERT_TRUE(off.quality && on.quality);
+  EXPECT_EQ(found_objects(*on.quality), static_cast<int>(on.quality->objects.size()));
+  EXPECT_GT(found_objects(*on.quality), found_objects(*off.quality));
+  EXPECT_GE(on.quality->precision, 0.9);
+  EXPECT_GE(on.quality->f1, off.quality->f1 + 0.2);
+}
+
 TEST(GeometryScenes, Ring3dElevationDoaFromAThirdReceiverNarrowsTheArcs) {
-  const RunResult two = map_config(kRoot + "/config/demo_drone.yaml");
-  const RunResult three = map_config(kRoot + "/config/demo_drone.yaml", {"sim.receivers=3"});
+  // Rims spread by arc length alone, so that the elevation DOA is what narrows them.
+  const RunResult two = map_config(kRoot + "/config/demo_drone.yaml", {"geometry.ring_elevation_sigma_deg=0"});
+  const RunResult three =
+      map_config(kRoot + "/config/demo_drone.yaml", {"sim.receivers=3", "geometry.ring_elevation_sigma_deg=0"});
   ASSERT_TRUE(two.quality && three.quality);
   std::printf("ring3d precision: 2 receivers %.3f, 3 receivers %.3f\n", two.quality->precision,
               three.quality->precision);
