@@ -120,7 +120,7 @@ radar_add_test(test_e2e
   SOURCES e2e/test_server_cli.cpp e2e/test_figures_cli.cpp e2e/test_bag_mapping.cpp
           e2e/test_live_e2e.cpp e2e/test_calibrate.cpp support/bag_test_support.cpp
   LIBS octo_run octo_figures PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG yaml-cpp
-  PROGRAMS octo_server radar_plot radar_emulator radar_calibrate radar_bench)
+  PROGRAMS octo_server radar_plot radar_emulator radar_calibrate radar_bench radar_quality)
 radar_add_test(test_e2e_usb  # octo_server on the emulated kit, in process and as a command
   SOURCES e2e/test_usb_server.cpp e2e/test_usb_command.cpp ${USB_KIT}
   LIBS octo_run PkgConfig::UMOCKDEV nlohmann_json::nlohmann_json

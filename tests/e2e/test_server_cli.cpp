@@ -76,7 +76,7 @@ TEST(Programs, EveryProgramPrintsItsNameAndVersion) {
   const std::string bin = std::string(OMNI_BINARY_DIR);
   for (const std::string program :
        {"octo_server/apps/octo_server", "octo_server/apps/radar_emulator", "octo_server/apps/radar_plot",
-        "octo_server/apps/radar_calibrate", "bench/radar_bench"}) {
+        "octo_server/apps/radar_calibrate", "bench/radar_bench", "bench/radar_quality"}) {
     const auto [out, rc] = output_of(bin + "/" + program + " --version");
     EXPECT_EQ(rc, 0) << program;
     const std::string name = fs::path(program).filename().string();
