@@ -124,12 +124,15 @@ radar_add_test(test_octo_live
   LIBS octo_live PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG)
 radar_add_test(test_octo_viewer SOURCES octo_server/viewer/test_viewer.cpp LIBS octo_viewer octo_export PNG::PNG)
 
+# bench: the random-scene quality benchmark's floors on a few fixed seeds (issue 17)
+radar_add_test(test_radar_quality SOURCES bench/test_radar_quality.cpp LIBS radar_quality_score)
+
 # e2e: the programs as processes
 radar_add_test(test_e2e
   SOURCES e2e/test_server_cli.cpp e2e/test_figures_cli.cpp e2e/test_bag_mapping.cpp
           e2e/test_live_e2e.cpp e2e/test_calibrate.cpp e2e/test_viewer_cli.cpp support/bag_test_support.cpp
   LIBS octo_run octo_figures PkgConfig::HTTPLIB nlohmann_json::nlohmann_json PNG::PNG yaml-cpp
-  PROGRAMS octo_server radar_plot radar_emulator radar_calibrate radar_bench)
+  PROGRAMS octo_server radar_plot radar_emulator radar_calibrate radar_bench radar_quality)
 # --source ros against a real master (rosmaster, rosbag play, rosservice, rosnode; a rospy probe),
 # CTest label "ros" (ctest -L ros runs them alone, -LE ros skips them).
 radar_add_test(test_e2e_ros
