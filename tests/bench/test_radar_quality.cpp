@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <ostream>
 #include <set>
 #include <string>
 
@@ -67,6 +68,11 @@ struct Floors {
   double f1_mean, f1_worst, object_recall_mean, precision_mean, side_mean, position_error_max_m;
   std::vector<std::string> overrides;  // two_sensor3d: free space off, 30x cheaper (F1 within 0.03)
 };
+
+// Names the case in test listings (instead of the struct's bytes).
+void PrintTo(const Floors& f, std::ostream* os) {
+  *os << layout_geometry_name(f.geometry);
+}
 
 class QualityFloors : public ::testing::TestWithParam<Floors> {};
 
