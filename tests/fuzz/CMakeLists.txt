@@ -27,21 +27,22 @@ function(radar_add_fuzzer name)
   set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 900)
 endfunction()
 
-# RUNS: about 20 s each at the rates measured on the loaded 2-core machine (executions per
-# second: bag_message 4900, echo 3400, views 460, pose 370, usb 300, ot 240, wire 220, http 120,
-# config 50, vco 45, bag 22, scene 6), the whole set within a few minutes on 2 cores.
-radar_add_fuzzer(wire RUNS 4000 LIBS radar_link)
-radar_add_fuzzer(echo RUNS 40000 LIBS radar_link radar_signal)
-radar_add_fuzzer(bag_message RUNS 80000 LIBS radar_bag radar_signal)
-radar_add_fuzzer(bag RUNS 400 LIBS radar_bag)
-radar_add_fuzzer(pose RUNS 6000 LIBS radar_pose)
-radar_add_fuzzer(config RUNS 800 LIBS octo_config)
-radar_add_fuzzer(scene RUNS 100 LIBS radar_sim)
-radar_add_fuzzer(views RUNS 8000 LIBS octo_export)
-radar_add_fuzzer(ot RUNS 4000 LIBS octo_export)
-radar_add_fuzzer(vco RUNS 800 LIBS radar_usb)
-radar_add_fuzzer(usb RUNS 5000 LIBS radar_usb)
-radar_add_fuzzer(http RUNS 2000 LIBS octo_live_parse)
+# RUNS: 8 times what takes about 20 s at the rates measured while the 2-core machine was loaded by
+# five builds (executions per second: bag_message 4900, echo 3400, views 460, pose 370, usb 300,
+# ot 240, wire 220, http 120, config 50, vco 45, bag 22, scene 6); at 1/8 of these RUNS the whole
+# set took 16 s on the 2 cores once they were free, so these take a few minutes.
+radar_add_fuzzer(wire RUNS 32000 LIBS radar_link)
+radar_add_fuzzer(echo RUNS 320000 LIBS radar_link radar_signal)
+radar_add_fuzzer(bag_message RUNS 640000 LIBS radar_bag radar_signal)
+radar_add_fuzzer(bag RUNS 3200 LIBS radar_bag)
+radar_add_fuzzer(pose RUNS 48000 LIBS radar_pose)
+radar_add_fuzzer(config RUNS 6400 LIBS octo_config)
+radar_add_fuzzer(scene RUNS 800 LIBS radar_sim)
+radar_add_fuzzer(views RUNS 64000 LIBS octo_export)
+radar_add_fuzzer(ot RUNS 32000 LIBS octo_export)
+radar_add_fuzzer(vco RUNS 6400 LIBS radar_usb)
+radar_add_fuzzer(usb RUNS 40000 LIBS radar_usb)
+radar_add_fuzzer(http RUNS 16000 LIBS octo_live_parse)
 
 # The seed writer (not a fuzzer): scripts/fuzz --seeds runs it into this folder.
 add_executable(fuzz_make_seeds make_seeds.cpp)
