@@ -86,7 +86,9 @@ TEST(UsbServer, NeedsAPoseInput) {
   }
 }
 
-TEST(UsbServer, MapsTheKitsSweepsWithPosesFromThePoseInput) {
+// The source half of the kit server: sweeps come out posed (mapping from the kit:
+// UsbCommand.OctoServerMapsFromTheKit*).
+TEST(UsbServer, GivesTheKitsSweepsTheirPosesFromThePoseInput) {
   UmockdevKit kit{KitModel{}};
   AppConfig config;
   config.radar.t_sweep_s = 1e-3;
