@@ -74,15 +74,8 @@ int run_live(const AppConfig& config, Source& source, std::unique_ptr<RadarMap> 
   mapper.stop();
   const MapperStatus m = mapper.status();
   if (m.dropped > 0) say(o.warn, std::to_string(m.dropped) + " frames were dropped because mapping fell behind");
-  int status = m.source_state == SourceState::Failed ? 1 : 0;
-  try {
-    const SaveResult s = saver.save(saver.default_prefix());
-    say(o.info, "saved " + s.prefix + ".bt .ot .pcd _slice.pgm _slice.yaml _report.json");
-  } catch (const std::exception& e) {
-    say(o.warn, std::string("final save failed: ") + e.what());
-    status = 1;
-  }
-  return status;
+  const int saved = final_save(saver, o.info, o.warn);
+  return m.source_state == SourceState::Failed ? 1 : saved;
 }
 
 }  // namespace omni

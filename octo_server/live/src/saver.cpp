@@ -125,4 +125,16 @@ SaverStatus MapSaver::status() const {
   return s;
 }
 
+int final_save(MapSaver& saver, const std::function<void(const std::string&)>& info,
+               const std::function<void(const std::string&)>& warn) {
+  try {
+    const SaveResult s = saver.save(saver.default_prefix());
+    if (info) info("saved " + s.prefix + ".bt .ot .pcd _slice.pgm _slice.yaml _report.json");
+    return 0;
+  } catch (const std::exception& e) {
+    if (warn) warn(std::string("final save failed: ") + e.what());
+    return 1;
+  }
+}
+
 }  // namespace omni

@@ -172,23 +172,15 @@ std::size_t RadarMap::clear_box(const Vec3& min_world, const Vec3& max_world) {
   if (!min_world.allFinite() || !max_world.allFinite() || (min_world.array() > max_world.array()).any()) {
     throw std::invalid_argument("clear_box: min must be <= max on every axis and both finite");
   }
-  const unsigned depth = tree_.getTreeDepth();
   std::vector<octomap::OcTreeKey> keys;
   for (auto it = tree_.begin_leafs(); it != tree_.end_leafs(); ++it) {
     const double half = it.getSize() / 2.0;
     const Vec3 c(it.getX(), it.getY(), it.getZ());
     if (((c.array() + half) < min_world.array()).any() || ((c.array() - half) > max_world.array()).any()) continue;
-    const octomap::OcTreeKey k0 = it.getIndexKey();
-    const int n = 1 << (depth - it.getDepth());
-    for (int dz = 0; dz < n; ++dz)
-      for (int dy = 0; dy < n; ++dy)
-        for (int dx = 0; dx < n; ++dx) {
-          const octomap::OcTreeKey k(static_cast<octomap::key_type>(k0[0] + dx),
-                                     static_cast<octomap::key_type>(k0[1] + dy),
-                                     static_cast<octomap::key_type>(k0[2] + dz));
-          const Vec3 p(tree_.keyToCoord(k[0]), tree_.keyToCoord(k[1]), tree_.keyToCoord(k[2]));
-          if ((p.array() >= min_world.array()).all() && (p.array() <= max_world.array()).all()) keys.push_back(k);
-        }
+    for_each_finest_key(tree_, it, [&](const octomap::OcTreeKey& k) {
+      const Vec3 p(tree_.keyToCoord(k[0]), tree_.keyToCoord(k[1]), tree_.keyToCoord(k[2]));
+      if ((p.array() >= min_world.array()).all() && (p.array() <= max_world.array()).all()) keys.push_back(k);
+    });
   }
   const float free_log = tree_.getClampingThresMinLog();
   for (const octomap::OcTreeKey& k : keys) {

@@ -113,15 +113,7 @@ int run_ros(const AppConfig& config, std::unique_ptr<RadarMap> map, const RosRun
                   " dropped; latency arrival -> map p50 " + ms(m.latency.p50_ms) + " ms p99 " + ms(m.latency.p99_ms) +
                   " ms; arrival -> publish p50 " + ms(p.p50_ms) + " ms p99 " + ms(p.p99_ms) + " ms over " +
                   std::to_string(p.total) + " sweeps");
-  int status = 0;
-  try {
-    const SaveResult s = saver.save(saver.default_prefix());
-    say(o.info, "saved " + s.prefix + ".bt .ot .pcd _slice.pgm _slice.yaml _report.json");
-  } catch (const std::exception& e) {
-    say(o.warn, std::string("final save failed: ") + e.what());
-    status = 1;
-  }
-  return status;
+  return final_save(saver, o.info, o.warn);
 }
 
 }  // namespace omni

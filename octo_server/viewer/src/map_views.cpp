@@ -63,23 +63,15 @@ std::string slice_png_bytes(const SliceGrid& grid) {
 
 std::string voxel_bytes(const RadarMap& map) {
   const octomap::OcTree& tree = map.tree();
-  const unsigned depth = tree.getTreeDepth();
   std::string out;
-  for (auto it = tree.begin_leafs(static_cast<unsigned char>(depth)); it != tree.end_leafs(); ++it) {
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
-    const octomap::OcTreeKey k0 = it.getIndexKey();
-    const int n = 1 << (depth - it.getDepth());
-    for (int dz = 0; dz < n; ++dz)
-      for (int dy = 0; dy < n; ++dy)
-        for (int dx = 0; dx < n; ++dx) {
-          const octomap::OcTreeKey k(static_cast<octomap::key_type>(k0[0] + dx),
-                                     static_cast<octomap::key_type>(k0[1] + dy),
-                                     static_cast<octomap::key_type>(k0[2] + dz));
-          const float v[kVoxelFloats] = {
-              static_cast<float>(tree.keyToCoord(k[0])), static_cast<float>(tree.keyToCoord(k[1])),
-              static_cast<float>(tree.keyToCoord(k[2])), static_cast<float>(map.intensity_at(k))};
-          out.append(reinterpret_cast<const char*>(v), sizeof v);
-        }
+    for_each_finest_key(tree, it, [&](const octomap::OcTreeKey& k) {
+      const float v[kVoxelFloats] = {
+          static_cast<float>(tree.keyToCoord(k[0])), static_cast<float>(tree.keyToCoord(k[1])),
+          static_cast<float>(tree.keyToCoord(k[2])), static_cast<float>(map.intensity_at(k))};
+      out.append(reinterpret_cast<const char*>(v), sizeof v);
+    });
   }
   return out;
 }

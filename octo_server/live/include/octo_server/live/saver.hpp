@@ -94,4 +94,9 @@ class MapSaver {
   std::thread autosaver_;
 };
 
+// A run's last save, to saver.default_prefix(): says where it went through `info`, or why it failed
+// through `warn` (either may be empty). Returns 0 when saved, 1 when not.
+int final_save(MapSaver& saver, const std::function<void(const std::string&)>& info,
+               const std::function<void(const std::string&)>& warn);
+
 }  // namespace omni

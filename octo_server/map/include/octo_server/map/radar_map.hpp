@@ -20,6 +20,19 @@ struct IntensityAcc {
   double weighted_intensity_sum = 0.0;
 };
 
+// Calls fn(key) for each finest-resolution key the leaf at `it` covers: one for a leaf at the tree's
+// depth, 8^levels for a pruned leaf `levels` above it.
+template <class Fn>
+void for_each_finest_key(const octomap::OcTree& tree, const octomap::OcTree::leaf_iterator& it, Fn&& fn) {
+  const octomap::OcTreeKey k0 = it.getIndexKey();
+  const int n = 1 << (tree.getTreeDepth() - it.getDepth());
+  for (int dz = 0; dz < n; ++dz)
+    for (int dy = 0; dy < n; ++dy)
+      for (int dx = 0; dx < n; ++dx)
+        fn(octomap::OcTreeKey(static_cast<octomap::key_type>(k0[0] + dx), static_cast<octomap::key_type>(k0[1] + dy),
+                              static_cast<octomap::key_type>(k0[2] + dz)));
+}
+
 class RadarMap {
  public:
   // Empty map with options' resolution, hit/miss probabilities, clamping and occupancy threshold.
