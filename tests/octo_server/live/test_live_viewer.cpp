@@ -19,6 +19,7 @@
 #include "octo_server/live/saver.hpp"
 #include "octo_server/run/source_factory.hpp"
 #include "octo_server/viewer/map_views.hpp"
+#include "support/live_http_fixture.hpp"
 
 // Last: httplib.h pulls in <resolv.h>, whose _res macro breaks Eigen headers included after it.
 #include <httplib.h>
@@ -29,29 +30,16 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kRoot = OMNI_SOURCE_DIR;
 
-class LiveViewer : public ::testing::Test {
+class LiveViewer : public test::LiveServerFixture {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("omni_viewer_http_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "maps");
-    config_ = load_config(kRoot + "/config/default.yaml", {"output.prefix=" + (dir_ / "maps" / "live").string()});
-    source_ = open_source(config_.source_uri, config_);
-    map_ = std::make_unique<LiveMap>(std::make_unique<RadarMap>(config_.map));
-    map_->write([](RadarMap& m) { m.add_evidence(Vec3(1.01, 2.01, 0.11), 1.0, 3.0f); });
-    mapper_ = std::make_unique<LiveMapper>(config_, *source_, *map_, false);
-    saver_ = std::make_unique<MapSaver>(config_, *map_,
-                                        [](const RadarMap&, const SliceGrid&) { return nlohmann::json::object(); });
-    http_ = std::make_unique<LiveHttpServer>(*mapper_, *map_, *saver_, config_.map);
-    port_ = http_->bind("127.0.0.1", 0);
-    http_->start();
+    start("127.0.0.1");
     client_ = std::make_unique<httplib::Client>("127.0.0.1", port_);
     client_->set_read_timeout(60, 0);
   }
   void TearDown() override {
-    http_->stop();
+    LiveServerFixture::TearDown();
     mapper_->stop();
-    fs::remove_all(dir_);
   }
   nlohmann::json status() {
     auto res = client_->Get("/status");
@@ -66,14 +54,6 @@ class LiveViewer : public ::testing::Test {
     return false;
   }
 
-  fs::path dir_;
-  AppConfig config_;
-  std::unique_ptr<Source> source_;
-  std::unique_ptr<LiveMap> map_;
-  std::unique_ptr<LiveMapper> mapper_;
-  std::unique_ptr<MapSaver> saver_;
-  std::unique_ptr<LiveHttpServer> http_;
-  std::uint16_t port_ = 0;
   std::unique_ptr<httplib::Client> client_;
 };
 
