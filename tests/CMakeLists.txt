@@ -146,7 +146,8 @@ radar_add_test(test_e2e_usb  # octo_server on the emulated kit, in process and a
   LAUNCHER ${UMOCKDEV_WRAPPER}
   PROGRAMS octo_server)
 
-# The viewer in Debian's chromium, headless (label "browser"): tests/browser/viewer_check.mjs drives it with
+# The viewer in Debian's chromium (headless) and firefox-esr (on Xvfb), one CTest test each (label "browser"):
+# tests/browser/viewer_check.mjs drives them with
 # puppeteer-core from octo_server/viewer/node_modules (scripts/setup: npm ci).
 radar_add_test(test_e2e_browser
   SOURCES e2e/test_viewer_browser.cpp

@@ -1,37 +1,76 @@
-// Drives Debian's chromium (headless, through puppeteer-core: it never downloads a browser of its
-// own) through the viewer, for tests/e2e/test_viewer_browser.cpp, which starts the servers, picks
-// the view and checks the screenshots this script saves. Usage:
+// Drives Debian's chromium (headless, over the DevTools protocol) or Debian's firefox-esr (over
+// WebDriver BiDi, on a private Xvfb display: headless Firefox has no WebGL here) through the
+// viewer with puppeteer-core, which never downloads a browser of its own; for
+// tests/e2e/test_viewer_browser.cpp, which starts the servers, picks the view and checks the
+// screenshots this script saves. Usage:
 //   node viewer_check.mjs JOB.json
-// JOB: {"node_modules", "chromium", "user_data_dir", "out_dir", "view": {"cx", "cy", "s"}, "live_url" | null,
-//       "save_prefix", "html_file" | null, "min_versions"}
-// Writes OUT_DIR/result.json: {"console_errors", "live": {...}, "offline": {...}} and the
-// screenshots live_slice.png, live_voxels.png, offline_slice.png, offline_voxels.png.
-// Exits 0 when it could run every step (the C++ test judges the results), 1 otherwise.
+// JOB: {"node_modules", "browser": "chromium" | "firefox", "executable", "user_data_dir", "out_dir",
+//       "view": {"cx", "cy", "s"}, "live_url" | null, "save_prefix", "html_file" | null}
+// Writes OUT_DIR/result.json: {"browser", "console_errors", "live": {...}, "offline": {...}} and the
+// screenshots live_slice.png, live_voxels.png, live_voxels_intensity.png, offline_slice.png,
+// offline_voxels.png. Exits 0 when it could run every step (the C++ test judges the results), 1 otherwise.
 import fs from 'node:fs';
 import path from 'node:path';
+import {spawn} from 'node:child_process';
 import {createRequire} from 'node:module';
 
 const job = JSON.parse(fs.readFileSync(process.argv[2], 'utf8'));
 // puppeteer-core from the viewer's node_modules (octo_server/viewer/package-lock.json).
 const puppeteer = createRequire(path.join(job.node_modules, 'index.js'))('puppeteer-core');
-const result = {console_errors: [], live: null, offline: null};
+const firefox = job.browser === 'firefox';
+const result = {browser: job.browser, console_errors: [], live: null, offline: null};
 const out = (name) => path.join(job.out_dir, name);
 const save = () => fs.writeFileSync(out('result.json'), JSON.stringify(result, null, 2));
 
-const browser = await puppeteer.launch({
-  executablePath: job.chromium,
-  headless: true,
-  userDataDir: job.user_data_dir,
-  args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-         '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-         '--window-size=1600,1200'],
-  defaultViewport: {width: 1600, height: 1200, deviceScaleFactor: 1},
-  protocolTimeout: 180000,
-});
+// A private X display for Firefox (Xvfb picks a free display number and writes it to fd 3), so that
+// its WebGL gets Mesa's software GL (llvmpipe); it dies with this script's process group.
+async function startXvfb() {
+  const xvfb = spawn('/usr/bin/Xvfb', ['-displayfd', '3', '-screen', '0', '1600x1200x24', '-nolisten', 'tcp'],
+                     {stdio: ['ignore', 'ignore', 'inherit', 'pipe']});
+  const display = await new Promise((resolve, reject) => {
+    let text = '';
+    xvfb.stdio[3].on('data', (d) => {
+      text += d;
+      if (text.includes('\n')) resolve(`:${text.trim()}`);
+    });
+    xvfb.on('exit', (code) => reject(new Error(`Xvfb exited (${code}) before it had a display`)));
+    setTimeout(() => reject(new Error('Xvfb gave no display in 60 s')), 60000);
+  });
+  return {xvfb, display};
+}
+
+const x = firefox ? await startXvfb() : null;
+const viewport = {width: 1600, height: 1200, deviceScaleFactor: 1};
+const browser = firefox
+  ? await puppeteer.launch({
+      browser: 'firefox',
+      executablePath: job.executable,
+      headless: false,
+      userDataDir: job.user_data_dir,
+      env: {...process.env, DISPLAY: x.display, MOZ_HEADLESS: '', LIBGL_ALWAYS_SOFTWARE: '1'},
+      args: ['--width=1600', '--height=1200'],
+      // No network chatter of its own (updates, telemetry, remote settings), WebGL on software GL.
+      extraPrefsFirefox: {'webgl.force-enabled': true, 'app.update.enabled': false, 'toolkit.telemetry.enabled': false,
+                          'datareporting.policy.dataSubmissionEnabled': false, 'browser.safebrowsing.malware.enabled': false,
+                          'browser.safebrowsing.phishing.enabled': false, 'network.captive-portal-service.enabled': false},
+      defaultViewport: viewport,
+      protocolTimeout: 180000,
+    })
+  : await puppeteer.launch({
+      executablePath: job.executable,
+      headless: true,
+      userDataDir: job.user_data_dir,
+      args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+             '--disable-component-update', '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+             '--window-size=1600,1200'],
+      defaultViewport: viewport,
+      protocolTimeout: 180000,
+    });
 // Whatever happens, the browser goes with this script (the C++ test also kills its process group).
 const quit = async (code) => {
   save();
   await browser.close().catch(() => {});
+  if (x) x.xvfb.kill('SIGKILL');
   process.exit(code);
 };
 process.on('unhandledRejection', (e) => { result.failure = String(e && e.stack || e); quit(1); });
@@ -78,8 +117,10 @@ try {
   if (job.html_file) {
     const page = await browser.newPage();
     watch(page, 'offline');
-    // The network is off, and any request other than the file itself and its data: URLs is refused and counted.
-    await page.setOfflineMode(true);
+    // The network is off (Chromium; WebDriver BiDi has no offline mode, so in Firefox the refusal
+    // below is the network), and any request other than the file itself and its data: URLs is
+    // refused and counted.
+    if (!firefox) await page.setOfflineMode(true);
     const requests = [];
     await page.setRequestInterception(true);
     page.on('request', (r) => {

@@ -1,11 +1,12 @@
-// The viewer in a real browser (label "browser"): Debian's chromium, headless, driven by
-// tests/browser/viewer_check.mjs (puppeteer-core from octo_server/viewer/node_modules), loads the
-// page of `octo_server --http` fed by radar_emulator at 4x. Checked here: the page received map
-// versions over /events; the slice screenshot shows occupied (black) pixels where the scene's cans
-// are, at the metre->pixel positions of the view contract (octo_server/viewer/web/slice_view.js);
-// the 3D view drew voxels with WebGL; the save button made a complete save set; and an offline
-// run's PREFIX.html, opened as a file with the network off, draws the same. Any JavaScript error
-// in the console fails. Node and chromium run in their own process group, killed at the end.
+// The viewer in real browsers (label "browser"; one CTest test per browser, so they run in parallel):
+// Debian's chromium (headless, DevTools protocol) and firefox-esr (WebDriver BiDi, on its own Xvfb
+// display), driven by tests/browser/viewer_check.mjs (puppeteer-core from
+// octo_server/viewer/node_modules), load the page of `octo_server --http` fed by radar_emulator at 4x. Checked here:
+// the page received map versions over /events; the slice screenshot shows occupied (black) pixels where the scene's
+// cans are, at the metre->pixel positions of the view contract (octo_server/viewer/web/slice_view.js); the 3D view drew
+// voxels with WebGL; the save button made a complete save set; and an offline run's PREFIX.html, opened as a file with
+// the network off, draws the same. Any JavaScript error in the console fails. Node and chromium run in their own
+// process group, killed at the end.
 #include <gtest/gtest.h>
 #include <png.h>
 #include <unistd.h>
@@ -93,12 +94,22 @@ struct GroupKiller {
   }
 };
 
-class ViewerBrowser : public ::testing::Test {
+struct Browser {
+  const char* name;        // viewer_check.mjs's "browser"
+  const char* executable;  // Debian's package
+};
+
+void PrintTo(const Browser& b, std::ostream* os) {
+  *os << b.name;
+}
+
+class ViewerBrowser : public ::testing::TestWithParam<Browser> {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("omni_viewer_browser_" + std::to_string(::getpid()));
+    dir_ = fs::temp_directory_path() /
+           ("omni_viewer_browser_" + std::string(GetParam().name) + "_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
-    fs::create_directories(dir_ / "chromium");
+    fs::create_directories(dir_ / "profile");
   }
   // The screenshots stay for a look when the test failed or OMNI_KEEP_SCREENSHOTS is set.
   void TearDown() override {
@@ -108,7 +119,9 @@ class ViewerBrowser : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(ViewerBrowser, LivePageAndOfflineHtmlShowTheMap) {
+TEST_P(ViewerBrowser, LivePageAndOfflineHtmlShowTheMap) {
+  const Browser browser = GetParam();
+  ASSERT_TRUE(fs::exists(browser.executable)) << browser.executable << " is missing (scripts/setup installs it)";
   // The scene's cans and a view that holds them all.
   const AppConfig config = load_config(kConfig, {});
   const auto scene = open_source(config.source_uri, config);
@@ -145,8 +158,9 @@ TEST_F(ViewerBrowser, LivePageAndOfflineHtmlShowTheMap) {
   std::cout << "viewer page: " << page->body.size() / 1024 << " KB\n";
 
   const nlohmann::json job = {{"node_modules", kRoot + "/octo_server/viewer/node_modules"},
-                              {"chromium", "/usr/bin/chromium"},
-                              {"user_data_dir", (dir_ / "chromium").string()},
+                              {"browser", browser.name},
+                              {"executable", browser.executable},
+                              {"user_data_dir", (dir_ / "profile").string()},
                               {"out_dir", dir_.string()},
                               {"view", {{"cx", view.cx}, {"cy", view.cy}, {"s", view.s}}},
                               {"live_url", "http://127.0.0.1:" + *http_port + "/"},
@@ -219,6 +233,11 @@ TEST_F(ViewerBrowser, LivePageAndOfflineHtmlShowTheMap) {
   server.signal(SIGTERM);
   EXPECT_EQ(server.wait(120), 0) << server.log();
 }
+
+INSTANTIATE_TEST_SUITE_P(Browsers, ViewerBrowser,
+                         ::testing::Values(Browser{"chromium", "/usr/bin/chromium"},
+                                           Browser{"firefox", "/usr/bin/firefox-esr"}),
+                         [](const ::testing::TestParamInfo<Browser>& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace omni
