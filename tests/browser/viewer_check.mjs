@@ -102,6 +102,16 @@ try {
              v.versionsSeen.length > 0 && v.versionsSeen[v.versionsSeen.length - 1] === s.map.version;
     }, {timeout: 240000, polling: 200});
     await screenshots(page, 'live');
+    // The same 3D view coloured by echo intensity (the page's toggle), then back to height.
+    const heightRange = await page.evaluate(() => window.omniViewer.voxels.range);
+    await page.select('#colour-by', 'intensity');
+    await page.waitForFunction(() => window.omniViewer.voxels.colourBy === 'intensity', {timeout: 60000});
+    await (await page.$('#voxels')).screenshot({path: out('live_voxels_intensity.png')});
+    const intensity = await page.evaluate(() => ({range: window.omniViewer.voxels.range,
+                                                  note: document.getElementById('voxel-note').textContent}));
+    await page.select('#colour-by', 'height');
+    const colourModes = {height_range: heightRange, intensity_range: intensity.range, intensity_note: intensity.note,
+                         back_to: await page.evaluate(() => window.omniViewer.voxels.colourBy)};
     await page.type('#save-prefix', job.save_prefix);
     await page.click('#save');
     await page.waitForFunction(() => window.omniViewer.lastSave, {timeout: 120000});
@@ -112,6 +122,7 @@ try {
               voxels_drawn: v.voxels ? v.voxels.count : -1, webgl_frames: v.voxels ? v.voxels.frames : -1,
               slice_draws: v.slice.draws, final_status: v.lastStatus};
     });
+    result.live.colour_modes = colourModes;
     await page.close();
   }
   if (job.html_file) {

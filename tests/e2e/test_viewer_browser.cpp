@@ -73,7 +73,7 @@ int dark_pixels_near(const Rgb& img, std::pair<double, double> at, double radius
   return n;
 }
 
-// Pixels of the 3D view coloured like voxels: saturated (blue to red by height), where the background,
+// Pixels of the 3D view coloured like voxels: saturated (by height or intensity), where the background,
 // the grid and the path are grey or white (voxel_view.js).
 int voxel_pixels(const Rgb& img) {
   int n = 0;
@@ -82,6 +82,17 @@ int voxel_pixels(const Rgb& img) {
       const unsigned char* p = img.at(x, y);
       const int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
       if (hi - lo > 80) ++n;
+    }
+  return n;
+}
+
+// Pixels whose colour differs clearly between two images of the same size.
+int pixels_differing(const Rgb& a, const Rgb& b) {
+  int n = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      const unsigned char *p = a.at(x, y), *q = b.at(x, y);
+      if (std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) > 90) ++n;
     }
   return n;
 }
@@ -224,6 +235,18 @@ TEST_P(ViewerBrowser, LivePageAndOfflineHtmlShowTheMap) {
     const Rgb voxels = read_png(dir_ / (std::string(prefix) + "_voxels.png"));
     ASSERT_GT(voxels.width, 100);
     EXPECT_GT(voxel_pixels(voxels), 200);
+  }
+  // Colour by echo intensity: the same voxels, other colours, spread over a real intensity range.
+  {
+    const nlohmann::json& modes = live["colour_modes"];
+    const Rgb height = read_png(dir_ / "live_voxels.png"), intensity = read_png(dir_ / "live_voxels_intensity.png");
+    ASSERT_EQ(intensity.width, height.width);
+    ASSERT_EQ(intensity.height, height.height);
+    EXPECT_GT(voxel_pixels(intensity), 200);
+    EXPECT_GT(pixels_differing(height, intensity), 100) << modes.dump(2);
+    EXPECT_LT(modes["intensity_range"][0].get<double>(), modes["intensity_range"][1].get<double>()) << modes.dump(2);
+    EXPECT_NE(modes["intensity_note"].get<std::string>().find("echo intensity"), std::string::npos);
+    EXPECT_EQ(modes["back_to"], "height");
   }
   EXPECT_EQ(r["offline"]["mode"], "standalone");
   EXPECT_EQ(r["offline"]["ready"], true);

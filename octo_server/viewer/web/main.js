@@ -31,6 +31,7 @@ state.slice = slice;
 state.voxels = voxels;
 state.setView = (cx, cy, s) => slice.setView(cx, cy, s);
 $('fit').addEventListener('click', () => slice.resetFit());
+$('colour-by').addEventListener('change', (e) => { if (voxels) voxels.setColourBy(e.target.value); });
 
 function loadImage(src) {
   const image = new Image();

@@ -1,5 +1,6 @@
-// The 3D view: the occupied voxels as instanced cubes coloured by height (the only saturated
-// colours: the path is a white line, the metre grid on z = 0 grey), orbit controls (three.js, bundled at build time).
+// The 3D view: the occupied voxels as instanced cubes coloured by height (blue low .. red high) or
+// by echo intensity (purple weak .. yellow strong); these are the only saturated colours (the
+// path is a white line, the metre grid on z = 0 grey). Orbit controls (three.js, bundled at build time).
 import * as THREE from 'three';
 import {OrbitControls} from 'three/addons/controls/OrbitControls.js';
 
@@ -9,6 +10,8 @@ export class VoxelView {
     this.note = note;
     this.frames = 0;
     this.count = 0;
+    this.colourBy = 'height';  // or 'intensity'
+    this.voxels = new Float32Array(0);
     // preserveDrawingBuffer: the frame stays readable after it is shown (screenshots, tests).
     this.renderer = new THREE.WebGLRenderer({canvas, antialias: true, preserveDrawingBuffer: true});
     this.renderer.setPixelRatio(window.devicePixelRatio || 1);
@@ -50,26 +53,51 @@ export class VoxelView {
       this.size_m = size_m;
       this.scene.add(this.mesh);
     }
-    let zMin = Infinity, zMax = -Infinity;
-    for (let i = 0; i < n; i++) {
-      zMin = Math.min(zMin, voxels[4 * i + 2]);
-      zMax = Math.max(zMax, voxels[4 * i + 2]);
-    }
-    const span = zMax > zMin ? zMax - zMin : 1;
-    const m = new THREE.Matrix4(), colour = new THREE.Color();
+    const m = new THREE.Matrix4();
     for (let i = 0; i < n; i++) {
       m.makeTranslation(voxels[4 * i], voxels[4 * i + 1], voxels[4 * i + 2]);
       this.mesh.setMatrixAt(i, m);
-      colour.setHSL(0.66 * (1 - (voxels[4 * i + 2] - zMin) / span), 0.85, 0.5);  // blue low .. red high
-      this.mesh.setColorAt(i, colour);
     }
     this.mesh.count = n;
     this.mesh.instanceMatrix.needsUpdate = true;
-    if (this.mesh.instanceColor) this.mesh.instanceColor.needsUpdate = true;
     this.count = n;
-    if (this.note) this.note.textContent = n ? `${n} occupied voxels, z ${zMin.toFixed(2)} .. ${zMax.toFixed(2)} m` : 'no occupied voxels yet';
+    this.voxels = voxels;
+    this.recolour();
     if (!this.framed && n) this.frame(voxels, n);
     this.render();
+  }
+
+  // mode: 'height' or 'intensity'; recolours the voxels shown.
+  setColourBy(mode) {
+    if (mode !== 'height' && mode !== 'intensity') throw new Error(`no colour mode '${mode}'`);
+    this.colourBy = mode;
+    this.recolour();
+    this.render();
+  }
+
+  // Colours every voxel by the current mode, over the range of the values shown: the z range for
+  // height; the 5th..95th percentile for intensity (a few strong echoes do not wash out the rest).
+  recolour() {
+    const n = this.count, voxels = this.voxels, field = this.colourBy === 'height' ? 2 : 3;
+    const values = new Float32Array(n);
+    for (let i = 0; i < n; i++) values[i] = voxels[4 * i + field];
+    const sorted = values.slice().sort();
+    const lo = n ? sorted[field === 2 ? 0 : Math.floor(0.05 * (n - 1))] : 0;
+    const hi = n ? sorted[field === 2 ? n - 1 : Math.ceil(0.95 * (n - 1))] : 0;
+    const span = hi > lo ? hi - lo : 1;
+    this.range = [lo, hi];
+    const colour = new THREE.Color();
+    for (let i = 0; i < n; i++) {
+      const t = Math.min(1, Math.max(0, (values[i] - lo) / span));
+      if (field === 2) colour.setHSL(0.66 * (1 - t), 0.85, 0.5);  // blue low .. red high
+      else colour.setHSL(0.8 - 0.66 * t, 0.9, 0.35 + 0.25 * t);    // dark purple weak .. yellow strong
+      this.mesh.setColorAt(i, colour);
+    }
+    if (this.mesh && this.mesh.instanceColor) this.mesh.instanceColor.needsUpdate = true;
+    if (this.note) {
+      const what = field === 2 ? `z ${lo.toFixed(2)} .. ${hi.toFixed(2)} m` : `echo intensity ${lo.toPrecision(3)} .. ${hi.toPrecision(3)}`;
+      this.note.textContent = n ? `${n} occupied voxels, colour = ${what}` : 'no occupied voxels yet';
+    }
   }
 
   // poses: [[stamp_s, x, y, z, yaw], ...]
