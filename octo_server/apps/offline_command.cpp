@@ -13,21 +13,6 @@
 namespace omni::app {
 namespace {
 
-// The report's figures the status panel of PREFIX.html shows.
-nlohmann::json page_summary(const nlohmann::json& report) {
-  nlohmann::json s = nlohmann::json::object();
-  if (!report.is_object()) return s;
-  for (const char* key : {"source", "error", "interrupted", "quality", "map", "timing"})
-    if (report.contains(key)) s[key] = report[key];
-  if (report.contains("counts")) {
-    nlohmann::json counts = nlohmann::json::object();
-    for (const char* key : {"frames", "detections", "mapped", "voxel_updates", "free_space_updates"})
-      if (report["counts"].contains(key)) counts[key] = report["counts"][key];
-    s["counts"] = counts;
-  }
-  return s;
-}
-
 // PREFIX.html (octo_server/viewer/standalone.hpp), after every other file: it embeds the figures.
 // Not part of the all-or-nothing save set: a view for people, written atomically on its own, so a
 // failure here never withholds the map. Returns the exit status.
@@ -39,7 +24,7 @@ int write_viewer_page(const Invocation& run, const RunResult& result, bool with_
   view.slice = &result.slice;
   view.path = &result.path;
   view.truth = run.source->truth();
-  view.summary = page_summary(result.report);
+  view.summary = standalone_summary(result.report);
   if (with_figures)
     for (const char* suffix : {"_map.png", "_energy.png", "_doppler.png", "_doa.png"})
       view.figures.push_back(prefix + suffix);

@@ -13,6 +13,7 @@ add_library(octo_live
   src/http_access.cpp
   src/http_server.cpp
   src/http_routes.cpp
+  src/live_page.cpp
   src/map.cpp
   src/mapper.cpp
   src/meters.cpp

@@ -6,9 +6,10 @@
 //   node viewer_check.mjs JOB.json
 // JOB: {"node_modules", "browser": "chromium" | "firefox", "executable", "user_data_dir", "out_dir",
 //       "view": {"cx", "cy", "s"}, "live_url" | null, "save_prefix", "html_file" | null}
-// Writes OUT_DIR/result.json: {"browser", "console_errors", "live": {...}, "offline": {...}} and the
-// screenshots live_slice.png, live_voxels.png, live_voxels_intensity.png, offline_slice.png,
-// offline_voxels.png. Exits 0 when it could run every step (the C++ test judges the results), 1 otherwise.
+// Writes OUT_DIR/result.json: {"browser", "console_errors", "live": {...}, "offline": {...},
+// "saved": {...}} and the screenshots live_slice.png, live_voxels.png, live_voxels_intensity.png,
+// offline_slice.png, offline_voxels.png, saved_slice.png, saved_voxels.png (saved: the PREFIX.html
+// the save button wrote, opened as a file). Exits 0 when it could run every step (the C++ test judges the results), 1 otherwise.
 import fs from 'node:fs';
 import path from 'node:path';
 import {spawn} from 'node:child_process';
@@ -18,7 +19,7 @@ const job = JSON.parse(fs.readFileSync(process.argv[2], 'utf8'));
 // puppeteer-core from the viewer's node_modules (octo_server/viewer/package-lock.json).
 const puppeteer = createRequire(path.join(job.node_modules, 'index.js'))('puppeteer-core');
 const firefox = job.browser === 'firefox';
-const result = {browser: job.browser, console_errors: [], live: null, offline: null};
+const result = {browser: job.browser, console_errors: [], live: null, offline: null, saved: null};
 const out = (name) => path.join(job.out_dir, name);
 const save = () => fs.writeFileSync(out('result.json'), JSON.stringify(result, null, 2));
 
@@ -86,6 +87,37 @@ async function screenshots(page, prefix) {
   await (await page.$('#voxels')).screenshot({path: out(`${prefix}_voxels.png`)});
 }
 
+// Opens a PREFIX.html as a file and takes the screenshots LABEL_slice.png, LABEL_voxels.png.
+async function openFile(htmlFile, label) {
+  const page = await browser.newPage();
+  watch(page, label);
+  // The network is off (Chromium; WebDriver BiDi has no offline mode, so in Firefox the refusal
+  // below is the network), and any request other than the file itself and its data: URLs is
+  // refused and counted.
+  if (!firefox) await page.setOfflineMode(true);
+  const requests = [];
+  await page.setRequestInterception(true);
+  page.on('request', (r) => {
+    const u = r.url();
+    if (u.startsWith('data:') || u.startsWith('blob:') || u === `file://${htmlFile}`) return r.continue();
+    requests.push(u);
+    return r.abort();
+  });
+  await page.goto(`file://${htmlFile}`, {waitUntil: 'load'});
+  await page.waitForFunction(() => window.omniViewer && (window.omniViewer.ready || window.omniViewer.error),
+                             {timeout: 120000});
+  await screenshots(page, label);
+  const r = await page.evaluate(() => {
+    const v = window.omniViewer;
+    return {ready: v.ready, error: v.error, mode: v.mode, title: document.getElementById('title').textContent,
+            voxels_drawn: v.voxels ? v.voxels.count : -1, webgl_frames: v.voxels ? v.voxels.frames : -1,
+            path_poses: v.slice.poses ? v.slice.poses.length : -1, figures: document.querySelectorAll('#figures img').length};
+  });
+  r.refused_requests = requests;
+  await page.close();
+  return r;
+}
+
 try {
   if (job.live_url) {
     const page = await browser.newPage();
@@ -125,33 +157,9 @@ try {
     result.live.colour_modes = colourModes;
     await page.close();
   }
-  if (job.html_file) {
-    const page = await browser.newPage();
-    watch(page, 'offline');
-    // The network is off (Chromium; WebDriver BiDi has no offline mode, so in Firefox the refusal
-    // below is the network), and any request other than the file itself and its data: URLs is
-    // refused and counted.
-    if (!firefox) await page.setOfflineMode(true);
-    const requests = [];
-    await page.setRequestInterception(true);
-    page.on('request', (r) => {
-      const u = r.url();
-      if (u.startsWith('data:') || u.startsWith('blob:') || u === `file://${job.html_file}`) return r.continue();
-      requests.push(u);
-      return r.abort();
-    });
-    await page.goto(`file://${job.html_file}`, {waitUntil: 'load'});
-    await page.waitForFunction(() => window.omniViewer && (window.omniViewer.ready || window.omniViewer.error),
-                               {timeout: 120000});
-    await screenshots(page, 'offline');
-    result.offline = await page.evaluate(() => {
-      const v = window.omniViewer;
-      return {ready: v.ready, error: v.error, mode: v.mode, voxels_drawn: v.voxels ? v.voxels.count : -1,
-              webgl_frames: v.voxels ? v.voxels.frames : -1, figures: document.querySelectorAll('#figures img').length};
-    });
-    result.offline.refused_requests = requests;
-    await page.close();
-  }
+  if (job.html_file) result.offline = await openFile(job.html_file, 'offline');
+  // The page the save button wrote beside its save set (PREFIX.html of a live save).
+  if (result.live) result.saved = await openFile(`${result.live.save.prefix}.html`, 'saved');
 } catch (e) {
   result.failure = String(e && e.stack || e);
   await quit(1);

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 #include "octo_server/config/loader.hpp"
@@ -222,7 +223,7 @@ TEST_P(ViewerBrowser, LivePageAndOfflineHtmlShowTheMap) {
   }
 
   // The screenshots: black pixels at every can, none where nothing is; voxels drawn in 3D.
-  for (const char* prefix : {"live", "offline"}) {
+  for (const char* prefix : {"live", "offline", "saved"}) {
     SCOPED_TRACE(prefix);
     const Rgb slice = read_png(dir_ / (std::string(prefix) + "_slice.png"));
     ASSERT_GT(slice.width, 100);
@@ -248,9 +249,22 @@ TEST_P(ViewerBrowser, LivePageAndOfflineHtmlShowTheMap) {
     EXPECT_NE(modes["intensity_note"].get<std::string>().find("echo intensity"), std::string::npos);
     EXPECT_EQ(modes["back_to"], "height");
   }
-  EXPECT_EQ(r["offline"]["mode"], "standalone");
-  EXPECT_EQ(r["offline"]["ready"], true);
-  EXPECT_EQ(r["offline"]["refused_requests"], nlohmann::json::array());
+  for (const char* file : {"offline", "saved"}) {
+    SCOPED_TRACE(file);
+    EXPECT_EQ(r[file]["mode"], "standalone");
+    EXPECT_EQ(r[file]["ready"], true);
+    EXPECT_EQ(r[file]["refused_requests"], nlohmann::json::array());
+  }
+  // The save button's PREFIX.html: listed in the reply, complete, showing the map and path saved.
+  const std::string saved_html = (dir_ / "browser_save.html").string();
+  EXPECT_EQ(save["files"].back(), saved_html);
+  std::ifstream html_in(saved_html);
+  const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(html.rfind("<!doctype html>", 0), 0u);
+  EXPECT_NE(html.find("</html>", html.size() - 16), std::string::npos);
+  EXPECT_EQ(r["saved"]["title"], "browser_save");
+  EXPECT_EQ(r["saved"]["voxels_drawn"], live["voxels_drawn"]);
+  EXPECT_GT(r["saved"]["path_poses"].get<int>(), 20);
 
   EXPECT_EQ(emulator.wait(60), 0) << emulator.log();
   server.signal(SIGTERM);

@@ -129,6 +129,7 @@ HttpReply LiveRoutes::save(const HttpRequest& r) {
   nlohmann::json files = nlohmann::json::array();
   for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"})
     files.push_back(prefix + suffix);
+  if (s.page) files.push_back(prefix + ".html");
   return json_reply(200, {{"prefix", prefix},
                           {"files", files},
                           {"save_id", s.save_id},
@@ -140,6 +141,7 @@ HttpReply LiveRoutes::save(const HttpRequest& r) {
 HttpReply LiveRoutes::reset(const HttpRequest& r) {
   body_object(r, {});
   map_.write([](RadarMap& m) { m.clear(); });
+  mapper_.clear_path();
   return json_reply(200, {{"reset", true}});
 }
 

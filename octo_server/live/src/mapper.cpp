@@ -158,6 +158,11 @@ bool LiveMapper::wait_done(double timeout_s) const {
   return done_cv_.wait_for(lock, std::chrono::duration<double>(timeout_s), [&] { return mapping_done_; });
 }
 
+void LiveMapper::clear_path() {
+  std::lock_guard lock(path_mutex_);
+  path_.clear();
+}
+
 PosePath LiveMapper::path() const {
   std::lock_guard lock(path_mutex_);
   return path_;

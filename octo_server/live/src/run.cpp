@@ -5,6 +5,7 @@
 
 #include "octo_server/eval/quality.hpp"
 #include "octo_server/live/http.hpp"
+#include "octo_server/live/live_page.hpp"
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
@@ -40,6 +41,8 @@ int run_live(const AppConfig& config, Source& source, std::unique_ptr<RadarMap> 
     return j;
   };
   MapSaver saver(config, live_map, report);
+  saver.set_page(
+      live_page_writer(mapper, source));  // every save (POST /save, autosave, the last) writes PREFIX.html too
   LiveHttpServer http(mapper, live_map, saver, config.map, config.http);
   const std::uint16_t port = http.bind(o.http_host, o.http_port);
   say(o.info, "listening on http://" + o.http_host + ":" + std::to_string(port) + " (GET /status)");

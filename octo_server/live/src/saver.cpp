@@ -37,7 +37,12 @@ SaveResult MapSaver::save(const std::string& prefix) {
     r.snapshot_ms = snap.copy_ms;
     r.map_version = snap.version;
     const SliceGrid slice = make_slice(snap.map->tree(), options_.slice_z_min_m, options_.slice_z_max_m);
-    r.save_id = export_all(*snap.map, slice, options_, prefix, report_(*snap.map, slice), snap.version).id;
+    const nlohmann::json report = report_(*snap.map, slice);
+    r.save_id = export_all(*snap.map, slice, options_, prefix, report, snap.version).id;
+    if (page_) {
+      page_(*snap.map, slice, report, prefix + ".html");
+      r.page = true;
+    }
     r.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     std::lock_guard lock(mutex_);
     ++status_.saves;
@@ -129,7 +134,7 @@ int final_save(MapSaver& saver, const std::function<void(const std::string&)>& i
                const std::function<void(const std::string&)>& warn) {
   try {
     const SaveResult s = saver.save(saver.default_prefix());
-    if (info) info("saved " + s.prefix + ".bt .ot .pcd _slice.pgm _slice.yaml _report.json");
+    if (info) info("saved " + s.prefix + ".bt .ot .pcd _slice.pgm _slice.yaml _report.json" + (s.page ? " .html" : ""));
     return 0;
   } catch (const std::exception& e) {
     if (warn) warn(std::string("final save failed: ") + e.what());

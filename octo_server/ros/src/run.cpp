@@ -61,6 +61,7 @@ int run_ros(const AppConfig& config, std::unique_ptr<RadarMap> map, const RosRun
       [&] {
         live_map.write([](RadarMap& m) { m.clear(); });
         mapper.clear_latency();
+        mapper.clear_path();
         say(o.info, "ros: ~reset: the map is empty");
       },
       [&](const Vec3& lo, const Vec3& hi) {

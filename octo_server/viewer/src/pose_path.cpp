@@ -13,7 +13,18 @@ double turn_between(double a_rad, double b_rad) {
 }  // namespace
 
 PosePath::PosePath(double min_step_m, double min_turn_rad, std::size_t max_poses)
-    : min_step_m_(min_step_m), min_turn_rad_(min_turn_rad), max_poses_(max_poses < 4 ? 4 : max_poses) {}
+    : first_step_m_(min_step_m),
+      first_turn_rad_(min_turn_rad),
+      min_step_m_(min_step_m),
+      min_turn_rad_(min_turn_rad),
+      max_poses_(max_poses < 4 ? 4 : max_poses) {}
+
+void PosePath::clear() {
+  poses_.clear();
+  min_step_m_ = first_step_m_;
+  min_turn_rad_ = first_turn_rad_;
+  last_is_kept_ = true;
+}
 
 void PosePath::add(double stamp_s, const Iso3& T_world_base) {
   const Vec3 t = T_world_base.translation();

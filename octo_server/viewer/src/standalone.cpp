@@ -89,6 +89,20 @@ nlohmann::json standalone_data(const StandaloneView& view) {
           {"figures", std::move(figures)}};
 }
 
+nlohmann::json standalone_summary(const nlohmann::json& report) {
+  nlohmann::json s = nlohmann::json::object();
+  if (!report.is_object()) return s;
+  for (const char* key : {"source", "error", "interrupted", "quality", "map", "timing", "live"})
+    if (report.contains(key)) s[key] = report[key];
+  if (report.contains("counts")) {
+    nlohmann::json counts = nlohmann::json::object();
+    for (const char* key : {"frames", "detections", "mapped", "voxel_updates", "free_space_updates"})
+      if (report["counts"].contains(key)) counts[key] = report["counts"][key];
+    s["counts"] = counts;
+  }
+  return s;
+}
+
 void write_standalone_html(const StandaloneView& view, const std::filesystem::path& path) {
   write_file_atomically(path, viewer_page(standalone_data(view)));
 }

@@ -2,6 +2,7 @@
 // PGM's pixels with the slice's place in headers, /voxels.bin the occupied voxels of the map
 // version it names, /path.json the poses mapped, and /events streams map versions and status;
 // the event hub never waits for a browser: a slow one is dropped and counted, a vanished one too.
+// POST /save also writes PREFIX.html (the viewer with the map saved); POST /reset forgets the path.
 #include <gtest/gtest.h>
 #include <png.h>
 #include <unistd.h>
@@ -9,16 +10,20 @@
 #include <atomic>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "octo_server/config/loader.hpp"
 #include "octo_server/live/event_hub.hpp"
 #include "octo_server/live/http.hpp"
+#include "octo_server/live/live_page.hpp"
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
 #include "octo_server/run/source_factory.hpp"
 #include "octo_server/viewer/map_views.hpp"
+#include "octo_server/viewer/standalone.hpp"
 #include "support/live_http_fixture.hpp"
 
 // Last: httplib.h pulls in <resolv.h>, whose _res macro breaks Eigen headers included after it.
@@ -149,6 +154,87 @@ TEST_F(LiveViewer, PathJsonListsThePosesMapped) {
   EXPECT_NEAR(poses.back()[1].get<double>(), 4.0, 0.05);
   EXPECT_NEAR(poses.back()[2].get<double>(), 0.0, 1e-6);
   EXPECT_DOUBLE_EQ(poses.back()[0].get<double>(), mapper_->status().last_stamp_s);
+}
+
+// The data a PREFIX.html embeds (window.OMNI_EMBEDDED), parsed; throws when the page has none.
+nlohmann::json embedded_data(const std::string& html) {
+  const std::string marker = "window.OMNI_EMBEDDED = ";
+  const std::size_t start = html.find(marker);
+  const std::size_t end = html.find(";</script>", start);
+  if (start == std::string::npos || end == std::string::npos) throw std::runtime_error("no embedded data");
+  return nlohmann::json::parse(html.substr(start + marker.size(), end - start - marker.size()));
+}
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST_F(LiveViewer, SaveWritesTheViewerPageOfTheMapSavedAndPath) {
+  saver_->set_page(live_page_writer(*mapper_, *source_));
+  auto res = client_->Post("/save", R"({"prefix": "with_page"})", "application/json");
+  ASSERT_TRUE(res && res->status == 200) << (res ? res->body : "no reply");
+  const nlohmann::json reply = nlohmann::json::parse(res->body);
+  const fs::path html_path = dir_ / "maps" / "with_page.html";
+  ASSERT_EQ(reply["files"].size(), 7u);
+  EXPECT_EQ(reply["files"].back(), html_path.string());
+  const std::string html = file_text(html_path);
+  EXPECT_EQ(html.rfind("<!doctype html>", 0), 0u);
+  EXPECT_NE(html.find("</html>", html.size() - 16), std::string::npos);
+  for (const auto& f : fs::directory_iterator(dir_ / "maps"))
+    EXPECT_EQ(f.path().filename().string().find(".tmp."), std::string::npos) << f.path();
+  // The fixture's one voxel (intensity 3), the scene still running: no truth, no path yet.
+  nlohmann::json d = embedded_data(html);
+  EXPECT_EQ(d["title"], "with_page");
+  EXPECT_EQ(d["voxels"]["count"], 1);
+  EXPECT_EQ(base64(voxel_bytes(*map_->shared_snapshot().map)), d["voxels"]["base64"]);
+  EXPECT_EQ(d["path"]["count"], 0);
+  EXPECT_TRUE(d["truth"].is_null());
+  EXPECT_TRUE(d["summary"].is_object());
+
+  // Once the scene is mapped: its path and its truth outline are in the next page.
+  mapper_->start();
+  ASSERT_TRUE(mapper_->wait_done(120));
+  res = client_->Post("/save", R"({"prefix": "with_page"})", "application/json");
+  ASSERT_TRUE(res && res->status == 200) << (res ? res->body : "no reply");
+  d = embedded_data(file_text(html_path));
+  EXPECT_EQ(d["path"], mapper_->path().to_json());
+  EXPECT_GT(d["path"]["count"].get<int>(), 20);
+  ASSERT_TRUE(d["truth"].is_array());
+  EXPECT_EQ(d["truth"].size(), source_->truth()->objects.size());
+  EXPECT_GT(d["voxels"]["count"].get<int>(), 1);
+}
+
+TEST_F(LiveViewer, APageThatCannotBeWrittenFailsTheSaveNamingItAndKeepsTheSet) {
+  saver_->set_page(live_page_writer(*mapper_, *source_));
+  const fs::path html_path = dir_ / "maps" / "blocked.html";
+  fs::create_directories(html_path / "inside");  // a folder where the page goes: the rename fails
+  auto res = client_->Post("/save", R"({"prefix": "blocked"})", "application/json");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 500);
+  EXPECT_NE(res->body.find("blocked.html"), std::string::npos) << res->body;
+  for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"})
+    EXPECT_TRUE(fs::exists(dir_ / "maps" / (std::string("blocked") + suffix))) << suffix;
+  EXPECT_TRUE(fs::is_directory(html_path / "inside"));
+  for (const auto& f : fs::directory_iterator(dir_ / "maps"))
+    EXPECT_EQ(f.path().filename().string().find(".tmp."), std::string::npos) << f.path();
+  EXPECT_EQ(saver_->status().failures, 1);
+}
+
+TEST_F(LiveViewer, ResetForgetsThePath) {
+  mapper_->start();
+  ASSERT_TRUE(mapper_->wait_done(120));
+  auto before = client_->Get("/path.json");
+  ASSERT_TRUE(before && before->status == 200);
+  ASSERT_GT(nlohmann::json::parse(before->body)["count"].get<int>(), 20);
+  auto reset = client_->Post("/reset", "", "application/json");
+  ASSERT_TRUE(reset && reset->status == 200);
+  auto after = client_->Get("/path.json");
+  ASSERT_TRUE(after && after->status == 200);
+  EXPECT_EQ(nlohmann::json::parse(after->body)["count"], 0);
+  auto voxels = client_->Get("/voxels.bin");
+  ASSERT_TRUE(voxels && voxels->status == 200);
+  EXPECT_TRUE(voxels->body.empty());
 }
 
 // An SSE reader on its own thread: collects "event: NAME\ndata: DATA\n\n" until stopped.

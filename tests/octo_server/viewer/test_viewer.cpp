@@ -149,6 +149,17 @@ TEST(PosePath, StaysBoundedOnALongRun) {
   for (std::size_t i = 1; i < path.poses().size(); ++i) EXPECT_GT(path.poses()[i].stamp_s, path.poses()[i - 1].stamp_s);
 }
 
+TEST(PosePath, ClearForgetsThePosesAndTheThinnedSteps) {
+  PosePath path(0.02, 0.035, 64);
+  for (int i = 0; i < 1000; ++i) path.add(i * 0.1, pose(i * 0.05, 0.0, 0.0));  // thinned: steps doubled
+  path.clear();
+  EXPECT_TRUE(path.poses().empty());
+  EXPECT_EQ(path.to_json()["count"], 0);
+  // As new: 3 cm steps are kept again, each one.
+  for (int i = 0; i < 10; ++i) path.add(i * 0.1, pose(i * 0.03, 0.0, 0.0));
+  EXPECT_EQ(path.poses().size(), 10u);
+}
+
 TEST(Base64, MatchesRfc4648) {
   EXPECT_EQ(base64(""), "");
   EXPECT_EQ(base64("f"), "Zg==");

@@ -80,6 +80,8 @@ class LiveMapper {
   void clear_latency() { latency_.clear(); }
   // The base poses of the frames mapped so far (thinned and bounded: octo_server/viewer/pose_path.hpp).
   PosePath path() const;
+  // Forgets the path (after POST /reset: the map and the path start again). Thread-safe.
+  void clear_path();
 
  private:
   void read_loop();

@@ -1,6 +1,7 @@
 #pragma once
 // Saving the live map: every output of a prefix (PREFIX.bt .ot .pcd _slice.pgm/.yaml
-// _report.json) from the map's shared snapshot, as one all-or-nothing save (export_all);
+// _report.json) from the map's shared snapshot, as one all-or-nothing save (export_all), then
+// PREFIX.html from the same snapshot when a page writer is set (octo_server/live/live_page.hpp);
 // periodic autosaves while the map changes; and the confinement of names asked for over HTTP to
 // the map folder.
 
@@ -33,6 +34,7 @@ struct SaveResult {
   unsigned long map_version = 0;  // LiveMap version saved
   double snapshot_ms = 0.0;       // shared lock held to copy the map; 0 when a snapshot was reused
   double total_ms = 0.0;          // copy, slice, report and writing every file
+  bool page = false;              // PREFIX.html was written too
 };
 
 struct SaverStatus {
@@ -48,6 +50,10 @@ class MapSaver {
  public:
   // The report written with a save, from the snapshot being saved and its slice.
   using ReportFn = std::function<nlohmann::json(const RadarMap& snapshot, const SliceGrid& slice)>;
+  // Writes the viewer page of a save to html_path atomically from the snapshot saved, its slice and
+  // its report; throws (ExportError naming the file) when it cannot.
+  using PageFn = std::function<void(const RadarMap& snapshot, const SliceGrid& slice, const nlohmann::json& report,
+                                    const std::string& html_path)>;
 
   // Saves go to config.out_prefix by default; named saves to the folder holding it.
   MapSaver(const AppConfig& config, LiveMap& map, ReportFn report);
@@ -57,9 +63,13 @@ class MapSaver {
   MapSaver& operator=(const MapSaver&) = delete;
 
   // Saves the shared snapshot under `prefix` (one save at a time): all seven files or, on a
-  // failure, none (the previous save stays as it was). Throws ExportError naming the file that
-  // could not be written, or std::invalid_argument (bad slice thresholds).
+  // failure, none (the previous save stays as it was); then PREFIX.html when a page writer is set
+  // (a view for people outside the all-or-nothing set: when it fails the map files stay written and
+  // the save counts as failed). Throws ExportError naming the file that could not be written, or
+  // std::invalid_argument (bad slice thresholds).
   SaveResult save(const std::string& prefix);
+  // Every later save also writes PREFIX.html with `page` (null: no page). Call before saves start.
+  void set_page(PageFn page) { page_ = std::move(page); }
   // The default prefix (output.prefix).
   const std::string& default_prefix() const { return default_prefix_; }
 
@@ -82,6 +92,7 @@ class MapSaver {
   LiveMap& map_;
   MapOptions options_;
   ReportFn report_;
+  PageFn page_;
   std::string default_prefix_;
   std::filesystem::path folder_;
   std::mutex save_mutex_;     // one save at a time

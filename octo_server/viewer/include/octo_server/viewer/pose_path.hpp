@@ -26,11 +26,14 @@ class PosePath {
   // Adds the pose of one mapped frame (the latest pose always replaces a last one not kept).
   void add(double stamp_s, const Iso3& T_world_base);
   const std::vector<PathPose>& poses() const { return poses_; }
+  // Forgets every pose (the steps back to those given to the constructor).
+  void clear();
   // The body of GET /path.json: {"frame": "world", "fields": ["stamp_s", "x_m", "y_m", "z_m",
   // "yaw_rad"], "count": N, "poses": [[...], ...]}; the last pose is the latest frame's.
   nlohmann::json to_json() const;
 
  private:
+  double first_step_m_, first_turn_rad_;  // as constructed
   double min_step_m_, min_turn_rad_;
   std::size_t max_poses_;
   std::vector<PathPose> poses_;

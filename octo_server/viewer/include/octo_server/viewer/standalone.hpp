@@ -31,6 +31,10 @@ struct StandaloneView {
 // Throws std::invalid_argument without map or slice.
 nlohmann::json standalone_data(const StandaloneView& view);
 
+// The report's parts the status panel of PREFIX.html shows: source, error, interrupted, quality,
+// map, timing, live (a live save's counters) and the frame counts; {} when report is no object.
+nlohmann::json standalone_summary(const nlohmann::json& report);
+
 // Writes viewer_page(standalone_data(view)) to path atomically (temp + rename); ExportError on failure.
 void write_standalone_html(const StandaloneView& view, const std::filesystem::path& path);
 
