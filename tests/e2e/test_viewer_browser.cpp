@@ -1,12 +1,14 @@
-// The viewer in real browsers (label "browser"; one CTest test per browser, so they run in parallel):
-// Debian's chromium (headless, DevTools protocol) and firefox-esr (WebDriver BiDi, on its own Xvfb
-// display), driven by tests/browser/viewer_check.mjs (puppeteer-core from
-// octo_server/viewer/node_modules), load the page of `octo_server --http` fed by radar_emulator at 4x. Checked here:
-// the page received map versions over /events; the slice screenshot shows occupied (black) pixels where the scene's
-// cans are, at the metre->pixel positions of the view contract (octo_server/viewer/web/slice_view.js); the 3D view drew
-// voxels with WebGL; the save button made a complete save set; and an offline run's PREFIX.html, opened as a file with
-// the network off, draws the same. Any JavaScript error in the console fails. Node and chromium run in their own
-// process group, killed at the end.
+// The viewer in real browsers (label "browser"; one CTest test per browser, so the two run in
+// parallel): Debian's chromium (headless, DevTools protocol) and firefox-esr (WebDriver BiDi, on
+// its own Xvfb display so that WebGL runs), driven by tests/browser/viewer_check.mjs
+// (puppeteer-core from octo_server/viewer/node_modules), load the page of `octo_server --http` fed
+// by radar_emulator at 4x. Checked here: the page received map versions over /events; the slice
+// screenshot shows occupied (black) pixels where the scene's cans are, at the metre->pixel
+// positions of the view contract (octo_server/viewer/web/slice_view.js); the 3D view drew voxels
+// with WebGL, coloured by height and, after the toggle, differently by echo intensity; the save
+// button made a complete save set and its PREFIX.html; an offline run's PREFIX.html and the saved
+// one, opened as files with the network off, draw the same. Any JavaScript error in the console
+// fails. Node, the browser (and Xvfb) run in their own process group, killed at the end.
 #include <gtest/gtest.h>
 #include <png.h>
 #include <unistd.h>
