@@ -349,7 +349,7 @@ TEST_F(RosNodeTest, PlayedBagMatchesOfflineMapAndServicesWork) {
   ASSERT_EQ(run({"/usr/bin/rosnode", "kill", "/octo_server"}, dir_ + "/kill.log"), 0) << read_text(dir_ + "/kill.log");
   EXPECT_EQ(node_->wait(kLong_s), 0) << node_->log();
   EXPECT_NE(node_->log().find("the node was shut down"), std::string::npos) << node_->log();
-  for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json"})
+  for (const char* suffix : {".bt", ".ot", ".pcd", "_slice.pgm", "_slice.yaml", "_report.json", ".html"})
     EXPECT_TRUE(fs::exists(dir_ + "/live" + suffix)) << suffix;
 }
 

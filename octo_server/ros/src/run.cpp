@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "octo_server/live/http.hpp"
+#include "octo_server/live/live_page.hpp"
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/saver.hpp"
@@ -57,6 +58,7 @@ int run_ros(const AppConfig& config, std::unique_ptr<RadarMap> map, const RosRun
     return j;
   };
   MapSaver saver(config, live_map, report);
+  saver.set_page(live_page_writer(mapper, source));  // every save writes PREFIX.html too, as with --http
   source.node().set_map_handlers(
       [&] {
         live_map.write([](RadarMap& m) { m.clear(); });
