@@ -32,7 +32,8 @@ export class VoxelView {
     this.scene.add(grid);
     this.mesh = null;
     this.pathLine = null;
-    this.framed = false;
+    this.userMoved = false;  // the camera follows the growing map until the user orbits, zooms or pans
+    this.controls.addEventListener('start', () => { this.userMoved = true; });
     this.render();
   }
 
@@ -63,7 +64,7 @@ export class VoxelView {
     this.count = n;
     this.voxels = voxels;
     this.recolour();
-    if (!this.framed && n) this.frame(voxels, n);
+    if (!this.userMoved && n) this.frame(voxels, n);
     this.render();
   }
 
@@ -115,7 +116,7 @@ export class VoxelView {
     this.render();
   }
 
-  // Points the camera at the voxels' centre once.
+  // Points the camera at the voxels' centre from a distance that holds them all.
   frame(voxels, n) {
     const box = new THREE.Box3();
     for (let i = 0; i < n; i++) box.expandByPoint(new THREE.Vector3(voxels[4 * i], voxels[4 * i + 1], voxels[4 * i + 2]));
@@ -123,7 +124,6 @@ export class VoxelView {
     this.controls.target.copy(centre);
     this.camera.position.copy(centre).add(new THREE.Vector3(-0.5, -0.8, 0.6).multiplyScalar(Math.max(size, 2)));
     this.controls.update();
-    this.framed = true;
   }
 
   render() {
