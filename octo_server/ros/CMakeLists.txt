@@ -48,6 +48,7 @@ set_target_properties(octo_ros_io PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIR
 target_compile_options(octo_ros_io PRIVATE -Wall -Wextra -Wno-sign-conversion)
 
 add_library(octo_ros
+  src/detections.cpp
   src/source.cpp
   src/publisher.cpp
   src/run.cpp

@@ -11,6 +11,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -353,12 +354,20 @@ TEST_F(RosNodeTest, PlayedBagMatchesOfflineMapAndServicesWork) {
     EXPECT_TRUE(fs::exists(dir_ + "/live" + suffix)) << suffix;
 }
 
-// SIGINT saves: the saved (flushed) map of the played bag against the offline map of the bag.
-TEST_F(RosNodeTest, SigintSavesTheMapOfAPlayedBag) {
+// SIGINT saves: the saved (flushed) map of the played bag against the offline map of the bag; and
+// ~detections carried every mapped detection's point, in the map frame, in voxels the map holds.
+TEST_F(RosNodeTest, SigintSavesTheMapOfAPlayedBagAndDetectionsCarryItsPoints) {
   ASSERT_NO_FATAL_FAILURE(record_bag());
   ASSERT_NO_FATAL_FAILURE(start_node());
+  test::ChildProcess& probe =
+      tool({"/usr/bin/python3", kProbe, "detections", dir_ + "/detections.json", "--timeout", std::to_string(kLong_s)},
+           "detections");
+  ASSERT_TRUE(probe.wait_for_log("(detections: connected)", kLong_s)) << probe.log();
   ASSERT_NO_FATAL_FAILURE(play_bag("2"));
-  ASSERT_FALSE(capture("settled").is_null());
+  const nlohmann::json settled = capture("settled");
+  ASSERT_FALSE(settled.is_null());
+  probe.signal(SIGINT);
+  ASSERT_EQ(probe.wait(kLong_s), 0) << probe.log();
   node_->signal(SIGINT);
   ASSERT_EQ(node_->wait(kLong_s), 0) << node_->log();
   const std::unique_ptr<octomap::OcTree> offline = read_ot(offline_prefix() + ".ot");
@@ -371,6 +380,26 @@ TEST_F(RosNodeTest, SigintSavesTheMapOfAPlayedBag) {
   EXPECT_EQ(report["live"]["dropped"], 0);
   EXPECT_EQ(report["source_counts"]["sweeps_tf_timeout"], 0);
   EXPECT_GT(report["source_counts"]["sweeps_mapped"].get<double>(), 500);
+
+  const nlohmann::json det = read_json(dir_ + "/detections.json");
+  EXPECT_EQ(det["frames"], nlohmann::json::array({"map"}));
+  EXPECT_EQ(det["fields"], nlohmann::json::parse(R"([["x", "y", "z", "intensity"]])"));
+  EXPECT_GT(det["messages"].get<long>(), 10);
+  // Every detection the pipeline mapped, once: the node's count, and the report's.
+  const long points = static_cast<long>(det["points"].size());
+  EXPECT_EQ(std::to_string(points), settled["status"]["detections_points"].get<std::string>());
+  EXPECT_EQ(points, report["counts"]["mapped"].get<long>());
+  EXPECT_EQ(points, report["live"]["detections_points"].get<long>());
+  long known = 0, positive = 0;
+  for (const auto& p : det["points"]) {
+    known += offline->search(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()) != nullptr;
+    positive += p[3].get<double>() > 0.0;
+  }
+  EXPECT_GE(known, points * 99 / 100) << "detection points outside the offline map's known voxels";
+  EXPECT_EQ(positive, points);
+  // Stamped in data time (the bag's), in order.
+  std::vector<double> stamps = det["stamps"].get<std::vector<double>>();
+  EXPECT_TRUE(std::is_sorted(stamps.begin(), stamps.end()));
 }
 
 }  // namespace

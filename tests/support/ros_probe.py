@@ -9,6 +9,10 @@
         the latched map topics and writes OUT_PREFIX.json (frames, occupied grid cells, cloud points, status),
         OUT_PREFIX_topic.bin (octomap_binary's data from the topic) and OUT_PREFIX_service.bin (the
         same from the octomap_binary service, octomap_msgs/GetOctomap)
+    ros_probe.py detections OUT.json [--timeout T]
+        subscribes /octo_server/detections, prints "detections: connected" once the node's publisher
+        is connected, and on SIGINT / SIGTERM (or after T s) writes OUT.json: messages, frames, the
+        fields, and every point [x, y, z, intensity]
     ros_probe.py clear_bbx MINX MINY MINZ MAXX MAXY MAXZ
         calls /octo_server/clear_bbx (octomap_msgs/BoundingBoxQuery); prints the call's UNIX time
 
@@ -18,6 +22,7 @@ octomap_msgs is not in Debian: its classes are made with genpy from the project'
 
 import json
 import os
+import signal
 import struct
 import sys
 import time
@@ -205,6 +210,39 @@ def clear_bbx(values):
     print("%.6f" % t)
 
 
+def detections(out_path, timeout_s):
+    rospy.init_node("octo_probe", anonymous=True, disable_signals=True)
+    got = {"messages": 0, "frames": [], "fields": [], "points": [], "stamps": []}
+    stop = {"now": False}
+
+    def on_cloud(msg):
+        got["messages"] += 1
+        if msg.header.frame_id not in got["frames"]:
+            got["frames"].append(msg.header.frame_id)
+        names = [f.name for f in msg.fields]
+        if names not in got["fields"]:
+            got["fields"].append(names)
+        got["stamps"].append(msg.header.stamp.to_sec())
+        got["points"].extend(cloud_points(msg))
+
+    def on_signal(signum, frame):
+        stop["now"] = True
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    sub = rospy.Subscriber("/octo_server/detections", PointCloud2, on_cloud, queue_size=10000)
+    end = time.time() + timeout_s
+    while sub.get_num_connections() == 0 and not stop["now"] and time.time() < end:
+        time.sleep(0.05)
+    print("detections: connected", flush=True)
+    while not stop["now"] and time.time() < end:
+        time.sleep(0.05)
+    sub.unregister()
+    with open(out_path + ".tmp", "w") as f:
+        json.dump(got, f)
+    os.replace(out_path + ".tmp", out_path)
+
+
 def main(argv):
     if len(argv) >= 2 and argv[1] == "md5s":
         print(json.dumps(md5s()))
@@ -214,6 +252,9 @@ def main(argv):
         for i in range(0, len(rest), 2):
             opts[rest[i]] = float(rest[i + 1])
         capture(argv[2], opts["--settle"], opts["--newer-than"], opts["--timeout"])
+    elif len(argv) >= 3 and argv[1] == "detections":
+        timeout = float(argv[4]) if len(argv) >= 5 and argv[3] == "--timeout" else 600.0
+        detections(argv[2], timeout)
     elif len(argv) == 8 and argv[1] == "clear_bbx":
         clear_bbx([float(v) for v in argv[2:8]])
     else:

@@ -57,7 +57,7 @@ std::vector<ros_io::OccupiedCell> occupied_cells(const RadarMap& map) {
 
 MapPublisher::MapPublisher(const AppConfig& config, double rate_hz, ros_io::RosNode& node, LiveMap& map,
                            LiveMapper& mapper, RosSource& source)
-    : config_(config), rate_hz_(rate_hz), node_(node), map_(map), mapper_(mapper), source_(source) {}
+    : config_(config), rate_hz_(rate_hz), node_(node), map_(map), mapper_(mapper), source_(source), detections_(node) {}
 
 MapPublisher::~MapPublisher() {
   stop();
@@ -88,6 +88,8 @@ void MapPublisher::loop() {
     const auto now = Clock::now();
     lock.unlock();
     if (now >= next_map) {
+      // Under the read lock no pipeline step runs: the batch holds whole lines only.
+      map_.read([&](const RadarMap&) { detections_.flush(); });
       publish_map();
       next_map = now + period;
     }
@@ -137,6 +139,8 @@ void MapPublisher::publish_status() {
       {"latency_publish_ms_p50", num(p.p50_ms)},
       {"latency_publish_ms_p99", num(p.p99_ms)},
       {"publishes", num(static_cast<double>(publishes_.load()))},
+      {"detections_messages", num(static_cast<double>(detections_.messages()))},
+      {"detections_points", num(static_cast<double>(detections_.points()))},
   };
   for (const auto& [name, value] : source_.counters()) v.emplace_back(name, num(value));
   const RosSourceCounts c = source_.counts();

@@ -53,9 +53,11 @@ int run_ros(const AppConfig& config, std::unique_ptr<RadarMap> map, const RosRun
                  {"latency_ms_p99", m.latency.p99_ms},
                  {"publish_latency_ms_p50", p.p50_ms},
                  {"publish_latency_ms_p99", p.p99_ms},
-                 {"publishes", publisher->publishes()}};
+                 {"publishes", publisher->publishes()},
+                 {"detections_points", publisher->detections().points()}};
     return j;
   };
+  mapper.set_observer(&publisher->detections());
   MapSaver saver(config, live_map, report);
   source.node().set_map_handlers(
       [&] {

@@ -48,7 +48,7 @@ class RosNode::Impl {
   std::unique_ptr<ros::NodeHandle> nh, pnh;
   std::vector<std::unique_ptr<RawTopic>> topics;
   std::vector<ros::ServiceServer> services;
-  ros::Publisher grid_pub, cloud_pub, markers_pub, binary_pub, full_pub, status_pub;
+  ros::Publisher grid_pub, cloud_pub, markers_pub, binary_pub, full_pub, status_pub, detections_pub;
   std::unique_ptr<ros::AsyncSpinner> spinner;
   std::atomic<bool> odom_from_tf{false};
   std::uint32_t seq = 0;

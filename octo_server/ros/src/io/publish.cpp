@@ -74,7 +74,9 @@ octomap_msgs::Octomap octomap_msg(const OctomapBlob& blob, bool binary, const st
   return m;
 }
 
-sensor_msgs::PointCloud2 cloud_msg(const std::vector<OccupiedCell>& cells, const std::string& frame, ros::Time stamp) {
+// x y z intensity, FLOAT32 each, of cells or points.
+template <class Point>
+sensor_msgs::PointCloud2 cloud_msg(const std::vector<Point>& cells, const std::string& frame, ros::Time stamp) {
   sensor_msgs::PointCloud2 c;
   c.header.frame_id = frame;
   c.header.stamp = stamp;
@@ -149,6 +151,8 @@ void RosNode::Impl::advertise() {
   binary_pub = nh->advertise<octomap_msgs::Octomap>("octomap_binary", 1, true);
   full_pub = nh->advertise<octomap_msgs::Octomap>("octomap_full", 1, true);
   status_pub = pnh->advertise<diagnostic_msgs::DiagnosticArray>("status", 1, true);
+  // One message per range line (not latched: a stream for tuning, queued so none is lost to a burst).
+  detections_pub = pnh->advertise<sensor_msgs::PointCloud2>("detections", 100, false);
 
   boost::function<bool(std_srvs::Empty::Request&, std_srvs::Empty::Response&)> reset =
       [this](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -192,6 +196,16 @@ void RosNode::publish(const MapOutputs& o) {
   impl_->markers_pub.publish(markers_msg(o.cells, o.resolution_m, frame, now));
   impl_->binary_pub.publish(octomap_msg(o.binary, true, frame, now));
   impl_->full_pub.publish(octomap_msg(o.full, false, frame, now));
+}
+
+void RosNode::publish_detections(const std::vector<CloudPoint>& points, double stamp_s) {
+  ros::Time stamp;
+  try {
+    stamp = rosbag_codec::to_ros_time(stamp_s);
+  } catch (const std::invalid_argument&) {
+    stamp = ros::Time::now();
+  }
+  impl_->detections_pub.publish(cloud_msg(points, impl_->options.map_frame, stamp));
 }
 
 void RosNode::publish_status(int level, const std::string& message,

@@ -59,6 +59,9 @@ class LiveMapper {
   LiveMapper(const LiveMapper&) = delete;
   LiveMapper& operator=(const LiveMapper&) = delete;
 
+  // Registers a listener of the pipeline's lines and detections (not owned; called on the mapping
+  // thread under the map's write lock). Before start() only.
+  void set_observer(PipelineObserver* observer) { pipeline_.set_observer(observer); }
   // Starts both threads (once).
   void start();
   // Stops reading (interrupting a live source), maps what is queued, flushes the pipeline and

@@ -47,6 +47,12 @@ struct OccupiedCell {
   float intensity = 0;
 };
 
+// A point of ~detections: a mapped detection in the map frame and its peak height.
+struct CloudPoint {
+  float x = 0, y = 0, z = 0;
+  float intensity = 0;
+};
+
 // One map version, as published (every topic latched, as octomap_server's).
 struct MapOutputs {
   OccupancyGrid grid;               // projected_map
@@ -141,6 +147,8 @@ class RosNode {
 
   // Publishes one map version in the map frame, stamped now.
   void publish(const MapOutputs& outputs);
+  // Publishes ~detections (sensor_msgs/PointCloud2, x y z intensity) in the map frame, stamped stamp_s.
+  void publish_detections(const std::vector<CloudPoint>& points, double stamp_s);
   // Publishes ~status (diagnostic_msgs/DiagnosticArray, one status "octo_server" with these values;
   // level 0 OK, 1 WARN, 2 ERROR).
   void publish_status(int level, const std::string& message,

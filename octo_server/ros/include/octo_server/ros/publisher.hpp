@@ -1,8 +1,8 @@
 #pragma once
 // Publishes the live map on octomap_server's topics (octo_server/ros/node.hpp) at ros.publish_rate_hz,
 // only when the map's version changed, from the map's shared snapshot (octo_server/live/map.hpp), and
-// ~status once a second. Measures the latency from a radar message's arrival to the first publish
-// of a map that includes it.
+// ~status once a second; flushes ~detections at the same rate. Measures the latency from a radar message's arrival to
+// the first publish of a map that includes it.
 
 #include <atomic>
 #include <condition_variable>
@@ -14,6 +14,7 @@
 #include "octo_server/live/map.hpp"
 #include "octo_server/live/mapper.hpp"
 #include "octo_server/live/meters.hpp"
+#include "octo_server/ros/detections.hpp"
 #include "octo_server/ros/node.hpp"
 #include "octo_server/ros/source.hpp"
 
@@ -39,6 +40,8 @@ class MapPublisher {
   // Radar message arrival -> first publish of a map holding its sweep.
   LatencySummary publish_latency() const { return latency_.summary(); }
   long publishes() const { return publishes_.load(); }
+  // ~detections: register it as the mapper's pipeline observer before the mapper starts.
+  DetectionTap& detections() { return detections_; }
 
  private:
   void loop();
@@ -52,6 +55,7 @@ class MapPublisher {
   LiveMapper& mapper_;
   RosSource& source_;
   LatencyWindow latency_;
+  DetectionTap detections_;
   std::atomic<long> publishes_{0};
   std::atomic<unsigned long> published_version_{~0ul};
   std::mutex mutex_;
