@@ -12,12 +12,14 @@
 #include <octomap/OcTree.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -194,13 +196,42 @@ class RosNodeTest : public ::testing::Test {
     ASSERT_TRUE(node_->wait_for_log("ros: node (/octo_server) running", kLong_s)) << node_->log();
   }
 
-  // rosbag play (the real tool), waiting 2 s after advertising so the node's subscriptions connect;
-  // then the node's flush once the radar topic is idle (ros.flush_idle_s).
-  void play_bag(const std::string& rate) {
-    ASSERT_EQ(run({"/usr/bin/rosbag", "play", "-q", "-d", "2", "-r", rate, bag()}, dir_ + "/play.log"), 0)
-        << read_text(dir_ + "/play.log");
-    ASSERT_TRUE(node_->wait_for_log("(pipeline flushed after [0-9]+ sweeps)", kLong_s)) << node_->log();
+  // rosbag play (the real tool) with `extra` options, waiting 2 s after advertising so the node's
+  // subscriptions connect; then, unless !flush, the node's next flush once the radar topic is idle
+  // (ros.flush_idle_s).
+  void play_bag(const std::string& rate, const std::vector<std::string>& extra = {}, bool flush = true) {
+    const long flushes = count_in_log(kFlushed);
+    std::vector<std::string> argv = {"/usr/bin/rosbag", "play", bag(), "-q", "-d", "2", "-r", rate};
+    argv.insert(argv.end(), extra.begin(), extra.end());  // last: --topics takes the rest
+    const std::string log = dir_ + "/play" + std::to_string(++plays_) + ".log";
+    ASSERT_EQ(run(argv, log), 0) << read_text(log);
+    if (!flush) return;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kLong_s);
+    while (count_in_log(kFlushed) <= flushes) {
+      ASSERT_LT(std::chrono::steady_clock::now(), end) << node_->log();
+      ASSERT_EQ(node_->wait(0.05), -1) << "the node ended: " << node_->log();
+    }
   }
+
+  // Lines of the node's log matching `pattern`.
+  long count_in_log(const std::string& pattern) const {
+    const std::string text = node_->log();
+    const std::regex re(pattern);
+    return std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator());
+  }
+
+  // base_footprint -> radar on /tf_static, latched by `rostopic pub` (the configuration's mount).
+  void publish_radar_mount() {
+    test::ChildProcess& pub =
+        tool({"/usr/bin/rostopic", "pub", "/tf_static", "tf2_msgs/TFMessage",
+              "{transforms: [{header: {frame_id: base_footprint}, child_frame_id: radar, transform: {translation: "
+              "{x: 0.0, y: 0.1, z: 0.2}, rotation: {x: 0.0, y: 0.0, z: 0.7071067811865476, w: 0.7071067811865476}}}]}"},
+             "tf_static");
+    ASSERT_TRUE(pub.wait_for_log("(publishing and latching)", kLong_s)) << pub.log();
+  }
+
+  static constexpr const char* kFlushed = "pipeline flushed after [0-9]+ sweeps";
+  int plays_ = 0;
 
   // The probe's capture of the settled map (ros_probe.py capture).
   nlohmann::json capture(const std::string& name, double newer_than = 0.0) {
@@ -263,6 +294,8 @@ TEST(RosMessages, ShippedOctomapMsgsCarryOctomapMsgsMd5s) {
 // reset, and rosnode kill saving the map.
 TEST_F(RosNodeTest, PlayedBagMatchesOfflineMapAndServicesWork) {
   ASSERT_NO_FATAL_FAILURE(record_bag());
+  // The radar's mount from /tf_static (the configuration's values: the map must match the offline one).
+  ASSERT_NO_FATAL_FAILURE(publish_radar_mount());
   ASSERT_NO_FATAL_FAILURE(start_node());
 
   // A radar topic of another type: refused with a clear line, the node keeps running.
@@ -279,6 +312,10 @@ TEST_F(RosNodeTest, PlayedBagMatchesOfflineMapAndServicesWork) {
   ASSERT_EQ(node_->wait(0.0), -1) << "the node ended: " << node_->log();
 
   ASSERT_NO_FATAL_FAILURE(play_bag("2"));
+  EXPECT_EQ(count_in_log("radar mount from tf base_footprint -> radar: x 0.000 y 0.100 z 0.200 m, yaw 90.0 "
+                         "pitch -?0.0 roll -?0.0 deg"),
+            1)
+      << node_->log();
   const nlohmann::json cap = capture("settled");
   ASSERT_FALSE(cap.is_null());
   EXPECT_EQ(cap["grid_frame"], "map");
@@ -364,6 +401,8 @@ TEST_F(RosNodeTest, SigintSavesTheMapOfAPlayedBagAndDetectionsCarryItsPoints) {
            "detections");
   ASSERT_TRUE(probe.wait_for_log("(detections: connected)", kLong_s)) << probe.log();
   ASSERT_NO_FATAL_FAILURE(play_bag("2"));
+  EXPECT_EQ(count_in_log("radar mount from the configuration \\(radar.mount: x 0.000 y 0.100 z 0.200 m, yaw 90.0"), 1)
+      << node_->log();
   const nlohmann::json settled = capture("settled");
   ASSERT_FALSE(settled.is_null());
   probe.signal(SIGINT);
@@ -400,6 +439,63 @@ TEST_F(RosNodeTest, SigintSavesTheMapOfAPlayedBagAndDetectionsCarryItsPoints) {
   // Stamped in data time (the bag's), in order.
   std::vector<double> stamps = det["stamps"].get<std::vector<double>>();
   EXPECT_TRUE(std::is_sorted(stamps.begin(), stamps.end()));
+}
+
+// Bad input that keeps the node mapping and loses nothing mapped: transforms missing for longer than
+// ros.tf_timeout_s (the radar topic played alone), then `rosbag play` restarted (stamps jump back:
+// the tf buffer is cleared, a new stream is mapped).
+TEST_F(RosNodeTest, TfGapAndRestartedPlayKeepTheMapAndMappingContinues) {
+  ASSERT_NO_FATAL_FAILURE(record_bag());
+  ASSERT_NO_FATAL_FAILURE(start_node());
+  ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-u", "10"}));  // the drive's first 10 s, with tf
+  const nlohmann::json first = capture("first");
+  ASSERT_FALSE(first.is_null());
+  const long mapped_first = std::stol(first["status"]["sweeps_mapped"].get<std::string>());
+  ASSERT_GT(mapped_first, 300);
+  ASSERT_GT(first["grid_occupied"].size(), 10u);
+
+  // The rest of the drive without odometry or tf: every sweep waits ros.tf_timeout_s, is dropped
+  // and counted; the reason is logged once; the map keeps what it had.
+  const double t_gap = now_s();
+  ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-s", "11", "--topics", "/omniradar_node/radar_raw"}, false));
+  const nlohmann::json gap = capture("gap", t_gap);
+  ASSERT_FALSE(gap.is_null());
+  ASSERT_EQ(node_->wait(0.0), -1) << "the node ended: " << node_->log();
+  EXPECT_GT(std::stol(gap["status"]["sweeps_tf_timeout"].get<std::string>()), 200);
+  EXPECT_EQ(count_in_log("no odom -> base_footprint at a sweep's stamp within ros.tf_timeout_s"), 1) << node_->log();
+  EXPECT_EQ(gap["grid_occupied"], first["grid_occupied"]);
+  EXPECT_EQ(gap["cloud"], first["cloud"]);
+  EXPECT_NE(gap["status_message"].get<std::string>().find("problems"), std::string::npos);
+
+  // rosbag play restarted from the beginning: tf and radar stamps jump back; the tf buffer is
+  // cleared and the whole drive is mapped again on top of the map.
+  const double t_again = now_s();
+  ASSERT_NO_FATAL_FAILURE(play_bag("2"));
+  const nlohmann::json again = capture("again", t_again);
+  ASSERT_FALSE(again.is_null());
+  const nlohmann::json& st = again["status"];
+  EXPECT_GE(std::stol(st["tf_buffer_clears"].get<std::string>()), 1);
+  EXPECT_EQ(st["stream_restarts"], "1");
+  EXPECT_EQ(st["odometry_restarts"], "1");
+  EXPECT_EQ(st["mapping_errors"], "0");
+  EXPECT_EQ(st["frames_dropped"], "0");
+  EXPECT_GT(std::stol(st["sweeps_mapped"].get<std::string>()) - mapped_first, 900);
+  EXPECT_EQ(count_in_log("radar stamps jumped back in time"), 1) << node_->log();
+  EXPECT_EQ(count_in_log("odometry on /odom jumped back in time"), 1) << node_->log();
+  EXPECT_GE(count_in_log("tf \\S+ -> \\S+ jumped back in time .* the tf buffer is cleared"), 1) << node_->log();
+  // Cells by their centres in half cells (the grid's origin moves as the map grows).
+  const double half = 0.5 * first["grid_resolution"].get<double>();
+  auto cells = [&](const nlohmann::json& occupied) {
+    std::set<std::pair<long, long>> out;
+    for (const auto& c : occupied)
+      out.insert({std::lround(c[0].get<double>() / half), std::lround(c[1].get<double>() / half)});
+    return out;
+  };
+  const std::set<std::pair<long, long>> before = cells(first["grid_occupied"]), after = cells(again["grid_occupied"]);
+  long kept = 0;
+  for (const auto& c : before) kept += after.count(c);
+  EXPECT_GE(kept, static_cast<long>(before.size()) * 95 / 100) << kept << " of " << before.size();
+  EXPECT_GT(after.size(), before.size());  // the drive's second half too
 }
 
 }  // namespace

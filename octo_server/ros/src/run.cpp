@@ -58,6 +58,7 @@ int run_ros(const AppConfig& config, std::unique_ptr<RadarMap> map, const RosRun
     return j;
   };
   mapper.set_observer(&publisher->detections());
+  source.set_on_restart([&] { mapper.request_flush(); });
   MapSaver saver(config, live_map, report);
   source.node().set_map_handlers(
       [&] {

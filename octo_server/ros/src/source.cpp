@@ -11,6 +11,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// A stamp this much before the newest one means time jumped back: a new stream (s).
+constexpr double kJumpBack_s = 1.0;
+
 Clock::duration seconds(double s) {
   return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
 }
@@ -87,19 +90,41 @@ void RosSource::on_echo(RadarEcho&& echo, Clock::time_point arrived) {
 
 void RosSource::on_odometry(const OdometryRecord& odometry) {
   Iso3 T;
-  const PoseVerdict v = odom_filter_.check(odometry, T);
+  PoseVerdict v = odom_filter_.check(odometry, T);
+  bool restarted = false;
+  if (v == PoseVerdict::NotIncreasing && last_odom_s_ && odometry.stamp_s < *last_odom_s_ - kJumpBack_s) {
+    // Time jumped back (a restarted rosbag play): a new odometry stream, screened afresh.
+    odom_filter_ = PoseFilter(config_.bag.odom_duplicate_window_s);
+    v = odom_filter_.check(odometry, T);
+    restarted = true;
+  }
   {
     std::lock_guard lock(mutex_);
-    const PoseFilterCounts& c = odom_filter_.counts();
-    counts_.odometry_accepted = c.accepted;
-    counts_.odometry_repeats = c.repeats;
-    counts_.odometry_invalid = c.invalid;
-    counts_.odometry_not_increasing = c.not_increasing;
+    switch (v) {
+      case PoseVerdict::Accepted:
+        ++counts_.odometry_accepted;
+        break;
+      case PoseVerdict::Repeat:
+        ++counts_.odometry_repeats;
+        break;
+      case PoseVerdict::Invalid:
+        ++counts_.odometry_invalid;
+        break;
+      case PoseVerdict::NotIncreasing:
+        ++counts_.odometry_not_increasing;
+        break;
+    }
+    counts_.odometry_restarts += restarted;
   }
+  if (restarted)
+    warn_once("odom_restart", "ros: odometry on " + config_.bag.odom_topic + " jumped back in time from " +
+                                  std::to_string(*last_odom_s_) + " s to " + std::to_string(odometry.stamp_s) +
+                                  " s (a restarted rosbag play?): a new odometry stream (odometry_restarts)");
   if (v == PoseVerdict::NotIncreasing)
     warn_once("odom_backwards", "ros: odometry on " + config_.bag.odom_topic +
-                                    " ran backwards in time (a restarted rosbag play?); such poses are dropped");
+                                    " ran backwards in time; such poses are dropped (odometry_not_increasing)");
   if (v != PoseVerdict::Accepted) return;
+  last_odom_s_ = odometry.stamp_s;
   OdometryRecord screened = odometry;
   screened.position = T.translation();
   screened.orientation = Eigen::Quaterniond(T.linear());
@@ -168,11 +193,22 @@ RosSource::Resolve RosSource::resolve(const Pending& p, Iso3& T_map_base) {
     std::lock_guard lock(mutex_);
     ++(counts_.*field);
   };
+  if (last_stamp_s_ && t < *last_stamp_s_ - kJumpBack_s) {
+    // A restarted rosbag play (or a radar clock reset): a new stream. The pipeline is flushed (no
+    // range line spans the jump) and mapping continues; what is mapped stays.
+    count(&RosSourceCounts::stream_restarts);
+    warn_once("restart", "ros: radar stamps jumped back in time from " + std::to_string(*last_stamp_s_) + " s to " +
+                             std::to_string(t) +
+                             " s (a restarted rosbag play?): a new stream, the pipeline is flushed and mapping "
+                             "continues (stream_restarts)");
+    last_stamp_s_.reset();
+    if (on_restart_) on_restart_();
+  }
   if (last_stamp_s_ && t <= *last_stamp_s_) {
     count(&RosSourceCounts::sweeps_stamp_backwards);
     warn_once("backwards", "ros: radar stamps ran backwards (" + std::to_string(t) + " s after " +
                                std::to_string(*last_stamp_s_) +
-                               " s; a restarted rosbag play?): sweeps up to the newest mapped stamp are dropped");
+                               " s): such sweeps are dropped (sweeps_stamp_backwards)");
     return Resolve::Drop;
   }
   const std::string& odom = config_.bag.odom_frame;
@@ -227,8 +263,14 @@ Frame RosSource::emit(Pending& p, const Iso3& T_map_base) {
                                    : node_->lookup_latest(ros_.base_frame, ros_.radar_frame);
     if (m.status == ros_io::TfStatus::Ok) {
       T_mount_fix_ = m.T * T_base_radar_config_.inverse();
+      // tf's mount equal to radar.mount but for rounding: exactly radar.mount, so that points on voxel
+      // boundaries fall as in an offline run of the same data.
+      const bool same =
+          T_mount_fix_->translation().norm() < 1e-9 && Eigen::AngleAxisd(T_mount_fix_->linear()).angle() < 1e-9;
+      if (same) T_mount_fix_ = Iso3::Identity();
       if (info_)
-        info_("ros: radar mount from tf " + ros_.base_frame + " -> " + ros_.radar_frame + ": " + describe_pose(m.T));
+        info_("ros: radar mount from tf " + ros_.base_frame + " -> " + ros_.radar_frame + ": " + describe_pose(m.T) +
+              (same ? " (radar.mount's)" : ""));
     } else {
       T_mount_fix_ = Iso3::Identity();
       if (info_)
@@ -311,7 +353,10 @@ std::vector<std::pair<std::string, double>> RosSource::counters() const {
           {"odometry_from_tf", tf.odometry_from_tf},
           {"tf_messages", tf.tf_messages},
           {"tf_rejected", tf.tf_rejected},
-          {"tf_stamps_backwards", tf.tf_stamps_backwards}};
+          {"tf_stamps_backwards", tf.tf_stamps_backwards},
+          {"tf_buffer_clears", tf.tf_buffer_clears},
+          {"stream_restarts", c.stream_restarts},
+          {"odometry_restarts", c.odometry_restarts}};
 }
 
 std::vector<std::string> RosSource::warnings() const {

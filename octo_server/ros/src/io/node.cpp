@@ -9,6 +9,7 @@
 #include <tf2/exceptions.h>
 #include <topic_tools/shape_shifter.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -22,6 +23,9 @@
 namespace omni::ros_io {
 
 namespace {
+
+// A transform this much older than the newest of its edge means time jumped back (s).
+constexpr double kJumpBack_s = 1.0;
 
 Iso3 to_iso(const geometry_msgs::TransformStamped& ts) {
   const geometry_msgs::Transform& t = ts.transform;
@@ -168,25 +172,45 @@ void RosNode::Impl::add_transforms(const std::vector<TransformRecord>& transform
 }
 
 bool RosNode::Impl::insert(const TransformRecord& t, bool is_static, const std::string& authority) {
+  bool clear = false;
   {
     std::lock_guard lock(mutex);
     const std::string edge = t.frame_id + " -> " + t.child_frame_id;
-    auto [it, fresh] = newest_stamp.try_emplace(edge, t.stamp_s);
-    if (!fresh) {
-      if (t.stamp_s < it->second - 1.0) {
-        ++counters.tf_stamps_backwards;
-        warn_once_locked("backwards:" + edge, "tf " + edge + " jumped back in time from " + std::to_string(it->second) +
-                                                  " s to " + std::to_string(t.stamp_s) +
-                                                  " s (a restarted rosbag play?): sweeps stamped before the newest "
-                                                  "mapped one are dropped");
-      }
-      it->second = std::max(it->second, t.stamp_s);
+    const auto seen = newest_stamp.find(edge);
+    if (!is_static && seen != newest_stamp.end() && t.stamp_s < seen->second - kJumpBack_s) {
+      // A restarted rosbag play (or a robot's clock reset): tf2 would ignore data this far
+      // behind its newest, so the buffer starts afresh (static transforms kept), as a tf listener
+      // does on a jump back in time.
+      ++counters.tf_stamps_backwards;
+      ++counters.tf_buffer_clears;
+      warn_once_locked("backwards:" + edge, "tf " + edge + " jumped back in time from " + std::to_string(seen->second) +
+                                                " s to " + std::to_string(t.stamp_s) +
+                                                " s (a restarted rosbag play?): the tf buffer is cleared "
+                                                "(tf_buffer_clears) and mapping continues");
+      newest_stamp.clear();
+      clear = true;
     }
+    auto [it, fresh] = newest_stamp.try_emplace(edge, t.stamp_s);
+    if (!fresh) it->second = std::max(it->second, t.stamp_s);
     known_frames.insert(t.frame_id);
     known_frames.insert(t.child_frame_id);
     if (t.frame_id == options.map_frame && t.child_frame_id == options.odom_frame && !first_map_odom) {
       Iso3 T;
       if (to_isometry(t, T)) first_map_odom = T;
+    }
+  }
+  if (clear) {
+    buffer.clear();
+    std::vector<std::pair<TransformRecord, std::string>> kept;
+    {
+      std::lock_guard lock(mutex);
+      kept = statics;
+    }
+    for (const auto& [s, who] : kept) {
+      try {
+        buffer.setTransform(rosbag_codec::to_ros_transform(s), who, true);
+      } catch (const std::exception&) {
+      }
     }
   }
   bool ok = false;
@@ -195,9 +219,17 @@ bool RosNode::Impl::insert(const TransformRecord& t, bool is_static, const std::
   } catch (const std::exception&) {
     ok = false;
   }
+  std::lock_guard lock(mutex);
   if (!ok) {
-    std::lock_guard lock(mutex);
     ++counters.tf_rejected;
+  } else if (is_static) {
+    const auto same = std::find_if(statics.begin(), statics.end(), [&](const auto& k) {
+      return k.first.frame_id == t.frame_id && k.first.child_frame_id == t.child_frame_id;
+    });
+    if (same != statics.end())
+      *same = {t, authority};
+    else
+      statics.emplace_back(t, authority);
   }
   return ok;
 }

@@ -58,6 +58,7 @@ class RosNode::Impl {
   std::map<std::string, double> newest_stamp;  // per edge "parent -> child"
   std::set<std::string> known_frames;
   std::optional<Iso3> first_map_odom;
+  std::vector<std::pair<TransformRecord, std::string>> statics;  // /tf_static's, kept across clears
   std::set<std::string> warned;
 
   mutable std::mutex wait_mutex;  // guards generation and interrupted

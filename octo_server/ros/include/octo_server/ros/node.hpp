@@ -100,6 +100,7 @@ struct TfCounters {
   long tf_messages = 0;          // /tf and /tf_static messages
   long tf_rejected = 0;          // transforms tf2 refused (NaN, bad quaternion, empty frame names)
   long tf_stamps_backwards = 0;  // transforms older than the newest of their edge by more than 1 s
+  long tf_buffer_clears = 0;     // ... each of which cleared the tf buffer (static transforms kept)
   long odometry_messages = 0;
   long odometry_from_tf = 0;  // odometry not added because /tf carries odom -> base itself
 };

@@ -6,8 +6,10 @@
 // is ever published, which the log says once) times odom -> base (odometry screened like a bag's:
 // repeats and broken poses dropped, radar_io/pose/filter.hpp). A sweep waits up to ros.tf_timeout_s
 // for these, in time order; for a correction after its stamp also only until odometry runs that
-// far past it (a bag's sweep waits 1 s of bag time, radar_io/bag/source.hpp). Sweeps stamped at or before one already
-// handed out (a restarted rosbag play) are dropped and counted, so nothing mapped is touched.
+// far past it (a bag's sweep waits 1 s of bag time, radar_io/bag/source.hpp). Stamps more than 1 s
+// before the newest handed out (a restarted rosbag play) start a new stream: the restart handler
+// flushes the pipeline and mapping continues (the node clears its tf buffer likewise); sweeps stamped
+// slightly before the newest are dropped and counted. Nothing mapped is touched.
 
 #include <chrono>
 #include <condition_variable>
@@ -40,7 +42,9 @@ struct RosSourceCounts {
   long sweeps_mapped = 0;        // handed out with a pose
   long sweeps_before_first_pose = 0;
   long sweeps_tf_timeout = 0;       // no odometry at the stamp within ros.tf_timeout_s
-  long sweeps_stamp_backwards = 0;  // stamped at or before a sweep already handed out
+  long sweeps_stamp_backwards = 0;  // stamped at or before a sweep already handed out (by < 1 s)
+  long stream_restarts = 0;         // radar stamps jumped back by more than 1 s: a new stream
+  long odometry_restarts = 0;       // odometry stamps jumped back by more than 1 s
   long map_odom_held = 0;           // sweeps given the latest map -> odom (none at their stamp in time)
   long odometry_accepted = 0, odometry_repeats = 0, odometry_invalid = 0, odometry_not_increasing = 0;
 };
@@ -62,6 +66,9 @@ class RosSource : public LiveSource {
   LinkStatus link_status() const override;
 
   ros_io::RosNode& node() { return *node_; }
+  // Called (on next()'s thread, before the new stream's first frame) when the radar's stamps jump
+  // back; set before the mapper starts.
+  void set_on_restart(std::function<void()> on_restart) { on_restart_ = std::move(on_restart); }
   RosSourceCounts counts() const;
   // Seconds since the last radar message arrived, and the frames handed out so far.
   double idle_s() const;
@@ -99,7 +106,9 @@ class RosSource : public LiveSource {
   std::optional<double> last_stamp_s_;
   std::optional<std::chrono::steady_clock::time_point> first_arrival_;
   bool map_absent_told_ = false;
-  PoseFilter odom_filter_;  // the odometry subscription's thread only
+  std::function<void()> on_restart_;
+  PoseFilter odom_filter_;             // the odometry subscription's thread only
+  std::optional<double> last_odom_s_;  // ... as this: the newest accepted odometry stamp
 
   mutable std::mutex mutex_;  // guards the fields below
   std::condition_variable inbox_cv_;
