@@ -150,7 +150,8 @@ class RosNodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test_folder();
-    const std::uint16_t port = free_port();
+    port_ = free_port();
+    const std::uint16_t port = port_;
     ASSERT_NE(port, 0);
     fs::create_directories(dir_ + "/ros_home");
     ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(port)).c_str(), 1);
@@ -159,11 +160,17 @@ class RosNodeTest : public ::testing::Test {
     ::setenv("ROS_HOSTNAME", "127.0.0.1", 1);
     ::unsetenv("ROS_IP");
     ::unsetenv("ROS_NAMESPACE");
+    ASSERT_NO_FATAL_FAILURE(start_master());
+  }
+
+  // rosmaster on port_, waiting until it listens.
+  void start_master() {
     master_ = std::make_unique<test::ChildProcess>(
-        std::vector<std::string>{"/usr/bin/rosmaster", "--core", "-p", std::to_string(port)}, dir_ + "/master.log");
+        std::vector<std::string>{"/usr/bin/rosmaster", "--core", "-p", std::to_string(port_)},
+        dir_ + "/master" + std::to_string(++masters_) + ".log");
     ASSERT_GT(master_->pid(), 0);
     const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (!port_open(port)) {
+    while (!port_open(port_)) {
       ASSERT_LT(std::chrono::steady_clock::now(), end) << "rosmaster did not listen: " << master_->log();
       ASSERT_EQ(master_->wait(0.05), -1) << "rosmaster ended: " << master_->log();
     }
@@ -253,6 +260,8 @@ class RosNodeTest : public ::testing::Test {
   std::string offline_prefix() const { return dir_ + "/offline"; }
 
   std::string dir_;
+  std::uint16_t port_ = 0;
+  int masters_ = 0;
   std::unique_ptr<test::ChildProcess> master_, node_;
   std::vector<std::unique_ptr<test::ChildProcess>> tools_;
 };
@@ -496,6 +505,44 @@ TEST_F(RosNodeTest, TfGapAndRestartedPlayKeepTheMapAndMappingContinues) {
   for (const auto& c : before) kept += after.count(c);
   EXPECT_GE(kept, static_cast<long>(before.size()) * 95 / 100) << kept << " of " << before.size();
   EXPECT_GT(after.size(), before.size());  // the drive's second half too
+}
+
+// The master goes away mid-run and a new one starts on its port: the node logs it once, registers
+// everything again, and the rest of the drive played then is mapped on top of what it had.
+TEST_F(RosNodeTest, NodeRegistersAgainWithANewMasterAndKeepsMapping) {
+  ASSERT_NO_FATAL_FAILURE(record_bag());
+  ASSERT_NO_FATAL_FAILURE(start_node());
+  ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-u", "10"}));
+  const nlohmann::json first = capture("first");
+  ASSERT_FALSE(first.is_null());
+  const long mapped_first = std::stol(first["status"]["sweeps_mapped"].get<std::string>());
+
+  master_->signal(SIGINT);
+  master_->wait(kLong_s);  // its exit status does not matter: the node must see it gone
+  ASSERT_FALSE(port_open(port_)) << master_->log();
+  ASSERT_TRUE(node_->wait_for_log("(the master at \\S+ went away)", kLong_s)) << node_->log();
+  ASSERT_EQ(node_->wait(0.0), -1) << "the node ended: " << node_->log();
+  ASSERT_NO_FATAL_FAILURE(start_master());
+  ASSERT_TRUE(node_->wait_for_log(
+      "(answers again \\(pid [0-9]+\\): subscriptions, topics and services registered again)", kLong_s))
+      << node_->log();
+
+  // Topics arrive again (the probe subscribes through the new master), and the drive's rest maps.
+  const double t_back = now_s();
+  ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-s", "10"}));
+  const nlohmann::json again = capture("again", t_back);
+  ASSERT_FALSE(again.is_null());
+  const nlohmann::json& st = again["status"];
+  EXPECT_EQ(st["master_lost"], "1");
+  EXPECT_EQ(st["master_registrations"], "1");
+  EXPECT_GT(std::stol(st["sweeps_mapped"].get<std::string>()) - mapped_first, 400);
+  EXPECT_EQ(st["frames_dropped"], "0");
+  EXPECT_EQ(count_in_log("went away"), 1) << node_->log();
+  EXPECT_GT(again["grid_occupied"].size(), first["grid_occupied"].size());
+  // The services answer through the new master.
+  ASSERT_EQ(run({"/usr/bin/rosservice", "call", "/octo_server/reset"}, dir_ + "/reset.log"), 0)
+      << read_text(dir_ + "/reset.log");
+  EXPECT_TRUE(node_->wait_for_log("(~reset: the map is empty)", kLong_s)) << node_->log();
 }
 
 }  // namespace

@@ -102,7 +102,10 @@ void MapPublisher::loop() {
 }
 
 void MapPublisher::publish_map() {
-  if (map_.version() == published_version_.load()) return;
+  // A master that came back has the latched topics anew: they need the map again.
+  const long registrations = node_.registrations();
+  if (map_.version() == published_version_.load() && registrations == published_registrations_) return;
+  published_registrations_ = registrations;
   // Frames mapped by now are in the snapshot taken next.
   const double mapped_up_to_s = mapper_.status().last_stamp_s;
   const MapSnapshot snap = map_.shared_snapshot();

@@ -57,6 +57,9 @@ RosSource::RosSource(const AppConfig& config, const RosOptions& ros, const std::
     warn_once("refused:" + reason, reason);
   };
   h.on_odometry = [this](const OdometryRecord& odometry) { on_odometry(odometry); };
+  h.info = [this](const std::string& line) {
+    if (info_) info_(line);
+  };
   h.warn = [this](const std::string& line) {
     {
       std::lock_guard lock(mutex_);
@@ -355,6 +358,8 @@ std::vector<std::pair<std::string, double>> RosSource::counters() const {
           {"tf_rejected", tf.tf_rejected},
           {"tf_stamps_backwards", tf.tf_stamps_backwards},
           {"tf_buffer_clears", tf.tf_buffer_clears},
+          {"master_lost", tf.master_lost},
+          {"master_registrations", tf.master_registrations},
           {"stream_restarts", c.stream_restarts},
           {"odometry_restarts", c.odometry_restarts}};
 }

@@ -3,6 +3,7 @@
 // project's definition, and decoded by the bag adapter's decoder, so topics and bags are read alike.
 #include <octomap_msgs/BoundingBoxQuery.h>
 #include <octomap_msgs/GetOctomap.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <tf2/buffer_core.h>
@@ -74,6 +75,59 @@ RosNode::Impl::Impl(const NodeOptions& o, NodeHandlers h)
   subscribe(BagTopicKind::Tf, "/tf");
   subscribe(BagTopicKind::Tf, "/tf_static");
   advertise();
+  master_pid_seen = master_pid();
+  master_timer = nh->createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { poll_master(); });
+}
+
+std::optional<int> RosNode::Impl::master_pid() const {
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  if (!ros::master::execute("getPid", request, response, payload, false)) return std::nullopt;
+  if (payload.getType() != XmlRpc::XmlRpcValue::TypeInt) return std::nullopt;
+  return static_cast<int>(payload);
+}
+
+void RosNode::Impl::poll_master() {
+  const std::optional<int> pid = master_pid();
+  const std::string uri = ros::master::getURI();
+  if (!pid) {
+    if (!master_up) return;
+    master_up = false;
+    {
+      std::lock_guard lock(mutex);
+      ++counters.master_lost;
+    }
+    if (handlers.warn)
+      handlers.warn("ros: the master at " + uri +
+                    " went away: mapping goes on with the connections that remain; the node registers again "
+                    "when a master answers (master_lost)");
+    return;
+  }
+  const bool same = master_up && master_pid_seen && *pid == *master_pid_seen;
+  master_up = true;
+  if (same) return;
+  // Back, or replaced: a new master knows nothing of this node (roscpp does not register again).
+  master_pid_seen = pid;
+  register_again();
+  {
+    std::lock_guard lock(mutex);
+    ++counters.master_registrations;
+  }
+  if (handlers.info)
+    handlers.info("ros: the master at " + uri + " answers again (pid " + std::to_string(*pid) +
+                  "): subscriptions, topics and services registered again (master_registrations)");
+}
+
+void RosNode::Impl::register_again() {
+  {
+    std::lock_guard lock(registration_mutex);
+    for (const std::unique_ptr<RawTopic>& t : topics) {
+      t->subscriber.shutdown();
+      t->subscriber = subscriber_for(*t);
+    }
+  }
+  advertise(true);
+  registrations.fetch_add(1);
 }
 
 void RosNode::Impl::subscribe(BagTopicKind kind, const std::string& topic) {
@@ -106,8 +160,11 @@ void RosNode::Impl::resubscribe_later(RawTopic& r) {
   r.resubscribe = nh->createWallTimer(
       ros::WallDuration(1.0),
       [this, p](const ros::WallTimerEvent&) {
-        p->subscriber.shutdown();
-        p->subscriber = subscriber_for(*p);
+        {
+          std::lock_guard r(registration_mutex);
+          p->subscriber.shutdown();
+          p->subscriber = subscriber_for(*p);
+        }
         std::lock_guard l(mutex);
         p->resubscribe_pending = false;
       },
@@ -258,6 +315,7 @@ RosNode::RosNode(const NodeOptions& options, NodeHandlers handlers)
 RosNode::~RosNode() {
   interrupt();
   if (impl_->spinner) impl_->spinner->stop();
+  impl_->master_timer.stop();
   impl_->topics.clear();
   impl_->services.clear();
   impl_->nh.reset();
@@ -369,6 +427,10 @@ void RosNode::interrupt() {
 TfCounters RosNode::tf_counters() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->counters;
+}
+
+long RosNode::registrations() const {
+  return impl_->registrations.load();
 }
 
 std::string RosNode::name() const {

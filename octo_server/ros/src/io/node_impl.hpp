@@ -39,8 +39,14 @@ class RosNode::Impl {
   void bump();
   void warn_once(const std::string& key, const std::string& line);
   void warn_once_locked(const std::string& key, const std::string& line);
-  // The publishers and services (publish.cpp).
-  void advertise();
+  // The publishers and services (publish.cpp); again (shut down first) with `again`.
+  void advertise(bool again = false);
+  // The master's pid, or nullopt when it does not answer.
+  std::optional<int> master_pid() const;
+  // The master poll (a wall timer, once a second): logs a lost master once, registers everything
+  // again with one that is back.
+  void poll_master();
+  void register_again();
 
   NodeOptions options;
   NodeHandlers handlers;
@@ -50,6 +56,12 @@ class RosNode::Impl {
   std::vector<ros::ServiceServer> services;
   ros::Publisher grid_pub, cloud_pub, markers_pub, binary_pub, full_pub, status_pub, detections_pub;
   std::unique_ptr<ros::AsyncSpinner> spinner;
+  ros::WallTimer master_timer;
+  std::optional<int> master_pid_seen;  // the poll's thread only
+  bool master_up = true;               // ... likewise
+  std::atomic<long> registrations{0};
+  std::mutex registration_mutex;  // subscriptions replaced (resubscribe_later, register_again)
+  std::mutex publish_mutex;       // the publishers: publishing vs advertising again
   std::atomic<bool> odom_from_tf{false};
   std::uint32_t seq = 0;
 

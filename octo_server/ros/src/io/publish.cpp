@@ -142,7 +142,16 @@ visualization_msgs::MarkerArray markers_msg(const std::vector<OccupiedCell>& cel
 
 }  // namespace
 
-void RosNode::Impl::advertise() {
+void RosNode::Impl::advertise(bool again) {
+  std::lock_guard lock(publish_mutex);
+  if (again) {
+    // A name still advertised would not be registered with the new master: everything goes first.
+    for (ros::Publisher* p :
+         {&grid_pub, &cloud_pub, &markers_pub, &binary_pub, &full_pub, &status_pub, &detections_pub})
+      p->shutdown();
+    for (ros::ServiceServer& s : services) s.shutdown();
+    services.clear();
+  }
   // Names as octomap_server's: topics in the node's namespace, reset and clear_bbx private; latched,
   // as octomap_server's by default, so a late subscriber (RViz started later) gets the map.
   grid_pub = nh->advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);
@@ -185,6 +194,7 @@ void RosNode::Impl::advertise() {
 }
 
 void RosNode::publish(const MapOutputs& o) {
+  std::lock_guard lock(impl_->publish_mutex);
   const ros::Time now = ros::Time::now();
   const std::string& frame = impl_->options.map_frame;
   nav_msgs::OccupancyGrid grid = rosbag_codec::to_ros_grid(o.grid, ++impl_->seq);
@@ -199,6 +209,7 @@ void RosNode::publish(const MapOutputs& o) {
 }
 
 void RosNode::publish_detections(const std::vector<CloudPoint>& points, double stamp_s) {
+  std::lock_guard lock(impl_->publish_mutex);
   ros::Time stamp;
   try {
     stamp = rosbag_codec::to_ros_time(stamp_s);
@@ -224,6 +235,7 @@ void RosNode::publish_status(int level, const std::string& message,
     s.values.push_back(kv);
   }
   a.status.push_back(s);
+  std::lock_guard lock(impl_->publish_mutex);
   impl_->status_pub.publish(a);
 }
 

@@ -4,6 +4,8 @@
 // subscribes the radar topic (any type, checked against omniradar/RadarEcho's name and MD5 per
 // message), the odometry, /tf and /tf_static (into one tf2 buffer), advertises octomap_server's
 // topics and services and hands what arrives to the handlers below, on roscpp's spinner threads.
+// It polls the master once a second: when it went away and is back (or another one answers on its
+// URI), every subscription, topic and service is registered again.
 
 #include <atomic>
 #include <chrono>
@@ -78,8 +80,8 @@ struct NodeHandlers {
   std::function<std::size_t(const Vec3& min, const Vec3& max)> on_clear_bbx;
   // octomap_binary / octomap_full (octomap_msgs/GetOctomap): the current map.
   std::function<OctomapBlob(bool binary)> get_octomap;
-  // A line for the log (the node's own messages: refused connections, tf problems).
-  std::function<void(const std::string&)> warn;
+  // Lines for the log (the node's own messages: refused connections, tf problems, the master).
+  std::function<void(const std::string&)> info, warn;
 };
 
 // The answer of a transform lookup at a stamp.
@@ -102,7 +104,9 @@ struct TfCounters {
   long tf_stamps_backwards = 0;  // transforms older than the newest of their edge by more than 1 s
   long tf_buffer_clears = 0;     // ... each of which cleared the tf buffer (static transforms kept)
   long odometry_messages = 0;
-  long odometry_from_tf = 0;  // odometry not added because /tf carries odom -> base itself
+  long odometry_from_tf = 0;      // odometry not added because /tf carries odom -> base itself
+  long master_lost = 0;           // the master stopped answering
+  long master_registrations = 0;  // ... came back (or was replaced): everything registered again
 };
 
 class RosNode {
@@ -156,6 +160,9 @@ class RosNode {
                       const std::vector<std::pair<std::string, std::string>>& values);
 
   TfCounters tf_counters() const;
+  // How often the node registered its topics and services again with a master that came back
+  // (roscpp does not by itself): a latched map must then be published again.
+  long registrations() const;
   // The node's fully qualified name (e.g. /octo_server).
   std::string name() const;
 

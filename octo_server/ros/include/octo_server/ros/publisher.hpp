@@ -58,6 +58,7 @@ class MapPublisher {
   DetectionTap detections_;
   std::atomic<long> publishes_{0};
   std::atomic<unsigned long> published_version_{~0ul};
+  long published_registrations_ = 0;  // the loop's thread only
   std::mutex mutex_;
   std::condition_variable cv_;
   bool stop_ = false;
