@@ -140,6 +140,13 @@ radar_add_test(test_e2e_ros
   LIBS octo_map octo_ros_io nlohmann_json::nlohmann_json
   PROPERTIES LABELS ros TIMEOUT 1800
   PROGRAMS octo_server)
+# The kit as a ROS driver (--ros-publish-raw) recorded by rosbag record: label "ros", on the emulated kit.
+radar_add_test(test_e2e_ros_usb
+  SOURCES e2e/test_ros_usb.cpp ${USB_KIT}
+  LIBS radar_bag radar_usb PkgConfig::UMOCKDEV nlohmann_json::nlohmann_json
+  LAUNCHER ${UMOCKDEV_WRAPPER}
+  PROPERTIES LABELS ros TIMEOUT 900
+  PROGRAMS octo_server)
 radar_add_test(test_e2e_usb  # octo_server on the emulated kit, in process and as a command
   SOURCES e2e/test_usb_server.cpp e2e/test_usb_command.cpp ${USB_KIT}
   LIBS octo_run PkgConfig::UMOCKDEV nlohmann_json::nlohmann_json

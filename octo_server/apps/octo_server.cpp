@@ -1,6 +1,7 @@
 // octo_server: maps a moving FMCW radar's range profiles into OctoMap (docs/command-line.md).
 //   octo_server --config FILE [--source URI] [--out PREFIX] [--set KEY=VALUE ...] [--realtime]
 //               [--figures] [--http HOST:PORT] [--resume PREFIX.ot] [--poses URI] [--record OUT.bag]
+//               [--ros-publish-raw]
 // Exit status: 0 done, 2 bad usage or configuration, 1 failure at run time.
 
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
   CLI::App app{"octo_server: reprojection mapping with an unsteered FMCW radar (OctoMap 3D + 2D slice)"};
   std::string config_file, source_uri, out_prefix, http, resume, poses_uri, record_path;
   std::vector<std::string> overrides;
-  bool realtime = false, figures = false;
+  bool realtime = false, figures = false, ros_publish_raw = false;
   app.add_option("--config", config_file, "YAML configuration (e.g. config/default.yaml)")->required();
   app.add_option("--source", source_uri,
                  "sim:SCENE.yaml | bag:FILE.bag | tcp:HOST:PORT | usb[:SERIAL] | ros (the ROS node; overrides "
@@ -47,6 +48,9 @@ int main(int argc, char** argv) {
                  "also record the run as a ROS bag in the thesis layout (radar echoes, /odom, /tf); needs raw "
                  "radar messages (bag:, usb, tcp: echo packets, sim: with sim.level=raw)")
       ->type_name("OUT.bag");
+  app.add_flag("--ros-publish-raw", ros_publish_raw,
+               "the kit as a ROS driver: also publish the source's raw radar messages as omniradar/RadarEcho on "
+               "bag.radar_topic (node octo_server, master from ROS_MASTER_URI), for rosbag record");
   omni::app::add_version_flag(app, "octo_server");
   app.footer("Configuration keys (YAML path = --set KEY):\n" + omni::config_keys_help() +
              "\nExit status: 0 done, 2 bad usage or configuration, 1 failure at run time.");
@@ -97,8 +101,9 @@ int main(int argc, char** argv) {
     }
   }
   if (run.config.source_uri == "ros") {
-    if (figures || !record_path.empty()) {
-      spdlog::error("--source ros: --figures and --record work with the other sources (use rosbag record)");
+    if (figures || !record_path.empty() || ros_publish_raw) {
+      spdlog::error(
+          "--source ros: --figures, --record and --ros-publish-raw work with the other sources (use rosbag record)");
       return 2;
     }
     try {
@@ -116,6 +121,7 @@ int main(int argc, char** argv) {
     run.source =
         omni::open_source(run.config.source_uri, run.config, [](const std::string& line) { spdlog::info("{}", line); });
     if (!record_path.empty()) run.record = omni::start_recording(record_path, run.config, *run.source);
+    if (ros_publish_raw) omni::app::start_ros_publish_raw(run);
     run.map =
         resume.empty() ? std::make_unique<omni::RadarMap>(run.config.map) : omni::load_map_ot(resume, run.config.map);
   } catch (const std::exception& e) {

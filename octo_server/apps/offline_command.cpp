@@ -108,6 +108,7 @@ int write_outputs(const Invocation& run, RunResult& result, FigureRecorder* reco
 
 bool close_recording(Invocation& run) {
   if (!run.record) return true;
+  if (run.tee) run.tee->drop_bag();  // the kit keeps acquiring for --ros-publish-raw
   try {
     run.record->close();
     spdlog::info("recorded {} ({} messages)", run.record->path(), run.record->messages());

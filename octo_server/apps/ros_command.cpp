@@ -5,7 +5,9 @@
 #include <csignal>
 
 #include "command.hpp"
+#include "octo_server/ros/raw_publisher.hpp"
 #include "octo_server/ros/run.hpp"
+#include "octo_server/run/source_factory.hpp"
 
 namespace omni::app {
 
@@ -27,6 +29,20 @@ int run_ros_command(Invocation& run) {
     spdlog::error("{}", e.what());
     return 1;
   }
+}
+
+void start_ros_publish_raw(Invocation& run) {
+  if (!run.source->attach_recorder(nullptr))
+    throw SourceError("--ros-publish-raw: the source " + run.source->describe() + " has no raw radar messages");
+  auto pub = std::make_unique<ros_io::RawEchoPublisher>(run.ros_args, run.config.bag.radar_topic);
+  spdlog::info("ros: {}", pub->describe());
+  RecordSink* sink = pub.get();
+  if (run.record) {
+    run.tee = std::make_unique<TeeSink>(run.record.get(), pub.get());
+    sink = run.tee.get();
+  }
+  run.ros_raw = std::move(pub);
+  run.source->attach_recorder(sink);
 }
 
 }  // namespace omni::app

@@ -35,6 +35,7 @@ add_custom_target(octomap_msgs_cpp DEPENDS ${OCTOMAP_MSGS_HEADERS})
 add_library(octo_ros_io STATIC
   src/io/node.cpp
   src/io/publish.cpp
+  src/io/raw_publisher.cpp
 )
 add_dependencies(octo_ros_io octomap_msgs_cpp)
 target_include_directories(octo_ros_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -3,11 +3,7 @@
 // `rosbag play`, and a rospy probe (tests/support/ros_probe.py) reads what the node publishes and
 // calls its services. Every process is killed at the end of its test, also when an assertion fails.
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <octomap/OcTree.h>
 
@@ -30,6 +26,7 @@
 #include "octo_server/map/slice.hpp"
 #include "octo_server/ros/node.hpp"
 #include "support/process_helper.hpp"
+#include "support/ros_master.hpp"
 
 namespace omni {
 namespace {
@@ -52,33 +49,6 @@ std::string test_folder() {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
-}
-
-std::uint16_t free_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  socklen_t len = sizeof a;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
-    ::close(fd);
-    return 0;
-  }
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-bool port_open(std::uint16_t port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(port);
-  const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  ::close(fd);
-  return ok;
 }
 
 // Runs a program to its end (output into `log`); its exit status, -1 on a timeout or a signal.
@@ -150,30 +120,17 @@ class RosNodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test_folder();
-    port_ = free_port();
-    const std::uint16_t port = port_;
-    ASSERT_NE(port, 0);
-    fs::create_directories(dir_ + "/ros_home");
-    ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(port)).c_str(), 1);
-    ::setenv("ROS_HOME", (dir_ + "/ros_home").c_str(), 1);
-    ::setenv("ROS_LOG_DIR", (dir_ + "/ros_home/log").c_str(), 1);
-    ::setenv("ROS_HOSTNAME", "127.0.0.1", 1);
-    ::unsetenv("ROS_IP");
-    ::unsetenv("ROS_NAMESPACE");
+    port_ = test::free_tcp_port();
+    ASSERT_NE(port_, 0);
+    test::use_ros_master(port_, dir_);
     ASSERT_NO_FATAL_FAILURE(start_master());
   }
 
   // rosmaster on port_, waiting until it listens.
   void start_master() {
-    master_ = std::make_unique<test::ChildProcess>(
-        std::vector<std::string>{"/usr/bin/rosmaster", "--core", "-p", std::to_string(port_)},
-        dir_ + "/master" + std::to_string(++masters_) + ".log");
-    ASSERT_GT(master_->pid(), 0);
-    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (!port_open(port_)) {
-      ASSERT_LT(std::chrono::steady_clock::now(), end) << "rosmaster did not listen: " << master_->log();
-      ASSERT_EQ(master_->wait(0.05), -1) << "rosmaster ended: " << master_->log();
-    }
+    std::string why;
+    master_ = test::start_rosmaster(port_, dir_ + "/master" + std::to_string(++masters_) + ".log", why);
+    ASSERT_TRUE(master_) << why;
   }
 
   void TearDown() override {
@@ -519,7 +476,7 @@ TEST_F(RosNodeTest, NodeRegistersAgainWithANewMasterAndKeepsMapping) {
 
   master_->signal(SIGINT);
   master_->wait(kLong_s);  // its exit status does not matter: the node must see it gone
-  ASSERT_FALSE(port_open(port_)) << master_->log();
+  ASSERT_FALSE(test::tcp_port_open(port_)) << master_->log();
   ASSERT_TRUE(node_->wait_for_log("(the master at \\S+ went away)", kLong_s)) << node_->log();
   ASSERT_EQ(node_->wait(0.0), -1) << "the node ended: " << node_->log();
   ASSERT_NO_FATAL_FAILURE(start_master());

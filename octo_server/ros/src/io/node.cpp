@@ -37,6 +37,8 @@ Iso3 to_iso(const geometry_msgs::TransformStamped& ts) {
   return T;
 }
 
+}  // namespace
+
 // ros::init once per process, with the command line's name:=value remappings.
 void init_ros_once(const std::vector<std::string>& ros_args) {
   static std::once_flag once;
@@ -49,8 +51,6 @@ void init_ros_once(const std::vector<std::string>& ros_args) {
     ros::init(argc, argv.data(), "octo_server", ros::init_options::NoSigintHandler);
   });
 }
-
-}  // namespace
 
 // One subscription of raw messages of an expected type (wrong ones are refused, not decoded).
 struct RosNode::Impl::RawTopic {

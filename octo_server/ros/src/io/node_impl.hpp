@@ -21,6 +21,10 @@
 
 namespace omni::ros_io {
 
+// ros::init once per process (node octo_server, no SIGINT handler), with the command line's
+// name:=value remappings.
+void init_ros_once(const std::vector<std::string>& ros_args);
+
 class RosNode::Impl {
  public:
   struct RawTopic;

@@ -1,0 +1,176 @@
+// The kit as a ROS driver (`--source usb ... --ros-publish-raw`): the emulated kit
+// (tests/support/usb_kit/, under umockdev-wrapper) streams, octo_server publishes its radar messages
+// as omniradar/RadarEcho on a master of the test's own, Debian's `rosbag record` writes them, and the
+// project's bag reader reads that bag back: the messages equal those octo_server's own --record bag
+// holds of the same run (what the kit sent).
+
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#include "radar_io/bag/reader.hpp"
+#include "support/process_helper.hpp"
+#include "support/ros_master.hpp"
+#include "support/usb_kit/umockdev_kit.hpp"
+
+namespace omni {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+std::uint16_t free_udp_port() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+std::vector<RadarEcho> radar_messages(const std::string& path) {
+  BagOptions o;
+  BagReader reader(path, o);
+  std::vector<RadarEcho> out;
+  BagMessage m;
+  while (reader.next(m))
+    if (m.kind == BagTopicKind::Radar) out.push_back(m.echo);
+  return out;
+}
+
+bool same(const RadarEcho& a, const RadarEcho& b) {
+  return a.stamp_s == b.stamp_s && a.ric_config == b.ric_config && a.n_sweeps == b.n_sweeps &&
+         a.t_sweep_s == b.t_sweep_s && a.packed_echo == b.packed_echo;
+}
+
+TEST(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
+  test::UmockdevKit kit{test::KitModel{}};
+  const fs::path dir = fs::path(OMNI_BINARY_DIR) / "test_data" / "RosUsbDriver.RosbagRecord";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::uint16_t port = test::free_tcp_port();
+  ASSERT_NE(port, 0);
+  test::use_ros_master(port, dir.string());
+  std::string why;
+  std::unique_ptr<test::ChildProcess> master = test::start_rosmaster(port, (dir / "master.log").string(), why);
+  ASSERT_TRUE(master) << why;
+
+  // rosbag record first: it subscribes before the driver advertises, so it gets every message.
+  const std::string ros_bag = (dir / "ros.bag").string();
+  auto record = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"/usr/bin/rosbag", "record", "-O", ros_bag, "/omniradar_node/radar_raw"},
+      (dir / "record.log").string());
+  const std::uint16_t pose_port = free_udp_port();
+  const std::vector<std::string> args = {std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server",
+                                         "--config",
+                                         "config/default.yaml",
+                                         "--source",
+                                         "usb:RDK00042",
+                                         "--poses",
+                                         "udp:127.0.0.1:" + std::to_string(pose_port),
+                                         "--out",
+                                         (dir / "usb").string(),
+                                         "--record",
+                                         (dir / "direct.bag").string(),
+                                         "--ros-publish-raw",
+                                         "--set",
+                                         "radar.t_sweep_s=0.001",
+                                         "--set",
+                                         "radar.usb.n_sweeps=2",
+                                         "--set",
+                                         "radar.usb.reset_hold_s=0.01"};
+  auto server = std::make_unique<test::ChildProcess>(args, (dir / "octo_server.log").string());
+  ASSERT_GT(server->pid(), 0);
+
+  const int sock = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(pose_port);
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  // Poses along x at 0.2 m/s (the kit measures none); it streams for 2 s once rosbag record has
+  // connected to the driver's topic.
+  const double t0 = now_s() - 1.0;
+  double sent_until = t0;
+  const auto deadline = std::chrono::steady_clock::now() + 300s;  // a hang guard, never a speed limit
+  std::optional<std::chrono::steady_clock::time_point> connected_at;
+  while (!connected_at || std::chrono::steady_clock::now() - *connected_at < 2s) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << server->log() << record->log();
+    ASSERT_EQ(server->wait(0.0), -1) << "octo_server ended: " << server->log();
+    std::string lines;
+    for (; sent_until < now_s() + 0.5; sent_until += 0.01) {
+      char line[96];
+      std::snprintf(line, sizeof line, "%.6f odom %.6f 0 0 0 0 0 1\n", sent_until, 0.2 * (sent_until - t0));
+      lines += line;
+    }
+    ::sendto(sock, lines.data(), lines.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+    // rosbag record writes ros.bag.active from its first message on.
+    std::error_code ec;
+    if (!connected_at && fs::file_size(ros_bag + ".active", ec) > 20000 && !ec)
+      connected_at = std::chrono::steady_clock::now();
+    std::this_thread::sleep_for(20ms);
+  }
+  ::close(sock);
+  server->signal(SIGTERM);
+  ASSERT_EQ(server->wait(300), 0) << server->log();
+  EXPECT_NE(server->log().find("ros: /octo_server publishing /omniradar_node/radar_raw (omniradar/RadarEcho)"),
+            std::string::npos)
+      << server->log();
+  record->signal(SIGINT);
+  record->wait(300);
+  // The wrapper script may end before its recorder child has closed the bag (renamed from .active).
+  const auto closed_by = std::chrono::steady_clock::now() + 300s;
+  while (!fs::exists(ros_bag) || fs::exists(ros_bag + ".active")) {
+    ASSERT_LT(std::chrono::steady_clock::now(), closed_by) << record->log();
+    std::this_thread::sleep_for(50ms);
+  }
+
+  BagOptions o;
+  BagReader reader(ros_bag, o);
+  bool found = false;
+  for (const BagTopicInfo& t : reader.topics())
+    if (t.topic == "/omniradar_node/radar_raw") {
+      found = true;
+      EXPECT_EQ(t.datatype, "omniradar/RadarEcho");
+      EXPECT_EQ(t.md5sum, "f452cab5a434d664e23178fbbb3e03ad");  // the contract's
+    }
+  EXPECT_TRUE(found);
+  const std::vector<RadarEcho> sent = radar_messages((dir / "direct.bag").string());
+  const std::vector<RadarEcho> got = radar_messages(ros_bag);
+  RecordProperty("messages_rosbag", static_cast<int>(got.size()));
+  RecordProperty("messages_kit", static_cast<int>(sent.size()));
+  ASSERT_GT(got.size(), 20u) << sent.size() << " recorded by octo_server";
+  // A run of consecutive messages of what octo_server received from the kit, byte for byte.
+  std::size_t first = 0;
+  while (first < sent.size() && sent[first].stamp_s != got.front().stamp_s) ++first;
+  ASSERT_LT(first, sent.size()) << "rosbag's first message is not one the kit sent";
+  ASSERT_LE(first + got.size(), sent.size());
+  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(same(got[i], sent[first + i])) << "message " << i;
+  // Everything after rosbag connected (allowing the messages before the connection was made).
+  EXPECT_GE(got.size() * 10, (sent.size() - first) * 9) << got.size() << " of " << sent.size() - first;
+  EXPECT_GT(sent.front().packed_echo.size(), 100u);
+  record.reset();
+  server.reset();
+  master.reset();
+  if (!HasFailure()) fs::remove_all(dir);  // the bags are large
+}
+
+}  // namespace
+}  // namespace omni
