@@ -13,6 +13,7 @@
 #include "octo_server/config/loader.hpp"
 #include "octo_server/export/map_resume.hpp"
 #include "octo_server/figures/gnuplot.hpp"
+#include "octo_server/ros/tf_poses.hpp"
 #include "octo_server/run/output_prefix.hpp"
 #include "octo_server/run/recording.hpp"
 #include "octo_server/run/source_factory.hpp"
@@ -41,8 +42,8 @@ int main(int argc, char** argv) {
   app.add_option("--resume", resume, "continue the map saved in PREFIX.ot (same map.resolution_m)")
       ->type_name("PREFIX.ot");
   app.add_option("--poses", poses_uri,
-                 "pose input of a pose-less radar (usb): tcp:HOST:PORT or udp:HOST:PORT "
-                 "(overrides source.poses)")
+                 "pose input of a pose-less radar (usb): tcp:HOST:PORT or udp:HOST:PORT (pose lines), or ros "
+                 "(tf: map -> odom -> ros.base_frame, odometry on bag.odom_topic) (overrides source.poses)")
       ->type_name("URI");
   app.add_option("--record", record_path,
                  "also record the run as a ROS bag in the thesis layout (radar echoes, /odom, /tf); needs raw "
@@ -118,8 +119,14 @@ int main(int argc, char** argv) {
     return omni::app::run_ros_command(run);
   }
   try {
-    run.source =
-        omni::open_source(run.config.source_uri, run.config, [](const std::string& line) { spdlog::info("{}", line); });
+    // --poses ros: the kit's poses from tf (the node octo_server).
+    const omni::PoseProviderFactory ros_poses = [&](omni::PoseStream& stream) -> std::unique_ptr<omni::PoseProvider> {
+      return std::make_unique<omni::TfPoses>(
+          run.config, ros_args, stream, [](const std::string& line) { spdlog::info("{}", line); },
+          [](const std::string& line) { spdlog::warn("{}", line); });
+    };
+    run.source = omni::open_source(
+        run.config.source_uri, run.config, [](const std::string& line) { spdlog::info("{}", line); }, ros_poses);
     if (!record_path.empty()) run.record = omni::start_recording(record_path, run.config, *run.source);
     if (ros_publish_raw) omni::app::start_ros_publish_raw(run);
     run.map =

@@ -51,9 +51,10 @@ target_compile_options(octo_ros_io PRIVATE -Wall -Wextra -Wno-sign-conversion)
 add_library(octo_ros
   src/detections.cpp
   src/source.cpp
+  src/tf_poses.cpp
   src/publisher.cpp
   src/run.cpp
 )
 target_include_directories(octo_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(octo_ros PUBLIC octo_live PRIVATE octo_ros_io nlohmann_json::nlohmann_json)
+target_link_libraries(octo_ros PUBLIC octo_live radar_link PRIVATE octo_ros_io nlohmann_json::nlohmann_json)
 radar_set_target_options(octo_ros)

@@ -10,6 +10,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -161,15 +162,71 @@ TEST(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
   std::size_t first = 0;
   while (first < sent.size() && sent[first].stamp_s != got.front().stamp_s) ++first;
   ASSERT_LT(first, sent.size()) << "rosbag's first message is not one the kit sent";
-  ASSERT_LE(first + got.size(), sent.size());
-  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(same(got[i], sent[first + i])) << "message " << i;
+  // The topic may carry a few more at the end: the kit acquires on after --record's bag is closed.
+  const std::size_t n = std::min(got.size(), sent.size() - first);
+  for (std::size_t i = 0; i < n; ++i) ASSERT_TRUE(same(got[i], sent[first + i])) << "message " << i;
   // Everything after rosbag connected (allowing the messages before the connection was made).
-  EXPECT_GE(got.size() * 10, (sent.size() - first) * 9) << got.size() << " of " << sent.size() - first;
+  EXPECT_GE(n * 10, (sent.size() - first) * 9) << n << " of " << sent.size() - first;
   EXPECT_GT(sent.front().packed_echo.size(), 100u);
   record.reset();
   server.reset();
   master.reset();
   if (!HasFailure()) fs::remove_all(dir);  // the bags are large
+}
+
+// `--poses ros`: the kit's sweeps take their poses from tf. A rospy publisher drives the robot along x
+// on /odom stamped with the host clock (as a robot's driver on the same machine); octo_server maps
+// the emulated kit with them, and the report names the source and counts sweeps mapped.
+TEST(RosUsbDriver, KitPosesComeFromTf) {
+  test::UmockdevKit kit{test::KitModel{}};
+  const fs::path dir = fs::path(OMNI_BINARY_DIR) / "test_data" / "RosUsbDriver.KitPosesComeFromTf";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::uint16_t port = test::free_tcp_port();
+  ASSERT_NE(port, 0);
+  test::use_ros_master(port, dir.string());
+  std::string why;
+  std::unique_ptr<test::ChildProcess> master = test::start_rosmaster(port, (dir / "master.log").string(), why);
+  ASSERT_TRUE(master) << why;
+  auto drive = std::make_unique<test::ChildProcess>(
+      std::vector<std::string>{"/usr/bin/python3", std::string(OMNI_SOURCE_DIR) + "/tests/support/ros_probe.py",
+                               "drive", "--speed", "0.2"},
+      (dir / "drive.log").string());
+  ASSERT_TRUE(drive->wait_for_log("(drive: publishing /odom)", 300)) << drive->log();
+  const std::vector<std::string> args = {std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server",
+                                         "--config",
+                                         "config/default.yaml",
+                                         "--source",
+                                         "usb:RDK00042",
+                                         "--poses",
+                                         "ros",
+                                         "--out",
+                                         (dir / "usb").string(),
+                                         "--set",
+                                         "radar.t_sweep_s=0.001",
+                                         "--set",
+                                         "radar.usb.n_sweeps=2",
+                                         "--set",
+                                         "radar.usb.reset_hold_s=0.01"};
+  auto server = std::make_unique<test::ChildProcess>(args, (dir / "octo_server.log").string());
+  ASSERT_GT(server->pid(), 0);
+  ASSERT_TRUE(server->wait_for_log("(RIC read-back)", 300)) << server->log();
+  ASSERT_TRUE(server->wait_for_log("(poses from tf for the kit)", 300)) << server->log();
+  std::this_thread::sleep_for(2500ms);  // the kit streams, the robot drives
+  server->signal(SIGTERM);
+  ASSERT_EQ(server->wait(300), 0) << server->log();
+  drive->signal(SIGINT);
+  drive->wait(300);
+  std::ifstream in(dir / "usb_report.json");
+  ASSERT_TRUE(in) << server->log();
+  const nlohmann::json report = nlohmann::json::parse(in);
+  EXPECT_EQ(report["source"].get<std::string>(), "usb:RDK00042 + poses ros");
+  EXPECT_GT(report["counts"]["frames"].get<long>(), 100) << report.dump(2);
+  EXPECT_GT(report["counts"]["mapped"].get<long>(), 0) << report.dump(2);
+  EXPECT_TRUE(fs::exists(dir / "usb.bt"));
+  drive.reset();
+  master.reset();
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 }  // namespace

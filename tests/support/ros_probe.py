@@ -13,6 +13,9 @@
         subscribes /octo_server/detections, prints "detections: connected" once the node's publisher
         is connected, and on SIGINT / SIGTERM (or after T s) writes OUT.json: messages, frames, the
         fields, and every point [x, y, z, intensity]
+    ros_probe.py drive [--speed V]
+        publishes /odom (odom -> base_footprint) at 50 Hz stamped with the host clock: a robot driving
+        along x at V m/s (default 0.2) from x = 0, until SIGINT / SIGTERM
     ros_probe.py clear_bbx MINX MINY MINZ MAXX MAXY MAXZ
         calls /octo_server/clear_bbx (octomap_msgs/BoundingBoxQuery); prints the call's UNIX time
 
@@ -243,6 +246,35 @@ def detections(out_path, timeout_s):
     os.replace(out_path + ".tmp", out_path)
 
 
+def drive(speed):
+    from nav_msgs.msg import Odometry
+    rospy.init_node("octo_probe_drive", anonymous=True, disable_signals=True)
+    stop = {"now": False}
+
+    def on_signal(signum, frame):
+        stop["now"] = True
+
+    signal.signal(signal.SIGINT, on_signal)
+    signal.signal(signal.SIGTERM, on_signal)
+    pub = rospy.Publisher("/odom", Odometry, queue_size=100)
+    t0 = time.time()
+    n = 0
+    print("drive: publishing /odom", flush=True)
+    while not stop["now"]:
+        m = Odometry()
+        now = rospy.Time.now()
+        m.header.stamp = now
+        m.header.frame_id = "odom"
+        m.child_frame_id = "base_footprint"
+        m.pose.pose.position.x = speed * (now.to_sec() - t0)
+        m.pose.pose.orientation.w = 1.0
+        m.twist.twist.linear.x = speed
+        pub.publish(m)
+        n += 1
+        time.sleep(0.02)
+    print("drive: %d messages" % n, flush=True)
+
+
 def main(argv):
     if len(argv) >= 2 and argv[1] == "md5s":
         print(json.dumps(md5s()))
@@ -255,6 +287,8 @@ def main(argv):
     elif len(argv) >= 3 and argv[1] == "detections":
         timeout = float(argv[4]) if len(argv) >= 5 and argv[3] == "--timeout" else 600.0
         detections(argv[2], timeout)
+    elif len(argv) >= 2 and argv[1] == "drive":
+        drive(float(argv[3]) if len(argv) >= 4 and argv[2] == "--speed" else 0.2)
     elif len(argv) == 8 and argv[1] == "clear_bbx":
         clear_bbx([float(v) for v in argv[2:8]])
     else:

@@ -17,7 +17,8 @@ constexpr const char* kSupported = "supported: sim:SCENE.yaml, bag:FILE.bag, usb
 
 }  // namespace
 
-std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& config, const SourceLog& log) {
+std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& config, const SourceLog& log,
+                                    const PoseProviderFactory& ros_poses) {
   const auto colon = uri.find(':');
   const std::string scheme = uri.substr(0, colon);
   const std::string rest = colon == std::string::npos ? "" : uri.substr(colon + 1);
@@ -62,7 +63,12 @@ std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& con
                         "or udp:HOST:PORT (source.poses)");
     UsbKitOptions usb = config.usb;
     usb.serial = rest;
+    if (config.poses_uri == "ros" && !ros_poses)
+      throw SourceError("source.poses / --poses ros: this program takes no poses from ROS (octo_server does)");
     try {
+      if (config.poses_uri == "ros")
+        return std::make_unique<PosedSource>(open_usb_sweep_feed(usb, config.radar, config.range_fft, log), ros_poses,
+                                             config.live.pose_match);
       return std::make_unique<PosedSource>(open_usb_sweep_feed(usb, config.radar, config.range_fft, log),
                                            config.poses_uri, config.live.pose_match);
     } catch (const usb::UsbError& e) {

@@ -20,9 +20,15 @@ void PosedSource::LockedSink::on_map_odom(double stamp_s, const Iso3& T_map_odom
 
 PosedSource::PosedSource(std::unique_ptr<SweepFeed> feed, const std::string& poses_uri, PoseMatchOptions match,
                          std::size_t max_queued_sweeps)
+    : PosedSource(
+          std::move(feed), [&](PoseStream& stream) { return std::make_unique<PoseInput>(poses_uri, stream); }, match,
+          max_queued_sweeps) {}
+
+PosedSource::PosedSource(std::unique_ptr<SweepFeed> feed, const PoseProviderFactory& make_poses, PoseMatchOptions match,
+                         std::size_t max_queued_sweeps)
     : feed_(std::move(feed)), max_queued_(std::max<std::size_t>(1, max_queued_sweeps)), poses_(match) {
   if (!feed_) throw std::invalid_argument("PosedSource: no sweep feed");
-  input_ = std::make_unique<PoseInput>(poses_uri, poses_);
+  input_ = make_poses(poses_);
 }
 
 PosedSource::~PosedSource() {

@@ -70,11 +70,11 @@ RosNode::Impl::Impl(const NodeOptions& o, NodeHandlers h)
   init_ros_once(o.ros_args);
   nh = std::make_unique<ros::NodeHandle>();
   pnh = std::make_unique<ros::NodeHandle>("~");
-  subscribe(BagTopicKind::Radar, o.radar_topic);
+  if (o.radar_and_map) subscribe(BagTopicKind::Radar, o.radar_topic);
   subscribe(BagTopicKind::Odometry, o.odom_topic);
   subscribe(BagTopicKind::Tf, "/tf");
   subscribe(BagTopicKind::Tf, "/tf_static");
-  advertise();
+  if (o.radar_and_map) advertise();
   master_pid_seen = master_pid();
   master_timer = nh->createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { poll_master(); });
 }
@@ -126,7 +126,7 @@ void RosNode::Impl::register_again() {
       t->subscriber = subscriber_for(*t);
     }
   }
-  advertise(true);
+  if (options.radar_and_map) advertise(true);
   registrations.fetch_add(1);
 }
 

@@ -33,6 +33,8 @@ struct NodeOptions {
   std::string odom_frame = "odom";
   std::string base_frame = "base_footprint";
   int queue_messages = 1000;  // per subscription
+  // false (`--poses ros`): odometry and tf only, no radar topic, no map topics or services.
+  bool radar_and_map = true;
 };
 
 // One octree as octomap_msgs/Octomap carries it.

@@ -8,6 +8,7 @@
 
 #include "octo_server/config/app_config.hpp"
 #include "radar_io/core/source.hpp"
+#include "radar_io/link/posed_source.hpp"
 
 namespace omni {
 
@@ -26,7 +27,10 @@ using SourceLog = std::function<void(const std::string&)>;
 // topic and listing the bag's). `usb[:SERIAL]` opens and configures the RIC60A kit (radar_io/usb/source.hpp)
 // and takes its poses from source.poses (--poses); a kit that cannot be opened is a SourceError
 // saying why (not found, busy, no permission with the udev rule). Unknown schemes throw
-// SourceError naming the URI and the schemes this build supports.
-std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& config, const SourceLog& log = {});
+// SourceError naming the URI and the schemes this build supports. `ros_poses` opens the pose
+// provider of `source.poses: ros` (octo_server: tf, octo_server/ros/tf_poses.hpp); without it that
+// is a SourceError.
+std::unique_ptr<Source> open_source(const std::string& uri, const AppConfig& config, const SourceLog& log = {},
+                                    const PoseProviderFactory& ros_poses = {});
 
 }  // namespace omni

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -21,11 +22,17 @@
 
 namespace omni {
 
+// Opens the pose provider that fills the given stream.
+using PoseProviderFactory = std::function<std::unique_ptr<PoseProvider>(PoseStream&)>;
+
 class PosedSource : public LiveSource {
  public:
   // Starts the pose input on `poses_uri` (throws like PoseInput). Throws std::invalid_argument
   // for an empty feed.
   PosedSource(std::unique_ptr<SweepFeed> feed, const std::string& poses_uri, PoseMatchOptions match,
+              std::size_t max_queued_sweeps = 4096);
+  // The same with another pose provider (`--poses ros`), made with this source's stream.
+  PosedSource(std::unique_ptr<SweepFeed> feed, const PoseProviderFactory& make_poses, PoseMatchOptions match,
               std::size_t max_queued_sweeps = 4096);
   ~PosedSource() override;
 
@@ -70,7 +77,7 @@ class PosedSource : public LiveSource {
   bool feed_ended_ = false;     // guarded by mutex_
   long queue_dropped_ = 0;      // guarded by mutex_
   PoseStream poses_;
-  std::unique_ptr<PoseInput> input_;
+  std::unique_ptr<PoseProvider> input_;
   std::atomic<bool> stop_{false};
   mutable std::mutex mutex_;  // guards the counters below
   long before_first_ = 0, in_gap_ = 0, timed_out_ = 0;
