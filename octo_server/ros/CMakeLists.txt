@@ -35,6 +35,7 @@ add_custom_target(octomap_msgs_cpp DEPENDS ${OCTOMAP_MSGS_HEADERS})
 add_library(octo_ros_io STATIC
   src/io/node.cpp
   src/io/publish.cpp
+  src/io/raw_publisher.cpp
 )
 add_dependencies(octo_ros_io octomap_msgs_cpp)
 target_include_directories(octo_ros_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -48,10 +49,12 @@ set_target_properties(octo_ros_io PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIR
 target_compile_options(octo_ros_io PRIVATE -Wall -Wextra -Wno-sign-conversion)
 
 add_library(octo_ros
+  src/detections.cpp
   src/source.cpp
+  src/tf_poses.cpp
   src/publisher.cpp
   src/run.cpp
 )
 target_include_directories(octo_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(octo_ros PUBLIC octo_live PRIVATE octo_ros_io nlohmann_json::nlohmann_json)
+target_link_libraries(octo_ros PUBLIC octo_live radar_link PRIVATE octo_ros_io nlohmann_json::nlohmann_json)
 radar_set_target_options(octo_ros)

@@ -3,20 +3,19 @@
 // `rosbag play`, and a rospy probe (tests/support/ros_probe.py) reads what the node publishes and
 // calls its services. Every process is killed at the end of its test, also when an assertion fails.
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -27,6 +26,7 @@
 #include "octo_server/map/slice.hpp"
 #include "octo_server/ros/node.hpp"
 #include "support/process_helper.hpp"
+#include "support/ros_master.hpp"
 
 namespace omni {
 namespace {
@@ -49,33 +49,6 @@ std::string test_folder() {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
-}
-
-std::uint16_t free_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = 0;
-  socklen_t len = sizeof a;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
-    ::close(fd);
-    return 0;
-  }
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-bool port_open(std::uint16_t port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(port);
-  const bool ok = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  ::close(fd);
-  return ok;
 }
 
 // Runs a program to its end (output into `log`); its exit status, -1 on a timeout or a signal.
@@ -147,23 +120,17 @@ class RosNodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test_folder();
-    const std::uint16_t port = free_port();
-    ASSERT_NE(port, 0);
-    fs::create_directories(dir_ + "/ros_home");
-    ::setenv("ROS_MASTER_URI", ("http://127.0.0.1:" + std::to_string(port)).c_str(), 1);
-    ::setenv("ROS_HOME", (dir_ + "/ros_home").c_str(), 1);
-    ::setenv("ROS_LOG_DIR", (dir_ + "/ros_home/log").c_str(), 1);
-    ::setenv("ROS_HOSTNAME", "127.0.0.1", 1);
-    ::unsetenv("ROS_IP");
-    ::unsetenv("ROS_NAMESPACE");
-    master_ = std::make_unique<test::ChildProcess>(
-        std::vector<std::string>{"/usr/bin/rosmaster", "--core", "-p", std::to_string(port)}, dir_ + "/master.log");
-    ASSERT_GT(master_->pid(), 0);
-    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-    while (!port_open(port)) {
-      ASSERT_LT(std::chrono::steady_clock::now(), end) << "rosmaster did not listen: " << master_->log();
-      ASSERT_EQ(master_->wait(0.05), -1) << "rosmaster ended: " << master_->log();
-    }
+    port_ = test::free_tcp_port();
+    ASSERT_NE(port_, 0);
+    test::use_ros_master(port_, dir_);
+    ASSERT_NO_FATAL_FAILURE(start_master());
+  }
+
+  // rosmaster on port_, waiting until it listens.
+  void start_master() {
+    std::string why;
+    master_ = test::start_rosmaster(port_, dir_ + "/master" + std::to_string(++masters_) + ".log", why);
+    ASSERT_TRUE(master_) << why;
   }
 
   void TearDown() override {
@@ -193,13 +160,42 @@ class RosNodeTest : public ::testing::Test {
     ASSERT_TRUE(node_->wait_for_log("ros: node (/octo_server) running", kLong_s)) << node_->log();
   }
 
-  // rosbag play (the real tool), waiting 2 s after advertising so the node's subscriptions connect;
-  // then the node's flush once the radar topic is idle (ros.flush_idle_s).
-  void play_bag(const std::string& rate) {
-    ASSERT_EQ(run({"/usr/bin/rosbag", "play", "-q", "-d", "2", "-r", rate, bag()}, dir_ + "/play.log"), 0)
-        << read_text(dir_ + "/play.log");
-    ASSERT_TRUE(node_->wait_for_log("(pipeline flushed after [0-9]+ sweeps)", kLong_s)) << node_->log();
+  // rosbag play (the real tool) with `extra` options, waiting 2 s after advertising so the node's
+  // subscriptions connect; then, unless !flush, the node's next flush once the radar topic is idle
+  // (ros.flush_idle_s).
+  void play_bag(const std::string& rate, const std::vector<std::string>& extra = {}, bool flush = true) {
+    const long flushes = count_in_log(kFlushed);
+    std::vector<std::string> argv = {"/usr/bin/rosbag", "play", bag(), "-q", "-d", "2", "-r", rate};
+    argv.insert(argv.end(), extra.begin(), extra.end());  // last: --topics takes the rest
+    const std::string log = dir_ + "/play" + std::to_string(++plays_) + ".log";
+    ASSERT_EQ(run(argv, log), 0) << read_text(log);
+    if (!flush) return;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(kLong_s);
+    while (count_in_log(kFlushed) <= flushes) {
+      ASSERT_LT(std::chrono::steady_clock::now(), end) << node_->log();
+      ASSERT_EQ(node_->wait(0.05), -1) << "the node ended: " << node_->log();
+    }
   }
+
+  // Lines of the node's log matching `pattern`.
+  long count_in_log(const std::string& pattern) const {
+    const std::string text = node_->log();
+    const std::regex re(pattern);
+    return std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator());
+  }
+
+  // base_footprint -> radar on /tf_static, latched by `rostopic pub` (the configuration's mount).
+  void publish_radar_mount() {
+    test::ChildProcess& pub =
+        tool({"/usr/bin/rostopic", "pub", "/tf_static", "tf2_msgs/TFMessage",
+              "{transforms: [{header: {frame_id: base_footprint}, child_frame_id: radar, transform: {translation: "
+              "{x: 0.0, y: 0.1, z: 0.2}, rotation: {x: 0.0, y: 0.0, z: 0.7071067811865476, w: 0.7071067811865476}}}]}"},
+             "tf_static");
+    ASSERT_TRUE(pub.wait_for_log("(publishing and latching)", kLong_s)) << pub.log();
+  }
+
+  static constexpr const char* kFlushed = "pipeline flushed after [0-9]+ sweeps";
+  int plays_ = 0;
 
   // The probe's capture of the settled map (ros_probe.py capture).
   nlohmann::json capture(const std::string& name, double newer_than = 0.0) {
@@ -221,6 +217,8 @@ class RosNodeTest : public ::testing::Test {
   std::string offline_prefix() const { return dir_ + "/offline"; }
 
   std::string dir_;
+  std::uint16_t port_ = 0;
+  int masters_ = 0;
   std::unique_ptr<test::ChildProcess> master_, node_;
   std::vector<std::unique_ptr<test::ChildProcess>> tools_;
 };
@@ -262,6 +260,8 @@ TEST(RosMessages, ShippedOctomapMsgsCarryOctomapMsgsMd5s) {
 // reset, and rosnode kill saving the map.
 TEST_F(RosNodeTest, PlayedBagMatchesOfflineMapAndServicesWork) {
   ASSERT_NO_FATAL_FAILURE(record_bag());
+  // The radar's mount from /tf_static (the configuration's values: the map must match the offline one).
+  ASSERT_NO_FATAL_FAILURE(publish_radar_mount());
   ASSERT_NO_FATAL_FAILURE(start_node());
 
   // A radar topic of another type: refused with a clear line, the node keeps running.
@@ -278,6 +278,10 @@ TEST_F(RosNodeTest, PlayedBagMatchesOfflineMapAndServicesWork) {
   ASSERT_EQ(node_->wait(0.0), -1) << "the node ended: " << node_->log();
 
   ASSERT_NO_FATAL_FAILURE(play_bag("2"));
+  EXPECT_EQ(count_in_log("radar mount from tf base_footprint -> radar: x 0.000 y 0.100 z 0.200 m, yaw 90.0 "
+                         "pitch -?0.0 roll -?0.0 deg"),
+            1)
+      << node_->log();
   const nlohmann::json cap = capture("settled");
   ASSERT_FALSE(cap.is_null());
   EXPECT_EQ(cap["grid_frame"], "map");
@@ -353,12 +357,22 @@ TEST_F(RosNodeTest, PlayedBagMatchesOfflineMapAndServicesWork) {
     EXPECT_TRUE(fs::exists(dir_ + "/live" + suffix)) << suffix;
 }
 
-// SIGINT saves: the saved (flushed) map of the played bag against the offline map of the bag.
-TEST_F(RosNodeTest, SigintSavesTheMapOfAPlayedBag) {
+// SIGINT saves: the saved (flushed) map of the played bag against the offline map of the bag; and
+// ~detections carried every mapped detection's point, in the map frame, in voxels the map holds.
+TEST_F(RosNodeTest, SigintSavesTheMapOfAPlayedBagAndDetectionsCarryItsPoints) {
   ASSERT_NO_FATAL_FAILURE(record_bag());
   ASSERT_NO_FATAL_FAILURE(start_node());
+  test::ChildProcess& probe =
+      tool({"/usr/bin/python3", kProbe, "detections", dir_ + "/detections.json", "--timeout", std::to_string(kLong_s)},
+           "detections");
+  ASSERT_TRUE(probe.wait_for_log("(detections: connected)", kLong_s)) << probe.log();
   ASSERT_NO_FATAL_FAILURE(play_bag("2"));
-  ASSERT_FALSE(capture("settled").is_null());
+  EXPECT_EQ(count_in_log("radar mount from the configuration \\(radar.mount: x 0.000 y 0.100 z 0.200 m, yaw 90.0"), 1)
+      << node_->log();
+  const nlohmann::json settled = capture("settled");
+  ASSERT_FALSE(settled.is_null());
+  probe.signal(SIGINT);
+  ASSERT_EQ(probe.wait(kLong_s), 0) << probe.log();
   node_->signal(SIGINT);
   ASSERT_EQ(node_->wait(kLong_s), 0) << node_->log();
   const std::unique_ptr<octomap::OcTree> offline = read_ot(offline_prefix() + ".ot");
@@ -371,6 +385,121 @@ TEST_F(RosNodeTest, SigintSavesTheMapOfAPlayedBag) {
   EXPECT_EQ(report["live"]["dropped"], 0);
   EXPECT_EQ(report["source_counts"]["sweeps_tf_timeout"], 0);
   EXPECT_GT(report["source_counts"]["sweeps_mapped"].get<double>(), 500);
+
+  const nlohmann::json det = read_json(dir_ + "/detections.json");
+  EXPECT_EQ(det["frames"], nlohmann::json::array({"map"}));
+  EXPECT_EQ(det["fields"], nlohmann::json::parse(R"([["x", "y", "z", "intensity"]])"));
+  EXPECT_GT(det["messages"].get<long>(), 10);
+  // Every detection the pipeline mapped, once: the node's count, and the report's.
+  const long points = static_cast<long>(det["points"].size());
+  EXPECT_EQ(std::to_string(points), settled["status"]["detections_points"].get<std::string>());
+  EXPECT_EQ(points, report["counts"]["mapped"].get<long>());
+  EXPECT_EQ(points, report["live"]["detections_points"].get<long>());
+  long known = 0, positive = 0;
+  for (const auto& p : det["points"]) {
+    known += offline->search(p[0].get<double>(), p[1].get<double>(), p[2].get<double>()) != nullptr;
+    positive += p[3].get<double>() > 0.0;
+  }
+  EXPECT_GE(known, points * 99 / 100) << "detection points outside the offline map's known voxels";
+  EXPECT_EQ(positive, points);
+  // Stamped in data time (the bag's), in order.
+  std::vector<double> stamps = det["stamps"].get<std::vector<double>>();
+  EXPECT_TRUE(std::is_sorted(stamps.begin(), stamps.end()));
+}
+
+// Bad input that keeps the node mapping and loses nothing mapped: transforms missing for longer than
+// ros.tf_timeout_s (the radar topic played alone), then `rosbag play` restarted (stamps jump back:
+// the tf buffer is cleared, a new stream is mapped).
+TEST_F(RosNodeTest, TfGapAndRestartedPlayKeepTheMapAndMappingContinues) {
+  ASSERT_NO_FATAL_FAILURE(record_bag());
+  ASSERT_NO_FATAL_FAILURE(start_node());
+  ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-u", "10"}));  // the drive's first 10 s, with tf
+  const nlohmann::json first = capture("first");
+  ASSERT_FALSE(first.is_null());
+  const long mapped_first = std::stol(first["status"]["sweeps_mapped"].get<std::string>());
+  ASSERT_GT(mapped_first, 300);
+  ASSERT_GT(first["grid_occupied"].size(), 10u);
+
+  // The rest of the drive without odometry or tf: every sweep waits ros.tf_timeout_s, is dropped
+  // and counted; the reason is logged once; the map keeps what it had.
+  const double t_gap = now_s();
+  ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-s", "11", "--topics", "/omniradar_node/radar_raw"}, false));
+  const nlohmann::json gap = capture("gap", t_gap);
+  ASSERT_FALSE(gap.is_null());
+  ASSERT_EQ(node_->wait(0.0), -1) << "the node ended: " << node_->log();
+  EXPECT_GT(std::stol(gap["status"]["sweeps_tf_timeout"].get<std::string>()), 200);
+  EXPECT_EQ(count_in_log("no odom -> base_footprint at a sweep's stamp within ros.tf_timeout_s"), 1) << node_->log();
+  EXPECT_EQ(gap["grid_occupied"], first["grid_occupied"]);
+  EXPECT_EQ(gap["cloud"], first["cloud"]);
+  EXPECT_NE(gap["status_message"].get<std::string>().find("problems"), std::string::npos);
+
+  // rosbag play restarted from the beginning: tf and radar stamps jump back; the tf buffer is
+  // cleared and the whole drive is mapped again on top of the map.
+  const double t_again = now_s();
+  ASSERT_NO_FATAL_FAILURE(play_bag("2"));
+  const nlohmann::json again = capture("again", t_again);
+  ASSERT_FALSE(again.is_null());
+  const nlohmann::json& st = again["status"];
+  EXPECT_GE(std::stol(st["tf_buffer_clears"].get<std::string>()), 1);
+  EXPECT_EQ(st["stream_restarts"], "1");
+  EXPECT_EQ(st["odometry_restarts"], "1");
+  EXPECT_EQ(st["mapping_errors"], "0");
+  EXPECT_EQ(st["frames_dropped"], "0");
+  EXPECT_GT(std::stol(st["sweeps_mapped"].get<std::string>()) - mapped_first, 900);
+  EXPECT_EQ(count_in_log("radar stamps jumped back in time"), 1) << node_->log();
+  EXPECT_EQ(count_in_log("odometry on /odom jumped back in time"), 1) << node_->log();
+  EXPECT_GE(count_in_log("tf \\S+ -> \\S+ jumped back in time .* the tf buffer is cleared"), 1) << node_->log();
+  // Cells by their centres in half cells (the grid's origin moves as the map grows).
+  const double half = 0.5 * first["grid_resolution"].get<double>();
+  auto cells = [&](const nlohmann::json& occupied) {
+    std::set<std::pair<long, long>> out;
+    for (const auto& c : occupied)
+      out.insert({std::lround(c[0].get<double>() / half), std::lround(c[1].get<double>() / half)});
+    return out;
+  };
+  const std::set<std::pair<long, long>> before = cells(first["grid_occupied"]), after = cells(again["grid_occupied"]);
+  long kept = 0;
+  for (const auto& c : before) kept += after.count(c);
+  EXPECT_GE(kept, static_cast<long>(before.size()) * 95 / 100) << kept << " of " << before.size();
+  EXPECT_GT(after.size(), before.size());  // the drive's second half too
+}
+
+// The master goes away mid-run and a new one starts on its port: the node logs it once, registers
+// everything again, and the rest of the drive played then is mapped on top of what it had.
+TEST_F(RosNodeTest, NodeRegistersAgainWithANewMasterAndKeepsMapping) {
+  ASSERT_NO_FATAL_FAILURE(record_bag());
+  ASSERT_NO_FATAL_FAILURE(start_node());
+  ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-u", "10"}));
+  const nlohmann::json first = capture("first");
+  ASSERT_FALSE(first.is_null());
+  const long mapped_first = std::stol(first["status"]["sweeps_mapped"].get<std::string>());
+
+  master_->signal(SIGINT);
+  master_->wait(kLong_s);  // its exit status does not matter: the node must see it gone
+  ASSERT_FALSE(test::tcp_port_open(port_)) << master_->log();
+  ASSERT_TRUE(node_->wait_for_log("(the master at \\S+ went away)", kLong_s)) << node_->log();
+  ASSERT_EQ(node_->wait(0.0), -1) << "the node ended: " << node_->log();
+  ASSERT_NO_FATAL_FAILURE(start_master());
+  ASSERT_TRUE(node_->wait_for_log(
+      "(answers again \\(pid [0-9]+\\): subscriptions, topics and services registered again)", kLong_s))
+      << node_->log();
+
+  // Topics arrive again (the probe subscribes through the new master), and the drive's rest maps.
+  const double t_back = now_s();
+  ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-s", "10"}));
+  const nlohmann::json again = capture("again", t_back);
+  ASSERT_FALSE(again.is_null());
+  const nlohmann::json& st = again["status"];
+  EXPECT_EQ(st["master_lost"], "1");
+  EXPECT_EQ(st["master_registrations"], "1");
+  EXPECT_GT(std::stol(st["sweeps_mapped"].get<std::string>()) - mapped_first, 400);
+  EXPECT_EQ(st["frames_dropped"], "0");
+  EXPECT_EQ(count_in_log("went away"), 1) << node_->log();
+  EXPECT_GT(again["grid_occupied"].size(), first["grid_occupied"].size());
+  // The services answer through the new master.
+  ASSERT_EQ(run({"/usr/bin/rosservice", "call", "/octo_server/reset"}, dir_ + "/reset.log"), 0)
+      << read_text(dir_ + "/reset.log");
+  EXPECT_TRUE(node_->wait_for_log("(~reset: the map is empty)", kLong_s)) << node_->log();
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ std::vector<ros_io::OccupiedCell> occupied_cells(const RadarMap& map) {
 
 MapPublisher::MapPublisher(const AppConfig& config, double rate_hz, ros_io::RosNode& node, LiveMap& map,
                            LiveMapper& mapper, RosSource& source)
-    : config_(config), rate_hz_(rate_hz), node_(node), map_(map), mapper_(mapper), source_(source) {}
+    : config_(config), rate_hz_(rate_hz), node_(node), map_(map), mapper_(mapper), source_(source), detections_(node) {}
 
 MapPublisher::~MapPublisher() {
   stop();
@@ -88,6 +88,8 @@ void MapPublisher::loop() {
     const auto now = Clock::now();
     lock.unlock();
     if (now >= next_map) {
+      // Under the read lock no pipeline step runs: the batch holds whole lines only.
+      map_.read([&](const RadarMap&) { detections_.flush(); });
       publish_map();
       next_map = now + period;
     }
@@ -100,7 +102,10 @@ void MapPublisher::loop() {
 }
 
 void MapPublisher::publish_map() {
-  if (map_.version() == published_version_.load()) return;
+  // A master that came back has the latched topics anew: they need the map again.
+  const long registrations = node_.registrations();
+  if (map_.version() == published_version_.load() && registrations == published_registrations_) return;
+  published_registrations_ = registrations;
   // Frames mapped by now are in the snapshot taken next.
   const double mapped_up_to_s = mapper_.status().last_stamp_s;
   const MapSnapshot snap = map_.shared_snapshot();
@@ -137,6 +142,8 @@ void MapPublisher::publish_status() {
       {"latency_publish_ms_p50", num(p.p50_ms)},
       {"latency_publish_ms_p99", num(p.p99_ms)},
       {"publishes", num(static_cast<double>(publishes_.load()))},
+      {"detections_messages", num(static_cast<double>(detections_.messages()))},
+      {"detections_points", num(static_cast<double>(detections_.points()))},
   };
   for (const auto& [name, value] : source_.counters()) v.emplace_back(name, num(value));
   const RosSourceCounts c = source_.counts();

@@ -54,9 +54,12 @@ int run_ros(const AppConfig& config, std::unique_ptr<RadarMap> map, const RosRun
                  {"latency_ms_p99", m.latency.p99_ms},
                  {"publish_latency_ms_p50", p.p50_ms},
                  {"publish_latency_ms_p99", p.p99_ms},
-                 {"publishes", publisher->publishes()}};
+                 {"publishes", publisher->publishes()},
+                 {"detections_points", publisher->detections().points()}};
     return j;
   };
+  mapper.set_observer(&publisher->detections());
+  source.set_on_restart([&] { mapper.request_flush(); });
   MapSaver saver(config, live_map, report);
   saver.set_page(live_page_writer(mapper, source));  // every save writes PREFIX.html too, as with --http
   source.node().set_map_handlers(

@@ -3,12 +3,14 @@
 // project's definition, and decoded by the bag adapter's decoder, so topics and bags are read alike.
 #include <octomap_msgs/BoundingBoxQuery.h>
 #include <octomap_msgs/GetOctomap.h>
+#include <ros/master.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <tf2/buffer_core.h>
 #include <tf2/exceptions.h>
 #include <topic_tools/shape_shifter.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -23,6 +25,9 @@ namespace omni::ros_io {
 
 namespace {
 
+// A transform this much older than the newest of its edge means time jumped back (s).
+constexpr double kJumpBack_s = 1.0;
+
 Iso3 to_iso(const geometry_msgs::TransformStamped& ts) {
   const geometry_msgs::Transform& t = ts.transform;
   Iso3 T = Iso3::Identity();
@@ -31,6 +36,8 @@ Iso3 to_iso(const geometry_msgs::TransformStamped& ts) {
       Eigen::Quaterniond(t.rotation.w, t.rotation.x, t.rotation.y, t.rotation.z).normalized().toRotationMatrix();
   return T;
 }
+
+}  // namespace
 
 // ros::init once per process, with the command line's name:=value remappings.
 void init_ros_once(const std::vector<std::string>& ros_args) {
@@ -44,8 +51,6 @@ void init_ros_once(const std::vector<std::string>& ros_args) {
     ros::init(argc, argv.data(), "octo_server", ros::init_options::NoSigintHandler);
   });
 }
-
-}  // namespace
 
 // One subscription of raw messages of an expected type (wrong ones are refused, not decoded).
 struct RosNode::Impl::RawTopic {
@@ -65,11 +70,64 @@ RosNode::Impl::Impl(const NodeOptions& o, NodeHandlers h)
   init_ros_once(o.ros_args);
   nh = std::make_unique<ros::NodeHandle>();
   pnh = std::make_unique<ros::NodeHandle>("~");
-  subscribe(BagTopicKind::Radar, o.radar_topic);
+  if (o.radar_and_map) subscribe(BagTopicKind::Radar, o.radar_topic);
   subscribe(BagTopicKind::Odometry, o.odom_topic);
   subscribe(BagTopicKind::Tf, "/tf");
   subscribe(BagTopicKind::Tf, "/tf_static");
-  advertise();
+  if (o.radar_and_map) advertise();
+  master_pid_seen = master_pid();
+  master_timer = nh->createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { poll_master(); });
+}
+
+std::optional<int> RosNode::Impl::master_pid() const {
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  if (!ros::master::execute("getPid", request, response, payload, false)) return std::nullopt;
+  if (payload.getType() != XmlRpc::XmlRpcValue::TypeInt) return std::nullopt;
+  return static_cast<int>(payload);
+}
+
+void RosNode::Impl::poll_master() {
+  const std::optional<int> pid = master_pid();
+  const std::string uri = ros::master::getURI();
+  if (!pid) {
+    if (!master_up) return;
+    master_up = false;
+    {
+      std::lock_guard lock(mutex);
+      ++counters.master_lost;
+    }
+    if (handlers.warn)
+      handlers.warn("ros: the master at " + uri +
+                    " went away: mapping goes on with the connections that remain; the node registers again "
+                    "when a master answers (master_lost)");
+    return;
+  }
+  const bool same = master_up && master_pid_seen && *pid == *master_pid_seen;
+  master_up = true;
+  if (same) return;
+  // Back, or replaced: a new master knows nothing of this node (roscpp does not register again).
+  master_pid_seen = pid;
+  register_again();
+  {
+    std::lock_guard lock(mutex);
+    ++counters.master_registrations;
+  }
+  if (handlers.info)
+    handlers.info("ros: the master at " + uri + " answers again (pid " + std::to_string(*pid) +
+                  "): subscriptions, topics and services registered again (master_registrations)");
+}
+
+void RosNode::Impl::register_again() {
+  {
+    std::lock_guard lock(registration_mutex);
+    for (const std::unique_ptr<RawTopic>& t : topics) {
+      t->subscriber.shutdown();
+      t->subscriber = subscriber_for(*t);
+    }
+  }
+  if (options.radar_and_map) advertise(true);
+  registrations.fetch_add(1);
 }
 
 void RosNode::Impl::subscribe(BagTopicKind kind, const std::string& topic) {
@@ -102,8 +160,11 @@ void RosNode::Impl::resubscribe_later(RawTopic& r) {
   r.resubscribe = nh->createWallTimer(
       ros::WallDuration(1.0),
       [this, p](const ros::WallTimerEvent&) {
-        p->subscriber.shutdown();
-        p->subscriber = subscriber_for(*p);
+        {
+          std::lock_guard r(registration_mutex);
+          p->subscriber.shutdown();
+          p->subscriber = subscriber_for(*p);
+        }
         std::lock_guard l(mutex);
         p->resubscribe_pending = false;
       },
@@ -168,25 +229,45 @@ void RosNode::Impl::add_transforms(const std::vector<TransformRecord>& transform
 }
 
 bool RosNode::Impl::insert(const TransformRecord& t, bool is_static, const std::string& authority) {
+  bool clear = false;
   {
     std::lock_guard lock(mutex);
     const std::string edge = t.frame_id + " -> " + t.child_frame_id;
-    auto [it, fresh] = newest_stamp.try_emplace(edge, t.stamp_s);
-    if (!fresh) {
-      if (t.stamp_s < it->second - 1.0) {
-        ++counters.tf_stamps_backwards;
-        warn_once_locked("backwards:" + edge, "tf " + edge + " jumped back in time from " + std::to_string(it->second) +
-                                                  " s to " + std::to_string(t.stamp_s) +
-                                                  " s (a restarted rosbag play?): sweeps stamped before the newest "
-                                                  "mapped one are dropped");
-      }
-      it->second = std::max(it->second, t.stamp_s);
+    const auto seen = newest_stamp.find(edge);
+    if (!is_static && seen != newest_stamp.end() && t.stamp_s < seen->second - kJumpBack_s) {
+      // A restarted rosbag play (or a robot's clock reset): tf2 would ignore data this far
+      // behind its newest, so the buffer starts afresh (static transforms kept), as a tf listener
+      // does on a jump back in time.
+      ++counters.tf_stamps_backwards;
+      ++counters.tf_buffer_clears;
+      warn_once_locked("backwards:" + edge, "tf " + edge + " jumped back in time from " + std::to_string(seen->second) +
+                                                " s to " + std::to_string(t.stamp_s) +
+                                                " s (a restarted rosbag play?): the tf buffer is cleared "
+                                                "(tf_buffer_clears) and mapping continues");
+      newest_stamp.clear();
+      clear = true;
     }
+    auto [it, fresh] = newest_stamp.try_emplace(edge, t.stamp_s);
+    if (!fresh) it->second = std::max(it->second, t.stamp_s);
     known_frames.insert(t.frame_id);
     known_frames.insert(t.child_frame_id);
     if (t.frame_id == options.map_frame && t.child_frame_id == options.odom_frame && !first_map_odom) {
       Iso3 T;
       if (to_isometry(t, T)) first_map_odom = T;
+    }
+  }
+  if (clear) {
+    buffer.clear();
+    std::vector<std::pair<TransformRecord, std::string>> kept;
+    {
+      std::lock_guard lock(mutex);
+      kept = statics;
+    }
+    for (const auto& [s, who] : kept) {
+      try {
+        buffer.setTransform(rosbag_codec::to_ros_transform(s), who, true);
+      } catch (const std::exception&) {
+      }
     }
   }
   bool ok = false;
@@ -195,9 +276,17 @@ bool RosNode::Impl::insert(const TransformRecord& t, bool is_static, const std::
   } catch (const std::exception&) {
     ok = false;
   }
+  std::lock_guard lock(mutex);
   if (!ok) {
-    std::lock_guard lock(mutex);
     ++counters.tf_rejected;
+  } else if (is_static) {
+    const auto same = std::find_if(statics.begin(), statics.end(), [&](const auto& k) {
+      return k.first.frame_id == t.frame_id && k.first.child_frame_id == t.child_frame_id;
+    });
+    if (same != statics.end())
+      *same = {t, authority};
+    else
+      statics.emplace_back(t, authority);
   }
   return ok;
 }
@@ -226,6 +315,7 @@ RosNode::RosNode(const NodeOptions& options, NodeHandlers handlers)
 RosNode::~RosNode() {
   interrupt();
   if (impl_->spinner) impl_->spinner->stop();
+  impl_->master_timer.stop();
   impl_->topics.clear();
   impl_->services.clear();
   impl_->nh.reset();
@@ -337,6 +427,10 @@ void RosNode::interrupt() {
 TfCounters RosNode::tf_counters() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->counters;
+}
+
+long RosNode::registrations() const {
+  return impl_->registrations.load();
 }
 
 std::string RosNode::name() const {

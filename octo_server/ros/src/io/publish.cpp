@@ -74,7 +74,9 @@ octomap_msgs::Octomap octomap_msg(const OctomapBlob& blob, bool binary, const st
   return m;
 }
 
-sensor_msgs::PointCloud2 cloud_msg(const std::vector<OccupiedCell>& cells, const std::string& frame, ros::Time stamp) {
+// x y z intensity, FLOAT32 each, of cells or points.
+template <class Point>
+sensor_msgs::PointCloud2 cloud_msg(const std::vector<Point>& cells, const std::string& frame, ros::Time stamp) {
   sensor_msgs::PointCloud2 c;
   c.header.frame_id = frame;
   c.header.stamp = stamp;
@@ -140,7 +142,16 @@ visualization_msgs::MarkerArray markers_msg(const std::vector<OccupiedCell>& cel
 
 }  // namespace
 
-void RosNode::Impl::advertise() {
+void RosNode::Impl::advertise(bool again) {
+  std::lock_guard lock(publish_mutex);
+  if (again) {
+    // A name still advertised would not be registered with the new master: everything goes first.
+    for (ros::Publisher* p :
+         {&grid_pub, &cloud_pub, &markers_pub, &binary_pub, &full_pub, &status_pub, &detections_pub})
+      p->shutdown();
+    for (ros::ServiceServer& s : services) s.shutdown();
+    services.clear();
+  }
   // Names as octomap_server's: topics in the node's namespace, reset and clear_bbx private; latched,
   // as octomap_server's by default, so a late subscriber (RViz started later) gets the map.
   grid_pub = nh->advertise<nav_msgs::OccupancyGrid>("projected_map", 1, true);
@@ -149,6 +160,8 @@ void RosNode::Impl::advertise() {
   binary_pub = nh->advertise<octomap_msgs::Octomap>("octomap_binary", 1, true);
   full_pub = nh->advertise<octomap_msgs::Octomap>("octomap_full", 1, true);
   status_pub = pnh->advertise<diagnostic_msgs::DiagnosticArray>("status", 1, true);
+  // One message per range line (not latched: a stream for tuning, queued so none is lost to a burst).
+  detections_pub = pnh->advertise<sensor_msgs::PointCloud2>("detections", 100, false);
 
   boost::function<bool(std_srvs::Empty::Request&, std_srvs::Empty::Response&)> reset =
       [this](std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
@@ -181,6 +194,7 @@ void RosNode::Impl::advertise() {
 }
 
 void RosNode::publish(const MapOutputs& o) {
+  std::lock_guard lock(impl_->publish_mutex);
   const ros::Time now = ros::Time::now();
   const std::string& frame = impl_->options.map_frame;
   nav_msgs::OccupancyGrid grid = rosbag_codec::to_ros_grid(o.grid, ++impl_->seq);
@@ -192,6 +206,17 @@ void RosNode::publish(const MapOutputs& o) {
   impl_->markers_pub.publish(markers_msg(o.cells, o.resolution_m, frame, now));
   impl_->binary_pub.publish(octomap_msg(o.binary, true, frame, now));
   impl_->full_pub.publish(octomap_msg(o.full, false, frame, now));
+}
+
+void RosNode::publish_detections(const std::vector<CloudPoint>& points, double stamp_s) {
+  std::lock_guard lock(impl_->publish_mutex);
+  ros::Time stamp;
+  try {
+    stamp = rosbag_codec::to_ros_time(stamp_s);
+  } catch (const std::invalid_argument&) {
+    stamp = ros::Time::now();
+  }
+  impl_->detections_pub.publish(cloud_msg(points, impl_->options.map_frame, stamp));
 }
 
 void RosNode::publish_status(int level, const std::string& message,
@@ -210,6 +235,7 @@ void RosNode::publish_status(int level, const std::string& message,
     s.values.push_back(kv);
   }
   a.status.push_back(s);
+  std::lock_guard lock(impl_->publish_mutex);
   impl_->status_pub.publish(a);
 }
 

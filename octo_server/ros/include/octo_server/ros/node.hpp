@@ -4,6 +4,8 @@
 // subscribes the radar topic (any type, checked against omniradar/RadarEcho's name and MD5 per
 // message), the odometry, /tf and /tf_static (into one tf2 buffer), advertises octomap_server's
 // topics and services and hands what arrives to the handlers below, on roscpp's spinner threads.
+// It polls the master once a second: when it went away and is back (or another one answers on its
+// URI), every subscription, topic and service is registered again.
 
 #include <atomic>
 #include <chrono>
@@ -31,6 +33,8 @@ struct NodeOptions {
   std::string odom_frame = "odom";
   std::string base_frame = "base_footprint";
   int queue_messages = 1000;  // per subscription
+  // false (`--poses ros`): odometry and tf only, no radar topic, no map topics or services.
+  bool radar_and_map = true;
 };
 
 // One octree as octomap_msgs/Octomap carries it.
@@ -44,6 +48,12 @@ struct OctomapBlob {
 struct OccupiedCell {
   float x = 0, y = 0, z = 0;
   float size_m = 0;
+  float intensity = 0;
+};
+
+// A point of ~detections: a mapped detection in the map frame and its peak height.
+struct CloudPoint {
+  float x = 0, y = 0, z = 0;
   float intensity = 0;
 };
 
@@ -72,8 +82,8 @@ struct NodeHandlers {
   std::function<std::size_t(const Vec3& min, const Vec3& max)> on_clear_bbx;
   // octomap_binary / octomap_full (octomap_msgs/GetOctomap): the current map.
   std::function<OctomapBlob(bool binary)> get_octomap;
-  // A line for the log (the node's own messages: refused connections, tf problems).
-  std::function<void(const std::string&)> warn;
+  // Lines for the log (the node's own messages: refused connections, tf problems, the master).
+  std::function<void(const std::string&)> info, warn;
 };
 
 // The answer of a transform lookup at a stamp.
@@ -94,8 +104,11 @@ struct TfCounters {
   long tf_messages = 0;          // /tf and /tf_static messages
   long tf_rejected = 0;          // transforms tf2 refused (NaN, bad quaternion, empty frame names)
   long tf_stamps_backwards = 0;  // transforms older than the newest of their edge by more than 1 s
+  long tf_buffer_clears = 0;     // ... each of which cleared the tf buffer (static transforms kept)
   long odometry_messages = 0;
-  long odometry_from_tf = 0;  // odometry not added because /tf carries odom -> base itself
+  long odometry_from_tf = 0;      // odometry not added because /tf carries odom -> base itself
+  long master_lost = 0;           // the master stopped answering
+  long master_registrations = 0;  // ... came back (or was replaced): everything registered again
 };
 
 class RosNode {
@@ -141,12 +154,17 @@ class RosNode {
 
   // Publishes one map version in the map frame, stamped now.
   void publish(const MapOutputs& outputs);
+  // Publishes ~detections (sensor_msgs/PointCloud2, x y z intensity) in the map frame, stamped stamp_s.
+  void publish_detections(const std::vector<CloudPoint>& points, double stamp_s);
   // Publishes ~status (diagnostic_msgs/DiagnosticArray, one status "octo_server" with these values;
   // level 0 OK, 1 WARN, 2 ERROR).
   void publish_status(int level, const std::string& message,
                       const std::vector<std::pair<std::string, std::string>>& values);
 
   TfCounters tf_counters() const;
+  // How often the node registered its topics and services again with a master that came back
+  // (roscpp does not by itself): a latched map must then be published again.
+  long registrations() const;
   // The node's fully qualified name (e.g. /octo_server).
   std::string name() const;
 
