@@ -4,6 +4,8 @@
 // reprojection and the OcTree, as `octo_server --source bag:` does.
 #include <unistd.h>
 
+#include <algorithm>
+#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 
@@ -42,21 +44,57 @@ const RecordedBag& recorded_bag() {
 
 }  // namespace
 
+namespace {
+
+struct BagRun {
+  double data_s = 0.0;
+  double cpu_s = 0.0;  // this thread's CPU time
+};
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// One mapping of the bag on this thread, geometry.free_space as given.
+BagRun map_bag(bool free_space) {
+  const RecordedBag& bag = recorded_bag();
+  AppConfig config = bag.config;
+  config.geometry.free_space = free_space;
+  BagRun run;
+  const double t0 = thread_cpu_s();
+  BagSource source(bag.path, config.bag, config.radar, config.range_fft, config.mount);
+  RadarMap map(config.map);
+  MappingPipeline pipeline(pipeline_options(config), map);
+  while (const std::optional<Frame> frame = source.next()) pipeline.process(*frame);
+  pipeline.finish();
+  map.prune();
+  run.cpu_s = thread_cpu_s() - t0;
+  run.data_s = source.data_seconds();
+  return run;
+}
+
+}  // namespace
+
 // Seconds of recording mapped per second of one core's CPU time, raw chain included.
 double bag_realtime_factor() {
-  const RecordedBag& bag = recorded_bag();
-  double data_s = 0.0;
-  const double s = seconds_per_call(
-      [&] {
-        BagSource source(bag.path, bag.config.bag, bag.config.radar, bag.config.range_fft, bag.config.mount);
-        RadarMap map(bag.config.map);
-        MappingPipeline pipeline(pipeline_options(bag.config), map);
-        while (const std::optional<Frame> frame = source.next()) pipeline.process(*frame);
-        pipeline.finish();
-        data_s = source.data_seconds();
-      },
-      1);
-  return data_s / s;
+  recorded_bag();
+  map_bag(true);  // warm the page cache
+  const BagRun run = map_bag(true);
+  return run.data_s / run.cpu_s;
+}
+
+// The baseline of the bag's free space: CPU time with geometry.free_space over the time
+// without it (best of two each, interleaved).
+double bag_free_space_cost_ratio() {
+  recorded_bag();
+  double with = 1e300, without = 1e300;
+  for (int r = 0; r < 2; ++r) {
+    without = std::min(without, map_bag(false).cpu_s);
+    with = std::min(with, map_bag(true).cpu_s);
+  }
+  return with / without;
 }
 
 }  // namespace omni::bench

@@ -35,8 +35,16 @@ double memcpy_ratio();
 double ring3d_updates_per_s();
 double free_space_updates_per_s();
 
-// The bag figure (bag_figures.cpp).
+// The bag figures (bag_figures.cpp): mapped per CPU second; free space's cost re without it.
 double bag_realtime_factor();
+double bag_free_space_cost_ratio();
+
+// Free space's cost per shipped scene: CPU time mapping its frames with it over without it
+// (mapping_figures.cpp).
+double free_space_cost_ratio_default();
+double free_space_cost_ratio_forward();
+double free_space_cost_ratio_demo_drone();
+double free_space_cost_ratio_demo_two_sensor();
 
 // The live-server figures (live_figures.cpp).
 double live_latency_p50_ms();

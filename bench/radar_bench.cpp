@@ -2,7 +2,10 @@
 //   radar_bench            all figures
 //   radar_bench KEY...     only those (unknown keys: exit 2)
 // Times are the benchmark thread's CPU time (best of 3 runs), so a loaded machine does not
-// skew them. RADAR_BENCH_MIN_TIME_S sets the minimum length of one run (default 0.3 s).
+// skew them. Figures named *_ratio divide by a baseline measured in the same run (memcpy of the
+// packed bytes; the same frames mapped with free space off; one thread), since absolute figures
+// move by about 30 % between runs on a shared machine. RADAR_BENCH_MIN_TIME_S sets the minimum length of one run
+// (default 0.3 s).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -60,7 +63,12 @@ const std::vector<Figure>& figures() {
       {"memcpy_ratio", memcpy_ratio},
       {"ring3d_updates_per_s", ring3d_updates_per_s},
       {"free_space_updates_per_s", free_space_updates_per_s},
+      {"free_space_cost_ratio_default", free_space_cost_ratio_default},
+      {"free_space_cost_ratio_forward", free_space_cost_ratio_forward},
+      {"free_space_cost_ratio_demo_drone", free_space_cost_ratio_demo_drone},
+      {"free_space_cost_ratio_demo_two_sensor", free_space_cost_ratio_demo_two_sensor},
       {"bag_realtime_factor", bag_realtime_factor},
+      {"bag_free_space_cost_ratio", bag_free_space_cost_ratio},
       {"live_latency_p50_ms", live_latency_p50_ms},
       {"live_latency_p99_ms", live_latency_p99_ms},
       {"live_max_sweeps_per_s", live_max_sweeps_per_s},
