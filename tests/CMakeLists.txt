@@ -46,6 +46,9 @@ set(USB_KIT support/usb_kit/kit_model.cpp support/usb_kit/synth_sweep.cpp suppor
 # radar_io
 radar_add_test(test_radar_config SOURCES radar_io/config/test_config_engine.cpp LIBS radar_config)
 radar_add_test(test_radar_signal SOURCES radar_io/signal/test_echo_decoder.cpp LIBS radar_signal)
+radar_add_test(test_radar_signal_simd  # every SIMD path of the fast transform against the portable one
+  SOURCES radar_io/signal/test_simd_paths.cpp LIBS radar_signal radar_sim doppler)
+target_include_directories(test_radar_signal_simd PRIVATE ${PROJECT_SOURCE_DIR}/radar_io/signal/src)
 radar_add_test(test_radar_signal_with_sources  # both range transforms on simulated echoes, peaks by doppler's fit
   SOURCES radar_io/signal/test_range_fft.cpp
   LIBS radar_signal radar_sim doppler)

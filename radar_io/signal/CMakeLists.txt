@@ -4,10 +4,20 @@ add_library(radar_signal
   src/option_keys.cpp
   src/bit_decimator.cpp
   src/echo_decoder.cpp
+  src/fast_kernels_portable.cpp
+  src/simd_path.cpp
   src/range_fft_fast.cpp
   src/range_fft_full.cpp
   src/range_processor.cpp
 )
+# The fast transform's SIMD paths: their own translation units with their own flags, chosen at
+# run time (radar_io/signal/simd_path.hpp); the rest of the library keeps the baseline flags.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(radar_signal PRIVATE src/fast_kernels_sse42.cpp src/fast_kernels_avx2.cpp)
+  set_source_files_properties(src/fast_kernels_sse42.cpp PROPERTIES COMPILE_OPTIONS "-msse4.2")
+  set_source_files_properties(src/fast_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_compile_definitions(radar_signal PRIVATE OMNI_HAVE_X86_KERNELS)
+endif()
 target_include_directories(radar_signal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(kissfft CONFIG REQUIRED COMPONENTS SHARED float)  # range FFTs (BSD-3-Clause)
 target_link_libraries(radar_signal PUBLIC radar_core PRIVATE kissfft::kissfft)

@@ -23,13 +23,16 @@
 #include <span>
 #include <vector>
 
+#include "fast_kernels.hpp"
+
 namespace omni {
 
 class BitDecimator {
  public:
   // Stage of factor_samples (8, 16 or 32) and order (1 .. 5) with factor^order <= 32768 (a lane
-  // holds W). Throws std::invalid_argument otherwise.
-  BitDecimator(int factor_samples, int order);
+  // holds W). Throws std::invalid_argument otherwise. The D = 32, p = 2 stage runs on the
+  // kernels' swar_groups (fast_kernels.hpp).
+  BitDecimator(int factor_samples, int order, const fast_kernels::Kernels& kernels);
 
   // z_g for g = first_output .. first_output + out.size() - 1 of the first total_samples samples
   // of `words`, lane c (16 bits) = channel c. An output needing samples outside
@@ -61,12 +64,12 @@ class BitDecimator {
   void decimate_by_tables(const std::uint32_t* words, long total_samples, long first_output, long n,
                           std::uint64_t* out) const;
 
+  const fast_kernels::Kernels* kernels_;
   int factor_, order_, weight_;
   double gamma_ = 0.0;
-  int window_bytes_ = 0;                // J
-  long window_lead_ = 0;                // z_g's window starts at byte (D / 8) g - window_lead_
-  std::vector<std::uint16_t> tables_;   // [j * 256 + byte value]: weighted count of window byte j
-  std::vector<std::uint64_t> scratch_;  // SWAR path: per-byte moments
+  int window_bytes_ = 0;               // J
+  long window_lead_ = 0;               // z_g's window starts at byte (D / 8) g - window_lead_
+  std::vector<std::uint16_t> tables_;  // [j * 256 + byte value]: weighted count of window byte j
 };
 
 }  // namespace omni

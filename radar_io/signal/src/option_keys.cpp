@@ -12,6 +12,14 @@ const OptionKeys<RangeFftOptions>& range_fft_option_keys() {
       keys::choice<RangeFftOptions, RangeFftMode>(
           "range_fft", OMNI_KEY_FIELD(mode), {{"fast", RangeFftMode::Fast}, {"full", RangeFftMode::Full}},
           "packed echoes -> range profiles: fast (decimate the bits, short FFT) or full (reference: full-length FFT)"),
+      keys::choice<RangeFftOptions, SimdPath>(
+          "range_fft_simd", OMNI_KEY_FIELD(simd),
+          {{"auto", SimdPath::Auto},
+           {"portable", SimdPath::Portable},
+           {"sse42", SimdPath::Sse42},
+           {"avx2", SimdPath::Avx2}},
+          "instruction set of the fast transform: auto (the best this CPU has; env RADAR_SIMD overrides), portable "
+          "(the reference), sse42, avx2"),
   };
   return table;
 }

@@ -10,19 +10,12 @@
 #include <string>
 
 #include "bit_decimator.hpp"
+#include "fast_kernels.hpp"
 #include "kiss_plan.hpp"
 #include "radar_io/core/range_axis.hpp"
 
 namespace omni {
 namespace {
-
-// Four floats as one SIMD register (GCC / Clang vector extension): Rx1 re, im, Rx2 re, im.
-using V4 = float __attribute__((vector_size(16)));
-inline V4 load(const void* p) {
-  V4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
 
 // Stage-1 designs (D1, p), cheapest first.
 struct Stage1Choice {
@@ -144,12 +137,13 @@ bool FastRangeFft::applicable(long samples_per_half, int n_bins) {
   return design_for(samples_per_half, n_bins).has_value();
 }
 
-FastRangeFft::FastRangeFft(long samples_per_half, int n_bins) : n_(samples_per_half), n_bins_(n_bins) {
+FastRangeFft::FastRangeFft(long samples_per_half, int n_bins, SimdPath simd)
+    : n_(samples_per_half), n_bins_(n_bins), kernels_(&fast_kernels::kernels_for(simd)) {
   if (!applicable(n_, n_bins))
     throw std::invalid_argument("FastRangeFft: " + std::to_string(n_bins) + " bins of a " + std::to_string(n_) +
                                 "-sample half sweep are too wide a band to decimate (use the full transform)");
   design_ = *design_for(n_, n_bins);
-  stage1_ = std::make_unique<BitDecimator>(design_.stage1_factor, design_.stage1_order);
+  stage1_ = std::make_unique<BitDecimator>(design_.stage1_factor, design_.stage1_order, *kernels_);
   box_ = design_.stage1_factor;
   box_shift_ = 0;
   while ((1L << box_shift_) < box_) ++box_shift_;
@@ -184,7 +178,8 @@ FastRangeFft::FastRangeFft(long samples_per_half, int n_bins) : n_(samples_per_h
   // Taps per phase f: the FFT input lies f / P samples after stage-1 output i's centre
   // D1 i + gamma; tap j weighs output i + tap_start_[f] + j by the B-spline at its centre.
   const auto box = static_cast<double>(box_);
-  taps_.assign(static_cast<std::size_t>(steps * T), 0.0f);
+  taps_stride_ = (T + 1) / 2 * 2;  // the SIMD FIRs take taps in pairs, up to 8 at a time
+  taps_.assign(static_cast<std::size_t>(steps * taps_stride_ + 8), 0.0f);
   tap_start_.resize(static_cast<std::size_t>(steps));
   for (long f = 0; f < steps; ++f) {
     const double after = static_cast<double>(f) / P;  // samples after the centre of output i
@@ -192,7 +187,8 @@ FastRangeFft::FastRangeFft(long samples_per_half, int n_bins) : n_(samples_per_h
     tap_start_[static_cast<std::size_t>(f)] = first;
     for (int t = 0; t < T; ++t) {
       const double tau = box * (first + t) - after;
-      taps_[static_cast<std::size_t>(f * T + t)] = static_cast<float>(box * bspline(kSplineOrder, tau / D) / D);
+      taps_[static_cast<std::size_t>(f * taps_stride_ + t)] =
+          static_cast<float>(box * bspline(kSplineOrder, tau / D) / D);
     }
   }
   box_margin_ = static_cast<long>(std::ceil((0.5 * support + std::abs(gamma)) / box)) + 3;
@@ -224,11 +220,14 @@ FastRangeFft::FastRangeFft(long samples_per_half, int n_bins) : n_(samples_per_h
         std::polar(static_cast<float>(1.0 / (weight_sum * droop)), static_cast<float>(phase));
   }
   groups_.resize(static_cast<std::size_t>(2 * n_ / box_ + 2 * box_margin_ + 8));
-  shifted_.resize(static_cast<std::size_t>(n_box_));
+  shifted_.assign(static_cast<std::size_t>(n_box_ + taps_stride_), Quad{});
   for (auto* v : {&z1_, &z2_, &spectrum1_, &spectrum2_}) v->resize(static_cast<std::size_t>(L));
 }
 
 FastRangeFft::~FastRangeFft() = default;
+SimdPath FastRangeFft::simd_path() const {
+  return kernels_->path;
+}
 FastRangeFft::FastRangeFft(FastRangeFft&&) noexcept = default;
 FastRangeFft& FastRangeFft::operator=(FastRangeFft&&) noexcept = default;
 
@@ -239,34 +238,25 @@ void FastRangeFft::half(long half_start, bool falling, RangeProfile& out) {
   // Stage 2: volts of the stage-1 outputs, shifted by -f_c (rising) or +f_c (falling).
   const std::uint64_t* groups = groups_.data() + (i0 - groups_first_);
   const float volts_per_count = 4.8f / static_cast<float>(stage1_->weight());
-  for (long b = 0; b < n_box_; ++b) {
-    const std::uint64_t c = groups[b];
-    const auto lane = [c](int l) { return static_cast<float>(static_cast<std::int32_t>((c >> (16 * l)) & 0xFFFFu)); };
-    const V4 v = V4{lane(0), lane(1), lane(2), lane(3)} * volts_per_count - 1.2f;  // I1 Q1 I2 Q2
-    const float sr = shift_[static_cast<std::size_t>(b)].real();
-    const float si = falling ? -shift_[static_cast<std::size_t>(b)].imag() : shift_[static_cast<std::size_t>(b)].imag();
-    // (I + jQ)(sr + j si) for both receivers at once.
-    const V4 swapped = __builtin_shufflevector(v, v, 1, 0, 3, 2);
-    const V4 rotated = v * sr + swapped * V4{-si, si, -si, si};
-    std::memcpy(&shifted_[static_cast<std::size_t>(b)], &rotated, sizeof rotated);
-  }
+  kernels_->mix(groups, reinterpret_cast<const float*>(shift_.data()), n_box_, volts_per_count, falling,
+                shifted_.front().v);
   // Stage 3: B-spline FIR at each output time, Blackman-weighted.
-  const long steps = box_ * design_.time_steps;
-  const long start_index = (half_start >> box_shift_) - i0;  // = box_margin_
-  const long start_phase = (half_start & (box_ - 1)) * design_.time_steps;
-  for (int m = 0; m < L; ++m) {
-    const long raw_phase = start_phase + phase_[static_cast<std::size_t>(m)];
-    const long carry = raw_phase >= steps ? 1 : 0;  // branch-free: the pattern follows the start
-    const long index = start_index + index_[static_cast<std::size_t>(m)] + carry;
-    const long phase = raw_phase - carry * steps;
-    const float* c = taps_.data() + phase * T;
-    const Quad* x = shifted_.data() + (index + tap_start_[static_cast<std::size_t>(phase)]);
-    V4 acc = {0.0f, 0.0f, 0.0f, 0.0f};
-    for (int t = 0; t < T; ++t) acc += c[t] * load(&x[t]);
-    acc *= weight_[static_cast<std::size_t>(m)];
-    z1_[static_cast<std::size_t>(m)] = cfloat(acc[0], acc[1]);
-    z2_[static_cast<std::size_t>(m)] = cfloat(acc[2], acc[3]);
-  }
+  fast_kernels::FirArgs fir;
+  fir.shifted = shifted_.front().v;
+  fir.taps = taps_.data();
+  fir.taps_count = T;
+  fir.taps_stride = taps_stride_;
+  fir.index = index_.data();
+  fir.phase_of = phase_.data();
+  fir.tap_start = tap_start_.data();
+  fir.weight = weight_.data();
+  fir.steps = box_ * design_.time_steps;
+  fir.start_index = (half_start >> box_shift_) - i0;  // = box_margin_
+  fir.start_phase = (half_start & (box_ - 1)) * design_.time_steps;
+  fir.outputs = L;
+  fir.z1 = reinterpret_cast<float*>(z1_.data());  // std::complex<float> is two floats, re then im
+  fir.z2 = reinterpret_cast<float*>(z2_.data());
+  kernels_->fir(fir);
   plan_->forward(z1_.data(), spectrum1_.data());
   plan_->forward(z2_.data(), spectrum2_.data());
   // Stage 4: kept bins, corrected. rephase undoes the shift's phase origin (stage-1 output i0,

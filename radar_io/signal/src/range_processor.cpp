@@ -37,7 +37,7 @@ RangeProcessor::Plan& RangeProcessor::plan_for(const EchoLayout& layout) {
   if (!plan) {
     plan = std::make_unique<Plan>();
     if (mode_for(n_half, n_bins) == RangeFftMode::Fast)
-      plan->fast.emplace(n_half, n_bins);
+      plan->fast.emplace(n_half, n_bins, options_.simd);
     else
       plan->full.emplace(n_half, n_bins);
   }

@@ -13,12 +13,16 @@
 
 #include "radar_io/core/types.hpp"
 #include "radar_io/signal/echo_decoder.hpp"
+#include "radar_io/signal/simd_path.hpp"
 
 namespace omni {
 
 class KissPlan;
 
 class BitDecimator;
+namespace fast_kernels {
+struct Kernels;
+}
 
 inline constexpr int kSplineOrder = 4;
 inline constexpr double kMaxBandFraction = 0.25;  // kept half-band / FFT output rate
@@ -48,8 +52,9 @@ class FastRangeFft {
   static bool applicable(long samples_per_half, int n_bins);
 
   // Plan for half sweeps of samples_per_half points keeping n_bins bins. Throws
-  // std::invalid_argument when !applicable(samples_per_half, n_bins).
-  FastRangeFft(long samples_per_half, int n_bins);
+  // std::invalid_argument when !applicable(samples_per_half, n_bins). The inner loops run on
+  // resolve_simd_path(simd) (radar_io/signal/simd_path.hpp; throws as it does).
+  FastRangeFft(long samples_per_half, int n_bins, SimdPath simd = SimdPath::Auto);
   ~FastRangeFft();
   FastRangeFft(FastRangeFft&&) noexcept;
   FastRangeFft& operator=(FastRangeFft&&) noexcept;
@@ -62,6 +67,8 @@ class FastRangeFft {
   const FastRangeDesign& design() const { return design_; }
   long samples_per_half() const { return n_; }
   int n_bins() const { return n_bins_; }
+  // The concrete instruction-set path the inner loops run on.
+  SimdPath simd_path() const;
 
  private:
   struct alignas(16) Quad {
@@ -83,14 +90,16 @@ class FastRangeFft {
   // r P to the phase (carrying into the index).
   std::vector<long> index_;
   std::vector<int> phase_;
-  std::vector<float> weight_;          // per output m: Blackman at its exact time
-  std::vector<float> taps_;            // [phase 0 .. D1 P - 1][tap]: B-spline at the stage-1 centres
+  std::vector<float> weight_;  // per output m: Blackman at its exact time
+  const fast_kernels::Kernels* kernels_ = nullptr;
+  int taps_stride_ = 0;                // taps rounded up to even (zeros after)
+  std::vector<float> taps_;            // [phase 0 .. D1 P - 1][taps_stride_]: B-spline at the stage-1 centres
   std::vector<int> tap_start_;         // per phase: first stage-1 output relative to the index
   std::vector<cfloat> shift_;          // exp(-j 2 pi f_c D1 b / fs), b = 0 .. n_box - 1
   std::vector<cfloat> correction_;     // per kept bin: centring / (window sum * droop)
   std::vector<std::uint64_t> groups_;  // stage 1 output for one sweep (+ margins)
   long groups_first_ = 0;              // global stage-1 index of groups_[0]
-  std::vector<Quad> shifted_;          // stage 2 output for one half
+  std::vector<Quad> shifted_;          // stage 2 output for one half (+ taps_stride_ zero quads)
   std::vector<cfloat> z1_, z2_, spectrum1_, spectrum2_;
 };
 

@@ -10,6 +10,7 @@
 #include "radar_io/core/radar_echo.hpp"
 #include "radar_io/core/types.hpp"
 #include "radar_io/signal/echo_decoder.hpp"
+#include "radar_io/signal/simd_path.hpp"
 
 namespace omni {
 
@@ -20,6 +21,9 @@ enum class RangeFftMode { Fast, Full };
 // Options of the range transform (configuration key radar.range_fft), beside RadarParams.
 struct RangeFftOptions {
   RangeFftMode mode = RangeFftMode::Fast;
+  // Instruction-set path of the fast transform's inner loops (radar.range_fft_simd;
+  // radar_io/signal/simd_path.hpp): auto picks the best this CPU runs.
+  SimdPath simd = SimdPath::Auto;
 };
 
 // One sweep's profile with the stamp of its start (message stamp + j t_sweep).
