@@ -35,8 +35,14 @@ double memcpy_ratio();
 double ring3d_updates_per_s();
 double free_space_updates_per_s();
 
-// The bag figures (bag_figures.cpp): mapped per CPU second; free space's cost re without it.
+// The bag figures (bag_figures.cpp): seconds of data mapped per second on two threads
+// (offline.threads; CPU of the busier thread, and wall) and on one, their ratio, per CPU second
+// of one plain loop; free space's cost.
 double bag_realtime_factor();
+double bag_realtime_factor_wall();
+double bag_realtime_factor_1thread();
+double bag_threads_ratio();
+double bag_cpu_realtime_factor();
 double bag_free_space_cost_ratio();
 
 // Free space's cost per shipped scene: CPU time mapping its frames with it over without it

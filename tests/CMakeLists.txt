@@ -114,7 +114,7 @@ radar_add_test(test_octo_run
           octo_server/run/test_sim3d_scenes.cpp octo_server/run/test_end_to_end.cpp
           octo_server/run/test_raw_end_to_end.cpp octo_server/run/test_geometry_scenes.cpp
           octo_server/run/test_forward_tracks.cpp
-          octo_server/run/test_kissfft_binding.cpp
+          octo_server/run/test_kissfft_binding.cpp octo_server/run/test_frame_reader.cpp
   LIBS octo_run yaml-cpp ${CMAKE_DL_LIBS})
 radar_add_test(test_octo_figures SOURCES octo_server/figures/test_figure_data.cpp LIBS octo_figures PNG::PNG)
 radar_add_test(test_octo_figures_with_sources  # the figures of mapped scenes, checked pixel by pixel

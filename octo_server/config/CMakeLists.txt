@@ -4,7 +4,8 @@ add_library(octo_config
 )
 target_include_directories(octo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(octo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../live/include)  # live/options.hpp
-target_include_directories(octo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../ros/include)  # ros/options.hpp (plain C++)
+target_include_directories(octo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../ros/include)
+target_include_directories(octo_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../run/include)  # run/offline_options.hpp (plain C++)  # ros/options.hpp (plain C++)
 target_link_libraries(octo_config PUBLIC radar_sim radar_usb radar_bag radar_link radar_signal doppler cone_projection
   octo_map octo_pipeline radar_config)
 radar_set_target_options(octo_config)

@@ -1,6 +1,7 @@
 # octo_run: sources from the configuration, the offline run with its progress line, the run report,
 # --record.
 add_library(octo_run
+  src/frame_reader.cpp
   src/offline_run.cpp
   src/output_prefix.cpp
   src/progress.cpp

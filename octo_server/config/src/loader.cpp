@@ -13,6 +13,7 @@
 #include "octo_server/live/option_keys.hpp"
 #include "octo_server/map/option_keys.hpp"
 #include "octo_server/ros/option_keys.hpp"
+#include "octo_server/run/offline_option_keys.hpp"
 #include "radar_io/bag/option_keys.hpp"
 #include "radar_io/config/yaml_keys.hpp"
 #include "radar_io/core/option_key_builders.hpp"
@@ -51,7 +52,8 @@ void add_app_keys(OptionKeys<AppConfig>& t) {
       "source.uri", "string",
       [](AppConfig& c, const std::string& text, const fs::path& base) { c.source_uri = resolve_source(text, base); },
       [](const AppConfig& c) { return "\"" + c.source_uri + "\""; },
-      "sim:SCENE.yaml | bag:FILE.bag | usb[:SERIAL] | tcp:HOST:PORT | ros; relative paths from the file are taken from its "
+      "sim:SCENE.yaml | bag:FILE.bag | usb[:SERIAL] | tcp:HOST:PORT | ros; relative paths from the file are taken from "
+      "its "
       "directory"));
   t.push_back(keys::text<AppConfig>("output.prefix", OMNI_APP(out_prefix),
                                     "output path prefix, relative to the current directory"));
@@ -77,6 +79,7 @@ const OptionKeys<AppConfig>& app_keys() {
     keys::nest(t, "map.", map_option_keys(), OMNI_APP(map));
     add_app_keys(t);
     keys::nest(t, "live.", live_option_keys(), OMNI_APP(live));
+    keys::nest(t, "offline.", offline_option_keys(), OMNI_APP(offline));
     keys::nest(t, "http.", http_option_keys(), OMNI_APP(http));
     keys::nest(t, "bag.", bag_option_keys(), OMNI_APP(bag));
     keys::nest(t, "ros.", ros_option_keys(), OMNI_APP(ros));

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <thread>
 
+#include "octo_server/run/frame_reader.hpp"
 #include "octo_server/run/report.hpp"
 #include "octo_server/run/source_report.hpp"
 #include "radar_io/core/live_source.hpp"
@@ -32,26 +33,33 @@ RunResult run_offline(const AppConfig& config, Source& source, RadarMap& map, co
     });
   }
 
-  while (true) {
-    if (controls.stop && controls.stop->load()) {
-      result.interrupted = true;
-      break;
+  {
+    // Live sources block in next() while their link is down and pace themselves: one thread.
+    const bool live = dynamic_cast<LiveSource*>(&source) != nullptr;
+    FrameReader reader(source, live ? 1 : config.offline.threads,
+                       static_cast<std::size_t>(config.offline.queue_frames));
+    while (true) {
+      if (controls.stop && controls.stop->load()) {
+        result.interrupted = true;
+        break;
+      }
+      std::optional<ReadFrame> item = reader.next();
+      if (!item) {
+        result.interrupted = controls.stop && controls.stop->load();
+        break;
+      }
+      const Frame& frame = item->frame;
+      if (!first_stamp_s) first_stamp_s = frame.stamp_s;
+      if (controls.realtime) {
+        const auto due = t_start + std::chrono::duration<double>(frame.stamp_s - *first_stamp_s);
+        std::this_thread::sleep_until(due);
+      }
+      pipeline.process(frame);
+      result.path.add(frame.stamp_s, frame.T_world_base);
+      if (controls.progress)
+        controls.progress->update(item->progress, item->data_seconds, elapsed_s(), pipeline.stats().mapped);
     }
-    std::optional<Frame> frame = source.next();
-    if (!frame) {
-      result.interrupted = controls.stop && controls.stop->load();
-      break;
-    }
-    if (!first_stamp_s) first_stamp_s = frame->stamp_s;
-    if (controls.realtime) {
-      const auto due = t_start + std::chrono::duration<double>(frame->stamp_s - *first_stamp_s);
-      std::this_thread::sleep_until(due);
-    }
-    pipeline.process(*frame);
-    result.path.add(frame->stamp_s, frame->T_world_base);
-    if (controls.progress)
-      controls.progress->update(source.progress(), source.data_seconds(), elapsed_s(), pipeline.stats().mapped);
-  }
+  }  // the reading thread has stopped: the source is ours again
   if (watcher.joinable()) {
     watcher.request_stop();
     watcher.join();

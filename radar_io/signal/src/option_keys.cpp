@@ -1,6 +1,9 @@
 #include "radar_io/signal/option_keys.hpp"
 
+#include <algorithm>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "radar_io/core/option_key_builders.hpp"
 #include "radar_io/core/option_rules.hpp"
@@ -31,6 +34,10 @@ const OptionRules<RangeFftOptions>& range_fft_option_rules() {
 
 void validate(const RangeFftOptions& options) {
   keys::check_options(options, range_fft_option_keys(), range_fft_option_rules(), "radar.");
+  const std::vector<SimdPath> paths = supported_simd_paths();
+  if (options.simd != SimdPath::Auto && std::find(paths.begin(), paths.end(), options.simd) == paths.end())
+    throw std::invalid_argument(std::string("radar.range_fft_simd: ") + simd_path_name(options.simd) +
+                                " is not an instruction set this CPU runs (use auto or portable)");
 }
 
 }  // namespace omni

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "radar_io/core/range_axis.hpp"
+#include "radar_io/signal/option_keys.hpp"
 #include "radar_io/signal/range_fft_fast.hpp"
 #include "radar_io/signal/range_fft_full.hpp"
 
@@ -17,7 +18,9 @@ struct RangeProcessor::Plan {
 };
 
 RangeProcessor::RangeProcessor(const RadarParams& params, const RangeFftOptions& options)
-    : params_(params), options_(options), decoder_(params.sample_rate_hz) {}
+    : params_(params), options_(options), decoder_(params.sample_rate_hz) {
+  validate(options_);  // names radar.range_fft_simd when it asks for a path this CPU lacks
+}
 
 RangeProcessor::~RangeProcessor() = default;
 RangeProcessor::RangeProcessor(RangeProcessor&&) noexcept = default;

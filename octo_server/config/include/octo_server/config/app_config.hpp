@@ -12,6 +12,7 @@
 #include "octo_server/map/options.hpp"
 #include "octo_server/pipeline/pipeline.hpp"
 #include "octo_server/ros/options.hpp"
+#include "octo_server/run/offline_options.hpp"
 #include "radar_io/bag/options.hpp"
 #include "radar_io/core/mount.hpp"
 #include "radar_io/core/types.hpp"
@@ -31,6 +32,7 @@ struct AppConfig {
   ProjectionOptions geometry;           // geometry.*
   MapOptions map;                       // map.*
   LiveOptions live;                     // live.*: the live server (--http)
+  OfflineOptions offline;               // offline.*: offline runs (threads)
   HttpOptions http;                     // http.*: its HTTP API: token, CORS, timeouts, connections
   BagOptions bag;                       // bag.*: topic and frame names of ROS bags (bag: sources, --record)
   RosOptions ros;                       // ros.*: the ROS node (--source ros; topics and frames from bag.*)

@@ -34,6 +34,7 @@ struct SweepProfile {
 
 class RangeProcessor {
  public:
+  // Throws std::invalid_argument naming radar.range_fft_simd for a path this CPU cannot run.
   RangeProcessor(const RadarParams& params, const RangeFftOptions& options);
   ~RangeProcessor();
   RangeProcessor(RangeProcessor&&) noexcept;
