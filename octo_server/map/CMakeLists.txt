@@ -1,6 +1,7 @@
 # octo_map: the OctoMap OcTree with the radar's log-odds updates and hit directions, the 2D slice.
 add_library(octo_map
   src/option_keys.cpp
+  src/miss_batch.cpp
   src/radar_map.cpp
   src/slice.cpp
 )

@@ -105,20 +105,24 @@ void RadarMap::add_miss(const Vec3& p_world, double weight) {
   tree_.updateNode(key, static_cast<float>(weight * tree_.getProbMissLog()));
 }
 
+bool RadarMap::miss_in_view(const octomap::OcTreeKey& key, const Vec3& view_world) const {
+  if (view_cos_ < -1.5 || views_.empty()) return true;
+  const auto it = views_.find(key);
+  if (it == views_.end()) return true;
+  const double norm = view_world.norm();
+  bool within = !(std::isfinite(norm) && norm > 0.0);  // no direction: the miss counts
+  const Eigen::Vector3f d = within ? Eigen::Vector3f::Zero() : Eigen::Vector3f((view_world / norm).cast<float>());
+  for (int i = 0; !within && i < it->second.n; ++i) within = it->second.dir[i].dot(d) >= view_cos_;
+  return within;
+}
+
 bool RadarMap::add_miss(const Vec3& p_world, double weight, const Vec3& view_world) {
   octomap::OcTreeKey key;
   if (!accept(p_world, weight, key)) return false;
-  const auto it = views_.find(key);
-  if (it != views_.end() && view_cos_ > -1.5) {
-    const double norm = view_world.norm();
-    bool within = !(std::isfinite(norm) && norm > 0.0);  // no direction: the miss counts
-    const Eigen::Vector3f d = within ? Eigen::Vector3f::Zero() : Eigen::Vector3f((view_world / norm).cast<float>());
-    for (int i = 0; !within && i < it->second.n; ++i) within = it->second.dir[i].dot(d) >= view_cos_;
-    if (!within) {
-      --n_updates_;
-      ++n_misses_out_of_view_;
-      return false;
-    }
+  if (!miss_in_view(key, view_world)) {
+    --n_updates_;
+    ++n_misses_out_of_view_;
+    return false;
   }
   tree_.updateNode(key, static_cast<float>(weight * tree_.getProbMissLog()));
   return true;

@@ -333,14 +333,14 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
   Iso3 T_world_radar = Iso3::Identity();
   T_world_radar.linear() = line.q_world_radar.toRotationMatrix();
   T_world_radar.translation() = line.p_world_radar;
+  // The line's misses as one batch: each voxel once, the tree walked once (RadarMap::add_misses).
+  misses_.clear();
   for (const WeightedVoxel& v :
-       free_space_misses(*chain.stencil, T_world_radar, occupied, g.free_space_weight, keep_normal)) {
-    const Vec3 c = voxel_centre(v.key, resolution_m);
-    if (map_.add_miss(c, v.weight, c - line.p_world_radar))
-      ++stats_.free_space_updates;
-    else
-      ++stats_.free_space_out_of_view;
-  }
+       free_space_misses(*chain.stencil, T_world_radar, occupied, g.free_space_weight, keep_normal))
+    misses_.push_back({voxel_centre(v.key, resolution_m), v.weight});
+  std::size_t out_of_view = 0;
+  stats_.free_space_updates += static_cast<long>(map_.add_misses(misses_, line.p_world_radar, &out_of_view));
+  stats_.free_space_out_of_view += static_cast<long>(out_of_view);
 }
 
 void MappingPipeline::map_line(std::size_t sensor, RangeLine line) {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -65,6 +66,19 @@ class RadarMap {
   // applied (counted in n_misses_out_of_view). Returns true when applied.
   bool add_miss(const Vec3& p_world, double weight, const Vec3& view_world);
 
+  // One observation's misses at once: the same tree, counts and return values as calling
+  // add_miss(m.p_world, m.weight, m.p_world - sensor_world) for each (their voxels distinct),
+  // but the tree is walked once for the batch in key order (octo_server/map/src/miss_batch.cpp):
+  // each touched node is updated and pruned once, and a pruned free leaf already at the clamp is
+  // not descended into. Returns the number applied; *out_of_view (optional) gets the number
+  // not applied because of the view cones.
+  struct MissUpdate {
+    Vec3 p_world;
+    double weight = 0.0;
+  };
+  std::size_t add_misses(const std::vector<MissUpdate>& misses, const Vec3& sensor_world,
+                         std::size_t* out_of_view = nullptr);
+
   // The tree. Updates merge only the nodes they touch (OctoMap's lossless pruning inside updateNode);
   // prune() merges the rest.
   const octomap::OcTree& tree() const { return tree_; }
@@ -121,6 +135,19 @@ class RadarMap {
   octomap::OcTree tree_;
   std::unordered_map<octomap::OcTreeKey, IntensityAcc, octomap::OcTreeKey::KeyHash> intensity_;
   void remember_view(const octomap::OcTreeKey& key, const Vec3& view_world);
+  // add_miss's view-cone test: true when a miss along view_world may lower the voxel.
+  bool miss_in_view(const octomap::OcTreeKey& key, const Vec3& view_world) const;
+  // A key with its update and its position along the tree's traversal order (miss_batch.cpp).
+  struct KeyedUpdate {
+    std::uint64_t order = 0;
+    octomap::OcTreeKey key;
+    float log_odds = 0.0f;
+  };
+  void apply_batch(std::vector<KeyedUpdate>& updates);
+  // Applies [begin, end) (all in node's subtree) below node at `depth`; created: node is new.
+  void descend(octomap::OcTreeNode* node, unsigned depth, const KeyedUpdate* begin, const KeyedUpdate* end,
+               bool created);
+  std::vector<KeyedUpdate> batch_;  // reused
 
   HitViewMap views_;
   double view_cos_ = -1.0;       // cos(miss_view_cone_deg)

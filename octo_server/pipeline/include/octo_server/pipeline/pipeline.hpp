@@ -134,6 +134,7 @@ class MappingPipeline {
   std::array<std::optional<PendingBatch>, 2> pending_;
   PipelineStats stats_;
   PipelineObserver* observer_ = nullptr;
+  std::vector<RadarMap::MissUpdate> misses_;  // one line's free space (reused)
 };
 
 }  // namespace omni
