@@ -13,23 +13,22 @@ bool azimuth_ok(double az, const SensorWindow& w) {
 
 }  // namespace
 
-std::vector<WeightedVoxel> free_space_misses(const FreeSpaceStencil& stencil, const Iso3& T_world_radar,
-                                             const std::vector<bool>& occupied, double weight,
-                                             const std::optional<Vec3>& keep_side_normal_world) {
-  std::vector<WeightedVoxel> out;
+void free_space_candidates(const FreeSpaceStencil& stencil, const Iso3& T_world_radar,
+                           const std::vector<bool>& occupied, const std::optional<Vec3>& keep_side_normal_world,
+                           std::vector<VoxelKey>& keys) {
+  keys.clear();
   const Vec3 p = T_world_radar.translation();
   // Stencil frame -> world: the radar itself (Shell3d) or its boresight's heading (Arc2d).
   Eigen::Matrix3d R_world_stencil = T_world_radar.linear();
   if (stencil.shape == FreeSpaceShape::Arc2d) {
     const Vec3 b = T_world_radar.linear() * Vec3::UnitX();
-    if (std::hypot(b.x(), b.y()) < 1e-9) return out;
+    if (std::hypot(b.x(), b.y()) < 1e-9) return;
     R_world_stencil = Eigen::AngleAxisd(std::atan2(b.y(), b.x()), Vec3::UnitZ()).toRotationMatrix();
   }
   const Eigen::Matrix3d R_stencil_world = R_world_stencil.transpose();
   const double res = stencil.resolution_m;
   const int last_bin = std::min(stencil.n_bins, static_cast<int>(occupied.size()));
 
-  std::vector<VoxelKey> keys;
   for (int k = stencil.first_bin; k < last_bin; ++k) {
     if (occupied[static_cast<std::size_t>(k)]) continue;
     const double r = stencil.range_m(k);
@@ -57,8 +56,16 @@ std::vector<WeightedVoxel> free_space_misses(const FreeSpaceStencil& stencil, co
       keys.push_back(key);
     }
   }
+}
+
+std::vector<WeightedVoxel> free_space_misses(const FreeSpaceStencil& stencil, const Iso3& T_world_radar,
+                                             const std::vector<bool>& occupied, double weight,
+                                             const std::optional<Vec3>& keep_side_normal_world) {
+  std::vector<VoxelKey> keys;
+  free_space_candidates(stencil, T_world_radar, occupied, keep_side_normal_world, keys);
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<WeightedVoxel> out;
   out.reserve(keys.size());
   for (const VoxelKey& key : keys) out.push_back({key, weight});
   return out;

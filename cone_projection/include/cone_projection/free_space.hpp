@@ -63,4 +63,11 @@ std::vector<WeightedVoxel> free_space_misses(const FreeSpaceStencil& stencil, co
                                              const std::vector<bool>& occupied, double weight,
                                              const std::optional<Vec3>& keep_side_normal_world = std::nullopt);
 
+// The same voxels unsorted and not deduplicated (a voxel may appear more than once, never twice
+// in a row), into `keys` (cleared first): for a caller that sorts them its own way anyway
+// (RadarMap::add_misses).
+void free_space_candidates(const FreeSpaceStencil& stencil, const Iso3& T_world_radar,
+                           const std::vector<bool>& occupied, const std::optional<Vec3>& keep_side_normal_world,
+                           std::vector<VoxelKey>& keys);
+
 }  // namespace omni

@@ -10,6 +10,7 @@
 // early abort is kept: a leaf (pruned or not) already at the free clamp is not descended into
 // by misses. The leaves and their log-odds are the same as with one updateNode per key.
 #include <algorithm>
+#include <cmath>
 
 #include "octo_server/map/radar_map.hpp"
 
@@ -31,34 +32,54 @@ std::uint64_t traversal_order(const octomap::OcTreeKey& k) {
 
 std::size_t RadarMap::add_misses(const std::vector<MissUpdate>& misses, const Vec3& sensor_world,
                                  std::size_t* out_of_view) {
+  // Keys first, in the tree's order, each voxel once (the first of its updates); then
+  // add_miss's checks and counts per voxel, then one walk.
   batch_.clear();
+  for (std::size_t i = 0; i < misses.size(); ++i) {
+    const MissUpdate& m = misses[i];
+    octomap::OcTreeKey key;
+    if (!(std::isfinite(m.weight) && m.weight > 0.0) || !m.p_world.allFinite() ||
+        !tree_.coordToKeyChecked(m.p_world.x(), m.p_world.y(), m.p_world.z(), key)) {
+      ++n_rejected_;
+      continue;
+    }
+    batch_.push_back({traversal_order(key), key, 0.0f, i});
+  }
+  std::stable_sort(batch_.begin(), batch_.end(),
+                   [](const KeyedUpdate& a, const KeyedUpdate& b) { return a.order < b.order; });
+  batch_.erase(std::unique(batch_.begin(), batch_.end(),
+                           [](const KeyedUpdate& a, const KeyedUpdate& b) { return a.order == b.order; }),
+               batch_.end());
   std::size_t applied = 0, skipped = 0;
   const float miss_log = tree_.getProbMissLog();
-  for (const MissUpdate& m : misses) {
-    octomap::OcTreeKey key;
-    if (!accept(m.p_world, m.weight, key)) continue;
-    if (!miss_in_view(key, m.p_world - sensor_world)) {
-      --n_updates_;
+  std::size_t kept = 0;
+  for (KeyedUpdate& u : batch_) {
+    const MissUpdate& m = misses[u.source];
+    if (!miss_in_view(u.key, m.p_world - sensor_world)) {
       ++n_misses_out_of_view_;
       ++skipped;
       continue;
     }
-    batch_.push_back({traversal_order(key), key, static_cast<float>(m.weight * miss_log)});
+    ++n_updates_;
     ++applied;
+    u.log_odds = static_cast<float>(m.weight * miss_log);
+    batch_[kept++] = u;
   }
+  batch_.resize(kept);
   if (out_of_view) *out_of_view = skipped;
-  apply_batch(batch_);
+  apply_batch(batch_, true);
   return applied;
 }
 
-void RadarMap::apply_batch(std::vector<KeyedUpdate>& updates) {
+void RadarMap::apply_batch(std::vector<KeyedUpdate>& updates, bool sorted) {
   if (updates.empty()) return;
   if (tree_.getTreeDepth() != 16) {  // not OctoMap's standard tree: one update at a time
     for (const KeyedUpdate& u : updates) tree_.updateNode(u.key, u.log_odds);
     return;
   }
-  std::sort(updates.begin(), updates.end(),
-            [](const KeyedUpdate& a, const KeyedUpdate& b) { return a.order < b.order; });
+  if (!sorted)
+    std::sort(updates.begin(), updates.end(),
+              [](const KeyedUpdate& a, const KeyedUpdate& b) { return a.order < b.order; });
   const KeyedUpdate* begin = updates.data();
   if (!tree_.getRoot()) tree_.updateNode((begin++)->key, updates.front().log_odds);  // creates the root
   if (begin != updates.data() + updates.size())

@@ -334,10 +334,9 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
   T_world_radar.linear() = line.q_world_radar.toRotationMatrix();
   T_world_radar.translation() = line.p_world_radar;
   // The line's misses as one batch: each voxel once, the tree walked once (RadarMap::add_misses).
+  free_space_candidates(*chain.stencil, T_world_radar, occupied, keep_normal, miss_keys_);
   misses_.clear();
-  for (const WeightedVoxel& v :
-       free_space_misses(*chain.stencil, T_world_radar, occupied, g.free_space_weight, keep_normal))
-    misses_.push_back({voxel_centre(v.key, resolution_m), v.weight});
+  for (const VoxelKey& key : miss_keys_) misses_.push_back({voxel_centre(key, resolution_m), g.free_space_weight});
   std::size_t out_of_view = 0;
   stats_.free_space_updates += static_cast<long>(map_.add_misses(misses_, line.p_world_radar, &out_of_view));
   stats_.free_space_out_of_view += static_cast<long>(out_of_view);

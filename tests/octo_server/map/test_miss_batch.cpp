@@ -1,8 +1,10 @@
 // RadarMap::add_misses (one walk of the tree per observation) against add_miss one voxel at a
 // time: the same leaves with the same log-odds, pruned or not, and the same counts, over many
-// overlapping batches with hits, hit directions, view-cone refusals, clamped and pruned blocks.
+// overlapping batches (with repeated voxels) with hits, hit directions, view-cone refusals,
+// clamped and pruned blocks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 #include <tuple>
@@ -64,8 +66,11 @@ TEST(MissBatch, SameTreeAndCountsAsOneMissAtATime) {
     if (step == 7) misses.push_back({Vec3(1e9, 0, 0), 1.0});  // outside the tree: rejected
     std::size_t applied = 0;
     for (const auto& m : misses) applied += one.add_miss(m.p_world, m.weight, m.p_world - sensor) ? 1 : 0;
+    // The batch may repeat voxels (free_space_candidates does): each counts once.
+    std::vector<RadarMap::MissUpdate> repeated = misses;
+    repeated.insert(repeated.end(), misses.begin(), misses.begin() + std::min<std::ptrdiff_t>(100, misses.size()));
     std::size_t refused = 0;
-    EXPECT_EQ(batch.add_misses(misses, sensor, &refused), applied) << step;
+    EXPECT_EQ(batch.add_misses(repeated, sensor, &refused), applied) << step;
     applied_total += applied;
     refused_total += refused;
     // Hits with directions between the batches (some voxels then refuse misses from the side).

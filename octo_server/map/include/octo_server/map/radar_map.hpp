@@ -67,7 +67,8 @@ class RadarMap {
   bool add_miss(const Vec3& p_world, double weight, const Vec3& view_world);
 
   // One observation's misses at once: the same tree, counts and return values as calling
-  // add_miss(m.p_world, m.weight, m.p_world - sensor_world) for each (their voxels distinct),
+  // add_miss(m.p_world, m.weight, m.p_world - sensor_world) once per distinct voxel (several
+  // updates of one voxel count as its first one; points outside the tree as one rejection each),
   // but the tree is walked once for the batch in key order (octo_server/map/src/miss_batch.cpp):
   // each touched node is updated and pruned once, and a pruned free leaf already at the clamp is
   // not descended into. Returns the number applied; *out_of_view (optional) gets the number
@@ -142,8 +143,9 @@ class RadarMap {
     std::uint64_t order = 0;
     octomap::OcTreeKey key;
     float log_odds = 0.0f;
+    std::size_t source = 0;  // index of the input it came from
   };
-  void apply_batch(std::vector<KeyedUpdate>& updates);
+  void apply_batch(std::vector<KeyedUpdate>& updates, bool sorted);
   // Applies [begin, end) (all in node's subtree) below node at `depth`; created: node is new.
   void descend(octomap::OcTreeNode* node, unsigned depth, const KeyedUpdate* begin, const KeyedUpdate* end,
                bool created);

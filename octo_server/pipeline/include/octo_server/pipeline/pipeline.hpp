@@ -134,7 +134,8 @@ class MappingPipeline {
   std::array<std::optional<PendingBatch>, 2> pending_;
   PipelineStats stats_;
   PipelineObserver* observer_ = nullptr;
-  std::vector<RadarMap::MissUpdate> misses_;  // one line's free space (reused)
+  std::vector<VoxelKey> miss_keys_;  // one line's free space (reused)
+  std::vector<RadarMap::MissUpdate> misses_;
 };
 
 }  // namespace omni
