@@ -66,8 +66,12 @@ TEST(SimdPaths, DispatcherPicksAPathThisCpuRuns) {
   const SimdPath chosen = resolve_simd_path(SimdPath::Auto);
   EXPECT_EQ(chosen, paths.back());  // the best one
 #if defined(__x86_64__)
-  if (chosen == SimdPath::Avx2) EXPECT_TRUE(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
-  if (chosen == SimdPath::Sse42) EXPECT_TRUE(__builtin_cpu_supports("sse4.2"));
+  if (chosen == SimdPath::Avx2) {
+    EXPECT_TRUE(__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
+  }
+  if (chosen == SimdPath::Sse42) {
+    EXPECT_TRUE(__builtin_cpu_supports("sse4.2"));
+  }
   EXPECT_EQ(std::find(paths.begin(), paths.end(), SimdPath::Avx2) != paths.end(),
             __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"));
 #endif
@@ -98,7 +102,7 @@ TEST(SimdPaths, StageOneIsBitExactOnEveryPath) {
   // Random words (every bit pattern the one-bit streams can hold) and all-ones (the lanes' maximum).
   std::mt19937 rng(7);
   std::vector<std::uint32_t> words(4 * 301 + 4);
-  for (auto& w : words) w = rng();
+  for (auto& w : words) w = static_cast<std::uint32_t>(rng());
   std::fill(words.begin() + 40, words.begin() + 80, 0xFFFFFFFFu);
   for (long n : {1L, 2L, 3L, 4L, 5L, 64L, 301L}) {
     std::vector<std::uint64_t> reference(static_cast<std::size_t>(n)), out(static_cast<std::size_t>(n));
