@@ -46,6 +46,9 @@ set(USB_KIT support/usb_kit/kit_model.cpp support/usb_kit/synth_sweep.cpp suppor
 # radar_io
 radar_add_test(test_radar_config SOURCES radar_io/config/test_config_engine.cpp LIBS radar_config)
 radar_add_test(test_radar_signal SOURCES radar_io/signal/test_echo_decoder.cpp LIBS radar_signal)
+radar_add_test(test_radar_signal_simd  # every SIMD path of the fast transform against the portable one
+  SOURCES radar_io/signal/test_simd_paths.cpp LIBS radar_signal radar_sim doppler)
+target_include_directories(test_radar_signal_simd PRIVATE ${PROJECT_SOURCE_DIR}/radar_io/signal/src)
 radar_add_test(test_radar_signal_with_sources  # both range transforms on simulated echoes, peaks by doppler's fit
   SOURCES radar_io/signal/test_range_fft.cpp
   LIBS radar_signal radar_sim doppler)
@@ -95,7 +98,8 @@ radar_add_test(test_cone_projection
   LIBS cone_projection)
 
 # octo_server
-radar_add_test(test_octo_map SOURCES octo_server/map/test_slice.cpp octo_server/map/test_map_options.cpp LIBS octo_map)
+radar_add_test(test_octo_map SOURCES octo_server/map/test_slice.cpp octo_server/map/test_map_options.cpp
+  octo_server/map/test_miss_batch.cpp LIBS octo_map)
 radar_add_test(test_octo_export
   SOURCES octo_server/export/test_exports.cpp octo_server/export/test_hit_views.cpp
           octo_server/export/test_map_resume_fuzz.cpp
@@ -111,7 +115,7 @@ radar_add_test(test_octo_run
           octo_server/run/test_sim3d_scenes.cpp octo_server/run/test_end_to_end.cpp
           octo_server/run/test_raw_end_to_end.cpp octo_server/run/test_geometry_scenes.cpp
           octo_server/run/test_forward_tracks.cpp
-          octo_server/run/test_kissfft_binding.cpp
+          octo_server/run/test_kissfft_binding.cpp octo_server/run/test_frame_reader.cpp
   LIBS octo_run yaml-cpp ${CMAKE_DL_LIBS})
 radar_add_test(test_octo_figures SOURCES octo_server/figures/test_figure_data.cpp LIBS octo_figures PNG::PNG)
 radar_add_test(test_octo_figures_with_sources  # the figures of mapped scenes, checked pixel by pixel

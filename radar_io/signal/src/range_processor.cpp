@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "radar_io/core/range_axis.hpp"
+#include "radar_io/signal/option_keys.hpp"
 #include "radar_io/signal/range_fft_fast.hpp"
 #include "radar_io/signal/range_fft_full.hpp"
 
@@ -17,7 +18,9 @@ struct RangeProcessor::Plan {
 };
 
 RangeProcessor::RangeProcessor(const RadarParams& params, const RangeFftOptions& options)
-    : params_(params), options_(options), decoder_(params.sample_rate_hz) {}
+    : params_(params), options_(options), decoder_(params.sample_rate_hz) {
+  validate(options_);  // names radar.range_fft_simd when it asks for a path this CPU lacks
+}
 
 RangeProcessor::~RangeProcessor() = default;
 RangeProcessor::RangeProcessor(RangeProcessor&&) noexcept = default;
@@ -37,7 +40,7 @@ RangeProcessor::Plan& RangeProcessor::plan_for(const EchoLayout& layout) {
   if (!plan) {
     plan = std::make_unique<Plan>();
     if (mode_for(n_half, n_bins) == RangeFftMode::Fast)
-      plan->fast.emplace(n_half, n_bins);
+      plan->fast.emplace(n_half, n_bins, options_.simd);
     else
       plan->full.emplace(n_half, n_bins);
   }
