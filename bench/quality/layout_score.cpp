@@ -30,11 +30,18 @@ class SideJudge : public PipelineObserver {
   explicit SideJudge(const std::vector<SceneObject>& objects) : objects_(objects.begin(), objects.end()) {}
   void on_line(const RangeLine&) override {}
   void on_detection(const Detection& d, const std::optional<Vec3>& p_world) override {
-    if (!p_world) return;
     char line[256];
-    std::snprintf(line, sizeof line, "%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.2f,%ld,%.4f\n", p_world->x(), p_world->y(),
-                  p_world->z(), d.range_m, d.ratio, d.ratio_sigma, d.snr_db, d.track_id,
-                  nearest_surface_m(objects_, p_world->head<2>()));
+    if (!p_world) {  // rejected: listed without a position
+      std::snprintf(line, sizeof line, "nan,nan,nan,%.4f,%.5f,%.5f,%.2f,%ld,nan,%.4f,%.4f,%.4f,%.4f\n", d.range_m,
+                    d.ratio, d.ratio_sigma, d.snr_db, d.track_id, d.p_world_radar.x(), d.p_world_radar.y(),
+                    d.v_dir_world.x(), d.v_dir_world.y());
+      csv += line;
+      return;
+    }
+    std::snprintf(line, sizeof line, "%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.2f,%ld,%.4f,%.4f,%.4f,%.4f,%.4f\n", p_world->x(),
+                  p_world->y(), p_world->z(), d.range_m, d.ratio, d.ratio_sigma, d.snr_db, d.track_id,
+                  nearest_surface_m(objects_, p_world->head<2>()), d.p_world_radar.x(), d.p_world_radar.y(),
+                  d.v_dir_world.x(), d.v_dir_world.y());
     csv += line;
     const Vec2 v = d.v_dir_world.head<2>();
     if (v.norm() < 1e-6) return;
@@ -49,7 +56,7 @@ class SideJudge : public PipelineObserver {
     if (d_mapped <= d_mirror) ++right;
   }
   long judged = 0, right = 0;
-  std::string csv = "x,y,z,range_m,ratio,ratio_sigma,snr_db,track,surface_distance_m\n";
+  std::string csv = "x,y,z,range_m,ratio,ratio_sigma,snr_db,track,surface_distance_m,radar_x,radar_y,v_x,v_y\n";
 
  private:
   std::vector<TruthObject> objects_;

@@ -43,6 +43,23 @@ const OptionKeys<ProjectionOptions>& projection_option_keys() {
       keys::number<ProjectionOptions>("spread_max_arc_m", OMNI_KEY_FIELD(spread_max_arc_m), key_range::closed(0, 10),
                                       "forward2d: a detection over max_cross_range_sigma_m is spread over its possible "
                                       "arc when that is at most this long (m; 0 = rejected)"),
+      keys::flag<ProjectionOptions>("track_fusion", OMNI_KEY_FIELD(track_fusion),
+                                    "side2d / forward2d: place a track's detections by the fit of one round "
+                                    "reflector to the track's ranges when it beats their own angles"),
+      keys::integer<ProjectionOptions>("track_fusion_min_detections", OMNI_KEY_FIELD(track_fusion_min_detections), 4,
+                                       1000, "track fusion: detections of a track before its first fit"),
+      keys::number<ProjectionOptions>("track_fusion_release_sigma_m", OMNI_KEY_FIELD(track_fusion_release_sigma_m),
+                                      key_range::closed(0, 1),
+                                      "track fusion: a waiting detection is mapped once its track's fit places it "
+                                      "within this cross-range standard error (m)"),
+      keys::integer<ProjectionOptions>("track_fusion_max_wait", OMNI_KEY_FIELD(track_fusion_max_wait), 0, 100000,
+                                       "track fusion: ... or once this many more detections of its track arrived"),
+      keys::number<ProjectionOptions>("track_fusion_max_radius_m", OMNI_KEY_FIELD(track_fusion_max_radius_m),
+                                      key_range::closed(0, 100),
+                                      "track fusion: largest reflector radius a fit may use (m)"),
+      keys::number<ProjectionOptions>("track_fusion_max_rms_m", OMNI_KEY_FIELD(track_fusion_max_rms_m),
+                                      key_range::left_open(0, 1),
+                                      "track fusion: largest RMS range residual of an accepted fit (m)"),
       keys::number<ProjectionOptions>(
           "max_cross_range_sigma_m", OMNI_KEY_FIELD(max_cross_range_sigma_m), key_range::closed(0, 10),
           "largest cross-range standard error R sigma(v_D/v_R) / sin(alpha) still mapped (m; 0 = off)"),

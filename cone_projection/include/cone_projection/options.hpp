@@ -51,6 +51,15 @@ struct ProjectionOptions {
   // forward2d: such a detection is not only rejected but, when the arc its v_D / v_R leaves
   // possible is at most this long (m), spread over that arc (forward2d.hpp); 0 = always rejected.
   double spread_max_arc_m = 0.0;
+  // side2d, forward2d (decided side): every detection of a track placed by the track's fit of a
+  // round reflector to its ranges (track_fusion.hpp) when that fit places it better than its
+  // own Doppler angle does.
+  bool track_fusion = true;
+  int track_fusion_min_detections = 8;          // detections of a track before its first fit
+  double track_fusion_release_sigma_m = 0.005;  // a waiting detection is mapped once the fit places it this well
+  int track_fusion_max_wait = 50;               // ... or after this many more detections of its track
+  double track_fusion_max_radius_m = 1.0;       // largest reflector radius a fit may use (larger: a wall)
+  double track_fusion_max_rms_m = 0.01;         // largest RMS range residual of an accepted fit (m)
 
   // ring3d: a detection's unit of evidence is shared along its visible arc by arc length times a
   // Gaussian in the elevation about the sensor's beam plane with this standard deviation (deg;

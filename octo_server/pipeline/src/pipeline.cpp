@@ -65,6 +65,7 @@ MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map) 
     chains_.push_back(SensorChain{mount.T_base_radar(), SweepBinner(options.doppler),
                                   PeakGradientEstimator(options.doppler, options.radar),
                                   InterferenceGuard(options.doppler.interference), std::nullopt, std::nullopt});
+    chains_.back().fusion = TrackFusion(options.geometry);
   }
 }
 
@@ -90,8 +91,9 @@ void MappingPipeline::finish() {
     if (auto line = chains_[s].binner.flush()) map_line(s, std::move(*line));
   for (SensorChain& chain : chains_) {
     for (auto& [id, track] : chain.track_sides)
-      if (!track.pending.empty()) flush_undecided(track);
+      if (!track.pending.empty()) flush_undecided(chain, track);
     chain.track_sides.clear();
+    map_fused(chain.fusion.flush());
   }
   for (auto& pending : pending_) {
     if (pending) stats_.two_sensor_unpaired += static_cast<long>(pending->detections.size());
@@ -202,7 +204,8 @@ void MappingPipeline::map_detections(const std::vector<Detection>& detections) {
   }
 }
 
-void MappingPipeline::map_forward_detection(const Detection& d, int side_value, bool undecided_track) {
+void MappingPipeline::map_forward_detection(SensorChain& chain, const Detection& d, int side_value,
+                                            bool undecided_track) {
   const PathSide side = static_cast<PathSide>(side_value);
   if (side == PathSide::Left) ++stats_.side_left;
   if (side == PathSide::Right) ++stats_.side_right;
@@ -221,15 +224,49 @@ void MappingPipeline::map_forward_detection(const Detection& d, int side_value, 
     if (observer_) observer_->on_detection(d, std::nullopt);
     return;
   }
-  Forward2dResult r = project_forward2d(d, side, options_.geometry);
+  if (options_.geometry.track_fusion && side != PathSide::Unknown) {
+    map_fused(chain.fusion.push(d, side_value));
+    return;
+  }
+  map_forward_own(d, side_value);
+}
+
+void MappingPipeline::map_forward_own(const Detection& d, int side_value) {
+  Forward2dResult r = project_forward2d(d, static_cast<PathSide>(side_value), options_.geometry);
   count_reject(r.reject);
   if (r.spread && !r.points.empty()) ++stats_.spread_uncertain;
   add_points(d, r.points);
 }
 
-void MappingPipeline::flush_undecided(TrackSide& track) {
+void MappingPipeline::map_fused(const std::vector<FusedDetection>& fused) {
+  for (const FusedDetection& f : fused) {
+    if (f.p_world) {
+      ++stats_.track_fused;
+      add_points(f.detection, {{*f.p_world, 1.0}});
+    } else if (options_.geometry.mode == GeometryMode::Forward2d) {
+      map_forward_own(f.detection, f.side);
+    } else {
+      add_points(f.detection, project_planar_mode(f.detection));
+    }
+  }
+}
+
+void MappingPipeline::map_side_tracks(SensorChain& chain, const std::vector<Detection>& detections) {
+  for (const Detection& d : detections) {
+    const int side = looking_side(d.v_dir_world, d.q_world_radar, kMinSideAngleDeg);
+    const bool moving = Vec2(d.v_dir_world.x(), d.v_dir_world.y()).norm() > 1e-9;
+    if (side == 0 || !moving) {
+      add_points(d, project_planar_mode(d));  // rejected, and counted, as without fusion
+      continue;
+    }
+    map_fused(chain.fusion.push(d, side));
+  }
+  for (long id : chain.estimator.ended_tracks()) map_fused(chain.fusion.end_track(id));
+}
+
+void MappingPipeline::flush_undecided(SensorChain& chain, TrackSide& track) {
   ++stats_.side_tracks_undecided;
-  for (const Detection& d : track.pending) map_forward_detection(d, static_cast<int>(PathSide::Unknown), true);
+  for (const Detection& d : track.pending) map_forward_detection(chain, d, static_cast<int>(PathSide::Unknown), true);
   track.pending.clear();
   track.pending.shrink_to_fit();
 }
@@ -251,23 +288,25 @@ void MappingPipeline::map_forward_tracks(SensorChain& chain, const std::vector<D
       if (track.side == 0) {
         track.pending.push_back(d);
         if (track.pending.size() >= kMaxPendingPerTrack) {
-          flush_undecided(track);
+          flush_undecided(chain, track);
           --stats_.side_tracks_undecided;  // counted when it ends
         }
         continue;
       }
       ++stats_.side_tracks_decided;
-      for (const Detection& p : track.pending) map_forward_detection(p, track.side);
+      for (const Detection& p : track.pending) map_forward_detection(chain, p, track.side);
       track.pending.clear();
       track.pending.shrink_to_fit();
     }
-    map_forward_detection(d, track.side);
+    map_forward_detection(chain, d, track.side);
   }
   for (long id : chain.estimator.ended_tracks()) {
     auto it = chain.track_sides.find(id);
-    if (it == chain.track_sides.end()) continue;
-    if (it->second.side == 0) flush_undecided(it->second);
-    chain.track_sides.erase(it);
+    if (it != chain.track_sides.end()) {
+      if (it->second.side == 0) flush_undecided(chain, it->second);
+      chain.track_sides.erase(it);
+    }
+    map_fused(chain.fusion.end_track(id));
   }
 }
 
@@ -356,6 +395,10 @@ void MappingPipeline::map_line(std::size_t sensor, RangeLine line) {
   }
   if (options_.geometry.mode == GeometryMode::Forward2d && options_.geometry.side_decision == SideDecision::Track) {
     map_forward_tracks(chain, detections);
+    return;
+  }
+  if (options_.geometry.mode == GeometryMode::Side2d && options_.geometry.track_fusion) {
+    map_side_tracks(chain, detections);
     return;
   }
   map_detections(detections);

@@ -12,6 +12,7 @@
 #include "cone_projection/options.hpp"
 #include "cone_projection/sample_split.hpp"
 #include "cone_projection/side2d.hpp"
+#include "cone_projection/track_fusion.hpp"
 #include "doppler/binning.hpp"
 #include "doppler/interference.hpp"
 #include "doppler/options.hpp"
@@ -44,6 +45,7 @@ struct PipelineStats {
   long rejected_doa = 0;        // forward2d: Doppler angle and DOA bearing disagree (geometry.doa_tolerance_deg)
   long rejected_uncertain = 0;  // cross-range error too large (geometry.max_cross_range_sigma_m)
   long spread_uncertain = 0;    // forward2d: ... spread over their arc instead (geometry.spread_max_arc_m)
+  long track_fused = 0;         // side2d / forward2d: placed by their track's reflector fit (geometry.track_fusion)
   long voxel_updates = 0;       // hit updates
   long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides of the projected detections
   long side_tracks_decided = 0;     // forward2d, side_decision track: tracks whose DOA decided their side
@@ -101,6 +103,8 @@ class MappingPipeline {
     // forward2d, side_decision track: the side evidence of every live track (by track id) and
     // its detections waiting for the decision.
     std::map<long, TrackSide> track_sides;
+    // side2d / forward2d, geometry.track_fusion: the live tracks' reflector fits.
+    TrackFusion fusion{ProjectionOptions{}};
   };
   // two_sensor3d: the latest detections of one radar still waiting for the other's.
   struct PendingBatch {
@@ -111,12 +115,18 @@ class MappingPipeline {
   void map_line(std::size_t sensor, RangeLine line);
   void map_free_space(SensorChain& chain, const RangeLine& line);
   void map_detections(const std::vector<Detection>& detections);
+  // side2d with geometry.track_fusion: each detection through its track's fit.
+  void map_side_tracks(SensorChain& chain, const std::vector<Detection>& detections);
+  // Detections a TrackFusion released: at the fit's point, or projected on their own.
+  void map_fused(const std::vector<FusedDetection>& fused);
   // forward2d with side_decision track: side evidence per track, deferred detections.
   void map_forward_tracks(SensorChain& chain, const std::vector<Detection>& detections);
-  void flush_undecided(TrackSide& track);
+  void flush_undecided(SensorChain& chain, TrackSide& track);
   // forward2d: one detection on a known side (or Unknown: split / skip) into the map;
   // `undecided_track` applies geometry.undecided_split_max_offset_m to a split.
-  void map_forward_detection(const Detection& detection, int side, bool undecided_track = false);
+  void map_forward_detection(SensorChain& chain, const Detection& detection, int side, bool undecided_track = false);
+  // forward2d: one detection on its own angle (no track fusion), after the side and DOA checks.
+  void map_forward_own(const Detection& detection, int side);
   void map_two_sensor(std::size_t sensor, std::vector<Detection> detections, double stamp_s);
   // Hits at points seen by d's radar (and, for two_sensor3d, also from also_seen_from).
   void add_points(const Detection& d, const std::vector<WeightedPoint>& points,

@@ -1,0 +1,92 @@
+#pragma once
+// Planar detections fused per track (side2d, forward2d on a decided side). A static reflector
+// that a radar tracks while it moves is one place: its ranges r_k from the radar positions x_k
+// trilaterate it (the synthetic aperture of the track), r_k = |c - x_k| - a, with c the centre
+// of a round reflector of radius a (a can, a leg, a pole; a = 0 for a point). One detection's
+// Doppler angle places it with the cross-range error R s / sin(alpha); the track's fit places
+// every detection of the track at its measured range on the bearing towards c, with the error
+// of the fit, which shrinks as the track grows and its angles spread (issue 17 item 3: later
+// lines at larger angles sharpen the early, near-axis ones). A track whose ranges no round
+// reflector explains (a wall: its specular point slides along it) keeps its own angles.
+
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "cone_projection/options.hpp"
+#include "doppler/range_line.hpp"
+#include "radar_io/core/types.hpp"
+
+namespace omni {
+
+// The least-squares reflector of one track.
+struct TrackPointFit {
+  Vec2 centre_xy = Vec2::Zero();                     // world (m)
+  double radius_m = 0.0;                             // a, in [0, track_fusion_max_radius_m]
+  Eigen::Matrix2d cov_xy = Eigen::Matrix2d::Zero();  // of centre_xy (m^2), scaled by the residual RMS
+  double rms_m = 0.0;                                // RMS range residual
+  int n = 0;                                         // sightings used
+};
+
+// Fits r_k = |c - x_k| - a to the sightings (radar position xy, range) by damped Gauss-Newton
+// from `initial_xy`. nullopt when the fit does not converge, needs a radius beyond
+// options.track_fusion_max_radius_m, leaves an RMS residual above options.track_fusion_max_rms_m
+// or has fewer than 4 sightings. Pure.
+std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, const std::vector<double>& range_m,
+                                             const Vec2& initial_xy, const ProjectionOptions& options);
+
+// A planar detection ready to map: at `p_world` when the track's fit placed it (`fused`), else
+// projected on its own (p_world unset: the caller runs the ordinary single-detection projection).
+struct FusedDetection {
+  Detection detection;
+  int side = 0;  // +1 left of the path, -1 right
+  std::optional<Vec3> p_world;
+  double cross_range_sigma_m = 0.0;  // of p_world (fused) or of the detection's own angle
+};
+
+// The per-track bookkeeping. A detection waits until its track's fit places it within
+// track_fusion_release_sigma_m (cross-range), until track_fusion_max_wait more detections of its
+// track arrived (bounded delay: then the better of fit and own angle), or until the track ends
+// (the fit of all it had). Fits start at track_fusion_min_detections. Pure values, no I/O.
+class TrackFusion {
+ public:
+  explicit TrackFusion(const ProjectionOptions& options) : options_(options) {}
+  // One detection of `detection.track_id` on `side`; returns those ready to map (possibly none,
+  // possibly several that waited).
+  std::vector<FusedDetection> push(const Detection& detection, int side);
+  // The track ended: its waiting detections, placed by the fit of all it had.
+  std::vector<FusedDetection> end_track(long track_id);
+  // Every waiting detection of every track (end of run); the tracks are forgotten.
+  std::vector<FusedDetection> flush();
+  long fused() const { return fused_; }      // released detections placed by a track's fit
+  long unfused() const { return unfused_; }  // released detections left to their own angle
+
+ private:
+  struct Waiting {
+    Detection detection;
+    std::size_t index = 0;  // its place in the track
+  };
+  struct Track {
+    int side = 0;
+    std::vector<Vec2> radar_xy;
+    std::vector<double> range_m;
+    std::vector<Vec2> own_xy;   // the detections' own points (the first fit's start)
+    std::vector<double> own_w;  // their inverse cross-range variances
+    std::vector<Waiting> waiting;
+    std::optional<TrackPointFit> fit;
+  };
+  void refit(Track& track);
+  FusedDetection place(const Track& track, const Detection& detection) const;
+  // The waiting detections that are ready (all of them when `all`).
+  std::vector<FusedDetection> release(Track& track, bool all);
+
+  ProjectionOptions options_;
+  std::map<long, Track> tracks_;
+  long fused_ = 0, unfused_ = 0;
+};
+
+// The detection's own planar position (no gates): range_m at alpha = acos(ratio) from the
+// horizontal velocity, on `side`. nullopt without horizontal motion.
+std::optional<Vec3> own_planar_point(const Detection& detection, int side);
+
+}  // namespace omni

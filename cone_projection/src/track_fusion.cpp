@@ -1,0 +1,229 @@
+#include "cone_projection/track_fusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "cone_projection/side2d.hpp"
+
+namespace omni {
+namespace {
+
+constexpr int kMaxIterations = 40;
+constexpr double kStepTolerance_m = 1e-7;
+// The residual RMS the covariance is scaled by never falls below this (m): a handful of
+// sightings can fit by chance better than the ranges are known.
+constexpr double kMinRangeSigma_m = 5e-4;
+
+struct Solution {
+  Eigen::Vector3d theta;  // centre x, y, radius
+  double cost = 0.0;
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+  bool converged = false;
+};
+
+// Damped Gauss-Newton (Levenberg-Marquardt) on r_k = |c - x_k| - a; the radius is held at 0
+// when `fit_radius` is false.
+Solution solve(const std::vector<Vec2>& x, const std::vector<double>& r, Eigen::Vector3d theta, bool fit_radius) {
+  const int p = fit_radius ? 3 : 2;
+  auto evaluate = [&](const Eigen::Vector3d& t, Eigen::MatrixXd* J, Eigen::VectorXd* e) {
+    double cost = 0.0;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      const Vec2 d = t.head<2>() - x[k];
+      const double n = std::max(d.norm(), 1e-9);
+      const double res = n - t.z() - r[k];
+      cost += res * res;
+      if (J) {
+        J->row(static_cast<Eigen::Index>(k)).head<2>() = (d / n).transpose();
+        if (fit_radius) (*J)(static_cast<Eigen::Index>(k), 2) = -1.0;
+        (*e)(static_cast<Eigen::Index>(k)) = res;
+      }
+    }
+    return cost;
+  };
+  const Eigen::Index n = static_cast<Eigen::Index>(x.size());
+  Eigen::MatrixXd J(n, p);
+  Eigen::VectorXd e(n);
+  Solution s;
+  double lambda = 1e-3;
+  double cost = evaluate(theta, &J, &e);
+  for (int it = 0; it < kMaxIterations; ++it) {
+    const Eigen::MatrixXd H = J.transpose() * J;
+    const Eigen::VectorXd g = J.transpose() * e;
+    Eigen::MatrixXd A = H;
+    A.diagonal() += lambda * H.diagonal().cwiseMax(1e-12);
+    const Eigen::VectorXd step = -A.ldlt().solve(g);
+    if (!step.allFinite()) break;
+    Eigen::Vector3d next = theta;
+    next.head(p) += step;
+    const double next_cost = evaluate(next, nullptr, nullptr);
+    if (next_cost < cost) {
+      theta = next;
+      cost = evaluate(theta, &J, &e);
+      lambda = std::max(lambda * 0.1, 1e-9);
+      if (step.norm() < kStepTolerance_m) {
+        s.converged = true;
+        break;
+      }
+    } else {
+      lambda *= 10.0;
+      if (lambda > 1e8) {
+        s.converged = true;  // no step lowers the cost: a minimum
+        break;
+      }
+    }
+  }
+  s.theta = theta;
+  s.cost = cost;
+  s.normal.topLeftCorner(p, p) = J.transpose() * J;
+  if (!fit_radius) s.normal(2, 2) = 1.0;
+  return s;
+}
+
+}  // namespace
+
+std::optional<Vec3> own_planar_point(const Detection& d, int side) {
+  const Vec3 vh(d.v_dir_world.x(), d.v_dir_world.y(), 0.0);
+  if (vh.norm() < 1e-9) return std::nullopt;
+  const Vec3 v = vh.normalized();
+  const double alpha = std::acos(std::clamp(d.ratio, -1.0, 1.0));
+  const Vec3 normal = Vec3::UnitZ().cross(v) * static_cast<double>(side);
+  return Vec3(d.p_world_radar + d.range_m * (std::cos(alpha) * v + std::sin(alpha) * normal));
+}
+
+std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, const std::vector<double>& range_m,
+                                             const Vec2& initial_xy, const ProjectionOptions& options) {
+  const std::size_t n = radar_xy.size();
+  if (n < 4 || range_m.size() != n) return std::nullopt;
+  Eigen::Vector3d start(initial_xy.x(), initial_xy.y(), 0.0);
+  Solution s = solve(radar_xy, range_m, start, true);
+  if (s.theta.z() < 0.0) s = solve(radar_xy, range_m, start, false);
+  const bool fit_radius = s.theta.z() > 0.0;
+  // Short tracks see too little of the range curve to tell the radius from the distance: the
+  // centre then slides along the line of sight, which leaves the bearing, and so the placed
+  // points, alone (their error is taken from the bearing's covariance). A wall's ranges are a
+  // distant point's; beyond the largest radius the track keeps its own angles.
+  if (!s.converged || !s.theta.allFinite() || s.theta.z() > options.track_fusion_max_radius_m) return std::nullopt;
+  const int p = fit_radius ? 3 : 2;
+  if (static_cast<int>(n) <= p) return std::nullopt;
+  TrackPointFit fit;
+  fit.centre_xy = s.theta.head<2>();
+  fit.radius_m = std::max(0.0, s.theta.z());
+  fit.n = static_cast<int>(n);
+  fit.rms_m = std::sqrt(s.cost / static_cast<double>(n));
+  if (fit.rms_m > options.track_fusion_max_rms_m) return std::nullopt;
+  const double sigma = std::max(std::sqrt(s.cost / static_cast<double>(static_cast<int>(n) - p)), kMinRangeSigma_m);
+  const Eigen::Matrix3d normal = s.normal;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(normal.topLeftCorner(p, p));
+  if (!lu.isInvertible()) return std::nullopt;
+  const Eigen::MatrixXd inv = lu.inverse();
+  fit.cov_xy = sigma * sigma * inv.topLeftCorner(2, 2);
+  if (!fit.cov_xy.allFinite()) return std::nullopt;
+  return fit;
+}
+
+void TrackFusion::refit(Track& track) {
+  Vec2 initial = Vec2::Zero();
+  if (track.fit) {
+    initial = track.fit->centre_xy;
+  } else {
+    // The detections' own points, weighted by their inverse cross-range variance.
+    double total = 0.0;
+    for (std::size_t k = 0; k < track.own_xy.size(); ++k) {
+      initial += track.own_w[k] * track.own_xy[k];
+      total += track.own_w[k];
+    }
+    if (!(total > 0.0)) return;
+    initial /= total;
+  }
+  track.fit = fit_track_point(track.radar_xy, track.range_m, initial, options_);
+}
+
+FusedDetection TrackFusion::place(const Track& track, const Detection& d) const {
+  FusedDetection out;
+  out.detection = d;
+  out.side = track.side;
+  out.cross_range_sigma_m = cross_range_sigma_m(d.range_m, d.ratio, d.ratio_sigma);
+  if (!track.fit) return out;
+  const TrackPointFit& f = *track.fit;
+  const Vec2 x = d.p_world_radar.head<2>();
+  const Vec2 to_centre = f.centre_xy - x;
+  const double dist = to_centre.norm();
+  const Vec3 vh(d.v_dir_world.x(), d.v_dir_world.y(), 0.0);
+  if (dist < 1e-6 || vh.norm() < 1e-9) return out;
+  const Vec2 u = to_centre / dist;
+  const Vec2 u_perp(-u.y(), u.x());
+  const double sigma = d.range_m / dist * std::sqrt(std::max(0.0, u_perp.dot(f.cov_xy * u_perp)));
+  const Vec2 v = vh.head<2>().normalized();
+  const double cross = v.x() * u.y() - v.y() * u.x();  // > 0: left of the path
+  const bool same_side = cross * static_cast<double>(track.side) >= -1e-3;
+  const Vec3 b3 = d.q_world_radar * Vec3::UnitX();
+  const Vec2 b = Vec2(b3.x(), b3.y()).normalized();
+  const bool in_fov = std::acos(std::clamp(u.dot(b), -1.0, 1.0)) <= options_.fov_azimuth_deg * M_PI / 180.0;
+  const double gate = options_.max_cross_range_sigma_m > 0.0 ? options_.max_cross_range_sigma_m : 1e300;
+  if (!same_side || !in_fov || !(sigma < out.cross_range_sigma_m) || sigma > gate) return out;
+  out.p_world = Vec3(d.p_world_radar + d.range_m * Vec3(u.x(), u.y(), 0.0));
+  out.cross_range_sigma_m = sigma;
+  return out;
+}
+
+std::vector<FusedDetection> TrackFusion::release(Track& track, bool all) {
+  std::vector<FusedDetection> out;
+  std::vector<Waiting> still;
+  const std::size_t n = track.range_m.size();
+  for (const Waiting& w : track.waiting) {
+    FusedDetection f = place(track, w.detection);
+    const bool sharp = f.p_world && f.cross_range_sigma_m <= options_.track_fusion_release_sigma_m;
+    const bool waited = n - w.index >= static_cast<std::size_t>(options_.track_fusion_max_wait);
+    if (all || sharp || waited) {
+      ++(f.p_world ? fused_ : unfused_);
+      out.push_back(std::move(f));
+    } else {
+      still.push_back(w);
+    }
+  }
+  track.waiting = std::move(still);
+  return out;
+}
+
+std::vector<FusedDetection> TrackFusion::push(const Detection& d, int side) {
+  Track& track = tracks_[d.track_id];
+  if (track.side != side) {
+    // A side change (a forward2d track that decided after some of it was mapped) starts afresh.
+    track = Track{};
+    track.side = side;
+  }
+  track.waiting.push_back({d, track.range_m.size()});
+  track.radar_xy.push_back(d.p_world_radar.head<2>());
+  track.range_m.push_back(d.range_m);
+  if (const std::optional<Vec3> p = own_planar_point(d, side)) {
+    const double s = std::max(cross_range_sigma_m(d.range_m, d.ratio, d.ratio_sigma), 1e-3);
+    track.own_xy.push_back(p->head<2>());
+    track.own_w.push_back(std::isfinite(s) ? 1.0 / (s * s) : 0.0);
+  }
+  if (static_cast<int>(track.range_m.size()) < options_.track_fusion_min_detections) return {};
+  refit(track);
+  return release(track, false);
+}
+
+std::vector<FusedDetection> TrackFusion::end_track(long track_id) {
+  auto it = tracks_.find(track_id);
+  if (it == tracks_.end()) return {};
+  Track& track = it->second;
+  if (!track.waiting.empty() && track.range_m.size() >= 4) refit(track);
+  std::vector<FusedDetection> out = release(track, true);
+  tracks_.erase(it);
+  return out;
+}
+
+std::vector<FusedDetection> TrackFusion::flush() {
+  std::vector<FusedDetection> out;
+  while (!tracks_.empty()) {
+    std::vector<FusedDetection> part = end_track(tracks_.begin()->first);
+    out.insert(out.end(), part.begin(), part.end());
+  }
+  return out;
+}
+
+}  // namespace omni
