@@ -3,85 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Dense>
-
 #include "cone_projection/side2d.hpp"
+#include "round_reflector_fit.hpp"
 
 namespace omni {
-namespace {
-
-constexpr int kMaxIterations = 40;
-constexpr double kStepTolerance_m = 1e-7;
-// The residual RMS the covariance is scaled by never falls below this (m): a handful of
-// sightings can fit by chance better than the ranges are known.
-constexpr double kMinRangeSigma_m = 5e-4;
-
-struct Solution {
-  Eigen::Vector3d theta;  // centre x, y, radius
-  double cost = 0.0;
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
-  bool converged = false;
-};
-
-// Damped Gauss-Newton (Levenberg-Marquardt) on r_k = |c - x_k| - a; the radius is held at 0
-// when `fit_radius` is false.
-Solution solve(const std::vector<Vec2>& x, const std::vector<double>& r, Eigen::Vector3d theta, bool fit_radius) {
-  const int p = fit_radius ? 3 : 2;
-  auto evaluate = [&](const Eigen::Vector3d& t, Eigen::MatrixXd* J, Eigen::VectorXd* e) {
-    double cost = 0.0;
-    for (std::size_t k = 0; k < x.size(); ++k) {
-      const Vec2 d = t.head<2>() - x[k];
-      const double n = std::max(d.norm(), 1e-9);
-      const double res = n - t.z() - r[k];
-      cost += res * res;
-      if (J) {
-        J->row(static_cast<Eigen::Index>(k)).head<2>() = (d / n).transpose();
-        if (fit_radius) (*J)(static_cast<Eigen::Index>(k), 2) = -1.0;
-        (*e)(static_cast<Eigen::Index>(k)) = res;
-      }
-    }
-    return cost;
-  };
-  const Eigen::Index n = static_cast<Eigen::Index>(x.size());
-  Eigen::MatrixXd J(n, p);
-  Eigen::VectorXd e(n);
-  Solution s;
-  double lambda = 1e-3;
-  double cost = evaluate(theta, &J, &e);
-  for (int it = 0; it < kMaxIterations; ++it) {
-    const Eigen::MatrixXd H = J.transpose() * J;
-    const Eigen::VectorXd g = J.transpose() * e;
-    Eigen::MatrixXd A = H;
-    A.diagonal() += lambda * H.diagonal().cwiseMax(1e-12);
-    const Eigen::VectorXd step = -A.ldlt().solve(g);
-    if (!step.allFinite()) break;
-    Eigen::Vector3d next = theta;
-    next.head(p) += step;
-    const double next_cost = evaluate(next, nullptr, nullptr);
-    if (next_cost < cost) {
-      theta = next;
-      cost = evaluate(theta, &J, &e);
-      lambda = std::max(lambda * 0.1, 1e-9);
-      if (step.norm() < kStepTolerance_m) {
-        s.converged = true;
-        break;
-      }
-    } else {
-      lambda *= 10.0;
-      if (lambda > 1e8) {
-        s.converged = true;  // no step lowers the cost: a minimum
-        break;
-      }
-    }
-  }
-  s.theta = theta;
-  s.cost = cost;
-  s.normal.topLeftCorner(p, p) = J.transpose() * J;
-  if (!fit_radius) s.normal(2, 2) = 1.0;
-  return s;
-}
-
-}  // namespace
 
 std::optional<Vec3> own_planar_point(const Detection& d, int side) {
   const Vec3 vh(d.v_dir_world.x(), d.v_dir_world.y(), 0.0);
@@ -94,33 +19,20 @@ std::optional<Vec3> own_planar_point(const Detection& d, int side) {
 
 std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, const std::vector<double>& range_m,
                                              const Vec2& initial_xy, const ProjectionOptions& options) {
-  const std::size_t n = radar_xy.size();
-  if (n < 4 || range_m.size() != n) return std::nullopt;
-  Eigen::Vector3d start(initial_xy.x(), initial_xy.y(), 0.0);
-  Solution s = solve(radar_xy, range_m, start, true);
-  if (s.theta.z() < 0.0) s = solve(radar_xy, range_m, start, false);
-  const bool fit_radius = s.theta.z() > 0.0;
   // Short tracks see too little of the range curve to tell the radius from the distance: the
   // centre then slides along the line of sight, which leaves the bearing, and so the placed
   // points, alone (their error is taken from the bearing's covariance). A wall's ranges are a
   // distant point's; beyond the largest radius the track keeps its own angles.
-  if (!s.converged || !s.theta.allFinite() || s.theta.z() > options.track_fusion_max_radius_m) return std::nullopt;
-  const int p = fit_radius ? 3 : 2;
-  if (static_cast<int>(n) <= p) return std::nullopt;
-  TrackPointFit fit;
-  fit.centre_xy = s.theta.head<2>();
-  fit.radius_m = std::max(0.0, s.theta.z());
-  fit.n = static_cast<int>(n);
-  fit.rms_m = std::sqrt(s.cost / static_cast<double>(n));
-  if (fit.rms_m > options.track_fusion_max_rms_m) return std::nullopt;
-  const double sigma = std::max(std::sqrt(s.cost / static_cast<double>(static_cast<int>(n) - p)), kMinRangeSigma_m);
-  const Eigen::Matrix3d normal = s.normal;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(normal.topLeftCorner(p, p));
-  if (!lu.isInvertible()) return std::nullopt;
-  const Eigen::MatrixXd inv = lu.inverse();
-  fit.cov_xy = sigma * sigma * inv.topLeftCorner(2, 2);
-  if (!fit.cov_xy.allFinite()) return std::nullopt;
-  return fit;
+  const auto fit = detail::fit_round_reflector<2>(radar_xy, range_m, initial_xy, options.track_fusion_max_radius_m,
+                                                  options.track_fusion_max_rms_m);
+  if (!fit) return std::nullopt;
+  TrackPointFit out;
+  out.centre_xy = fit->centre;
+  out.radius_m = fit->radius_m;
+  out.cov_xy = fit->cov;
+  out.rms_m = fit->rms_m;
+  out.n = fit->n;
+  return out;
 }
 
 void TrackFusion::refit(Track& track) {

@@ -22,10 +22,13 @@ FigureRecorder::FigureRecorder(const AppConfig& config, std::string run_name, st
       row_m_(config.doppler.accumulation_distance_m),
       range_compensation_(config.doppler.range_compensation),
       // A detection is reported for the centre line of its track window; the newest line lies at
-      // most half a window (with gaps) ahead of it.
-      recent_capacity_(static_cast<std::size_t>(window_points(config.doppler)) *
-                           static_cast<std::size_t>(config.doppler.max_track_gap_lines + 1) +
-                       2) {}
+      // most half a window (with gaps) ahead of it, and track fusion holds a detection back for at
+      // most track_fusion_max_wait more detections of its track (with gaps) after that.
+      recent_capacity_(
+          static_cast<std::size_t>(window_points(config.doppler) +
+                                   (config.geometry.track_fusion ? config.geometry.track_fusion_max_wait + 1 : 0)) *
+              static_cast<std::size_t>(config.doppler.max_track_gap_lines + 1) +
+          2) {}
 
 void FigureRecorder::on_line(const RangeLine& line) {
   ++lines_;

@@ -110,11 +110,12 @@ PipelineStats map_straight_ahead(Edit edit, std::set<std::tuple<int, int, int>>*
 
 TEST(ForwardTracks, UncertainSmallAngleDetectionsAreSpreadOrRejectedAndCounted) {
   // Head on, most of the can's detections are too uncertain across the line of sight for the
-  // 5 cm gate. With spreading on, those with an arc up to 0.6 m are spread instead; the rest
-  // stay rejected, and the report counts both.
+  // 5 cm gate on their own angles. With spreading on, those with an arc up to 0.6 m are spread
+  // instead; the rest stay rejected, and the report counts both (track fusion off: it places
+  // these detections itself, see below).
   const std::string scene = kScenes + "forward_straight_ahead.yaml";
-  const RunResult gated = map_forward(scene);
-  const RunResult spread = map_forward(scene, {"geometry.spread_max_arc_m=0.6"});
+  const RunResult gated = map_forward(scene, {"geometry.track_fusion=false"});
+  const RunResult spread = map_forward(scene, {"geometry.track_fusion=false", "geometry.spread_max_arc_m=0.6"});
   EXPECT_EQ(count(gated, "spread_uncertain"), 0);
   EXPECT_GT(count(gated, "rejected_uncertain"), 30);
   EXPECT_GT(count(spread, "spread_uncertain"), 20);
@@ -122,6 +123,24 @@ TEST(ForwardTracks, UncertainSmallAngleDetectionsAreSpreadOrRejectedAndCounted) 
             count(gated, "rejected_uncertain"));
   EXPECT_TRUE(object(*spread.quality, "can_ahead")->found);
   EXPECT_EQ(count(spread, "mapped"), count(gated, "mapped") + count(spread, "spread_uncertain"));
+}
+
+TEST(ForwardTracks, TrackFusionPlacesTheNearAxisDetectionsOfTheCanAhead) {
+  // The same head-on can with track fusion (the default): its track's ranges trilaterate it, so
+  // the detections that the gate rejected on their own angles are placed by the fit.
+  const std::string scene = kScenes + "forward_straight_ahead.yaml";
+  const RunResult gated = map_forward(scene, {"geometry.track_fusion=false"});
+  const RunResult fused = map_forward(scene);
+  std::printf(
+      "fusion off: mapped %ld rejected_uncertain %ld P %.3f R %.3f; on: mapped %ld rejected %ld fused %ld P %.3f R "
+      "%.3f\n",
+      count(gated, "mapped"), count(gated, "rejected_uncertain"), gated.quality->precision, gated.quality->recall,
+      count(fused, "mapped"), count(fused, "rejected_uncertain"), count(fused, "track_fused"), fused.quality->precision,
+      fused.quality->recall);
+  EXPECT_GT(count(fused, "track_fused"), 30);
+  EXPECT_LT(count(fused, "rejected_uncertain"), count(gated, "rejected_uncertain") / 2);
+  EXPECT_GT(count(fused, "mapped"), count(gated, "mapped"));
+  EXPECT_TRUE(object(*fused.quality, "can_ahead")->found);
 }
 
 TEST(ForwardTracks, TargetWalkingTowardsTheRadarIsStillSuppressed) {

@@ -1,0 +1,66 @@
+#pragma once
+// two_sensor3d: the pairs of one track of each radar fused like planar tracks (track_fusion.hpp).
+// A static reflector seen by both radars while the body moves is one place in space; the
+// ranges of both tracks from both radars' positions trilaterate it, r = |c - x| - a, where one
+// radar's ranges alone leave a ring (its path is the ring's axis). Each pair is placed at radar
+// a's measured range on the bearing to c when the fit's covariance places it within the gate,
+// near the pair's own intersection (a wrong fit is not used); else the intersection stays.
+
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "cone_projection/options.hpp"
+#include "cone_projection/sample_split.hpp"
+#include "doppler/range_line.hpp"
+
+namespace omni {
+
+// A pair ready to map: at p_world (fused) or at its own intersection points `own`.
+struct FusedPair {
+  Detection a, b;
+  std::vector<WeightedPoint> own;
+  std::optional<Vec3> p_world;
+  double cross_range_sigma_m = 0.0;  // of p_world
+};
+
+// The per-pair bookkeeping, keyed by (a's track, b's track); the same release rules as
+// TrackFusion (track_fusion_release_sigma_m, track_fusion_max_wait, the end of either track).
+// Pure values, no I/O.
+class PairFusion {
+ public:
+  explicit PairFusion(const ProjectionOptions& options) : options_(options) {}
+  // One associated pair with its intersection points (not empty); returns the pairs ready.
+  std::vector<FusedPair> push(const Detection& a, const Detection& b, std::vector<WeightedPoint> own);
+  // A track of radar `sensor` (0: a, 1: b) ended: every pair holding it releases all it waits.
+  std::vector<FusedPair> end_track(int sensor, long track_id);
+  // Everything waiting (end of run).
+  std::vector<FusedPair> flush();
+  long fused() const { return fused_; }
+
+ private:
+  struct Waiting {
+    FusedPair pair;
+    std::size_t index = 0;
+  };
+  struct Track {
+    std::vector<Vec3> radar;  // both radars' positions, two per pair
+    std::vector<double> range_m;
+    Vec3 own_sum = Vec3::Zero();  // sum of the unambiguous intersections (the first fit's start)
+    int own_n = 0;
+    std::vector<Waiting> waiting;
+    std::optional<Vec3> centre;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  };
+  using Key = std::pair<long, long>;
+  void refit(Track& track);
+  FusedPair place(const Track& track, const FusedPair& pair) const;
+  std::vector<FusedPair> release(Track& track, bool all);
+
+  ProjectionOptions options_;
+  std::map<Key, Track> tracks_;
+  long fused_ = 0;
+};
+
+}  // namespace omni

@@ -1,0 +1,122 @@
+#include "cone_projection/pair_fusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "round_reflector_fit.hpp"
+
+namespace omni {
+namespace {
+
+// A fused point further than this many two_sensor_gap_m from every own intersection point of
+// its pair is a wrong fit (another reflector's ranges joined the pair), not used.
+constexpr double kOwnAgreementGaps = 3.0;
+
+}  // namespace
+
+void PairFusion::refit(Track& track) {
+  Vec3 initial;
+  if (track.centre) {
+    initial = *track.centre;
+  } else if (track.own_n > 0) {
+    initial = track.own_sum / static_cast<double>(track.own_n);
+  } else if (!track.waiting.empty()) {
+    initial = track.waiting.front().pair.own.front().p_world;
+  } else {
+    return;
+  }
+  const auto fit = detail::fit_round_reflector<3>(track.radar, track.range_m, initial,
+                                                  options_.track_fusion_max_radius_m, options_.track_fusion_max_rms_m);
+  if (!fit) {
+    track.centre.reset();
+    return;
+  }
+  track.centre = fit->centre;
+  track.cov = fit->cov;
+}
+
+FusedPair PairFusion::place(const Track& track, const FusedPair& pair) const {
+  FusedPair out = pair;
+  out.p_world.reset();
+  if (!track.centre) return out;
+  const Vec3 to = *track.centre - pair.a.p_world_radar;
+  const double dist = to.norm();
+  if (dist < 1e-6) return out;
+  const Vec3 u = to / dist;
+  const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - u * u.transpose();
+  const double sigma = pair.a.range_m / dist * std::sqrt(std::max(0.0, (P * track.cov * P).trace()));
+  const Vec3 q = pair.a.p_world_radar + pair.a.range_m * u;
+  double nearest = 1e300;
+  for (const WeightedPoint& w : pair.own) nearest = std::min(nearest, (w.p_world - q).norm());
+  const double gate = options_.max_cross_range_sigma_m > 0.0 ? options_.max_cross_range_sigma_m : 1e300;
+  if (sigma > gate || nearest > kOwnAgreementGaps * options_.two_sensor_gap_m) return out;
+  out.p_world = q;
+  out.cross_range_sigma_m = sigma;
+  return out;
+}
+
+std::vector<FusedPair> PairFusion::release(Track& track, bool all) {
+  std::vector<FusedPair> out;
+  std::vector<Waiting> still;
+  const std::size_t n = track.range_m.size() / 2;
+  for (Waiting& w : track.waiting) {
+    FusedPair f = place(track, w.pair);
+    const bool sharp = f.p_world && f.cross_range_sigma_m <= options_.track_fusion_release_sigma_m;
+    const bool waited = n - w.index >= static_cast<std::size_t>(options_.track_fusion_max_wait);
+    if (all || sharp || waited) {
+      if (f.p_world) ++fused_;
+      out.push_back(std::move(f));
+    } else {
+      still.push_back(std::move(w));
+    }
+  }
+  track.waiting = std::move(still);
+  return out;
+}
+
+std::vector<FusedPair> PairFusion::push(const Detection& a, const Detection& b, std::vector<WeightedPoint> own) {
+  Track& track = tracks_[Key(a.track_id, b.track_id)];
+  const std::size_t index = track.range_m.size() / 2;
+  track.radar.push_back(a.p_world_radar);
+  track.range_m.push_back(a.range_m);
+  track.radar.push_back(b.p_world_radar);
+  track.range_m.push_back(b.range_m);
+  if (own.size() == 1) {
+    track.own_sum += own.front().p_world;
+    ++track.own_n;
+  }
+  track.waiting.push_back({FusedPair{a, b, std::move(own), std::nullopt, 0.0}, index});
+  if (static_cast<int>(index + 1) < options_.track_fusion_min_detections) return {};
+  refit(track);
+  return release(track, false);
+}
+
+std::vector<FusedPair> PairFusion::end_track(int sensor, long track_id) {
+  std::vector<FusedPair> out;
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    const long id = sensor == 0 ? it->first.first : it->first.second;
+    if (id != track_id) {
+      ++it;
+      continue;
+    }
+    Track& track = it->second;
+    if (!track.waiting.empty() && track.range_m.size() >= 10) refit(track);
+    std::vector<FusedPair> part = release(track, true);
+    out.insert(out.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
+    it = tracks_.erase(it);
+  }
+  return out;
+}
+
+std::vector<FusedPair> PairFusion::flush() {
+  std::vector<FusedPair> out;
+  for (auto& [key, track] : tracks_) {
+    if (!track.waiting.empty() && track.range_m.size() >= 10) refit(track);
+    std::vector<FusedPair> part = release(track, true);
+    out.insert(out.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
+  }
+  tracks_.clear();
+  return out;
+}
+
+}  // namespace omni

@@ -1,0 +1,190 @@
+// Track fusion (track_fusion.hpp): the ranges of a track trilaterate one round reflector, and
+// every detection of the track is placed on the bearing to it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "cone_projection/side2d.hpp"
+#include "cone_projection/track_fusion.hpp"
+
+namespace omni {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// A radar driving along +x at y = 0, looking left (boresight +y), seeing a can of radius
+// `radius_m` at `centre`: one detection per 2 cm of travel from x0 to x1. The Doppler ratio is
+// the exact one plus `ratio_noise` (seeded), so each detection's own angle is off.
+std::vector<Detection> can_track(const Vec2& centre, double radius_m, double x0, double x1, double ratio_noise,
+                                 unsigned seed = 1, double range_noise_m = 0.0) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  std::vector<Detection> out;
+  for (double x = x0; x <= x1 + 1e-9; x += 0.02) {
+    Detection d;
+    d.p_world_radar = Vec3(x, 0.0, 0.2);
+    d.v_dir_world = Vec3::UnitX();
+    d.q_world_radar = Eigen::Quaterniond(Eigen::AngleAxisd(90.0 * kDeg, Vec3::UnitZ()));
+    const Vec2 to = centre - Vec2(x, 0.0);
+    d.range_m = to.norm() - radius_m + range_noise_m * unit(rng);
+    d.ratio = std::clamp(to.x() / to.norm() + ratio_noise * unit(rng), -1.0, 1.0);
+    d.ratio_sigma = std::max(ratio_noise, 1e-4);
+    d.track_id = 7;
+    out.push_back(d);
+  }
+  return out;
+}
+
+// The point of the can's surface that faces the radar of d.
+Vec3 facing_point(const Detection& d, const Vec2& centre, double radius_m) {
+  const Vec2 x = d.p_world_radar.head<2>();
+  const Vec2 u = (centre - x).normalized();
+  const Vec2 p = centre - radius_m * u;
+  return Vec3(p.x(), p.y(), d.p_world_radar.z());
+}
+
+std::vector<Vec2> positions(const std::vector<Detection>& ds) {
+  std::vector<Vec2> out;
+  for (const Detection& d : ds) out.push_back(d.p_world_radar.head<2>());
+  return out;
+}
+
+std::vector<double> ranges(const std::vector<Detection>& ds) {
+  std::vector<double> out;
+  for (const Detection& d : ds) out.push_back(d.range_m);
+  return out;
+}
+
+TEST(FitTrackPoint, ExactRangesGiveTheCentreAndRadius) {
+  const Vec2 centre(0.3, 0.8);
+  const std::vector<Detection> t = can_track(centre, 0.033, -1.0, 1.0, 0.0);
+  ProjectionOptions opt;
+  const auto fit = fit_track_point(positions(t), ranges(t), Vec2(0.2, 0.6), opt);
+  ASSERT_TRUE(fit);
+  EXPECT_LT((fit->centre_xy - centre).norm(), 1e-5);
+  EXPECT_NEAR(fit->radius_m, 0.033, 1e-5);
+  EXPECT_LT(fit->rms_m, 1e-6);
+  EXPECT_EQ(fit->n, static_cast<int>(t.size()));
+}
+
+TEST(FitTrackPoint, TheCovarianceCoversTheErrorOfNoisyRanges) {
+  // 1 mm range noise, 40 seeds: the centre error stays within 4 standard deviations of the
+  // fit's own covariance on every one, and the covariance is not absurdly loose (< 2 cm).
+  const Vec2 centre(-0.4, 1.2);
+  ProjectionOptions opt;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    const std::vector<Detection> t = can_track(centre, 0.02, -1.2, 0.6, 0.0, seed, 1e-3);
+    const auto fit = fit_track_point(positions(t), ranges(t), Vec2(-0.3, 1.0), opt);
+    ASSERT_TRUE(fit) << seed;
+    const Vec2 e = fit->centre_xy - centre;
+    const double mahalanobis = std::sqrt(e.dot(fit->cov_xy.inverse() * e));
+    EXPECT_LT(mahalanobis, 4.0) << seed;
+    EXPECT_LT(std::sqrt(fit->cov_xy.trace()), 0.02) << seed;
+  }
+}
+
+TEST(FitTrackPoint, AWallIsNotARoundReflector) {
+  // A wall along y = 1: the specular range is 1 m from every position, the range curve of no
+  // reflector within track_fusion_max_radius_m.
+  std::vector<Vec2> x;
+  std::vector<double> r;
+  for (double s = -1.0; s <= 1.0; s += 0.02) {
+    x.emplace_back(s, 0.0);
+    r.push_back(1.0);
+  }
+  ProjectionOptions opt;
+  EXPECT_FALSE(fit_track_point(x, r, Vec2(0.0, 0.99), opt));
+}
+
+TEST(FitTrackPoint, NeedsFourSightingsAndRangesToMatch) {
+  ProjectionOptions opt;
+  EXPECT_FALSE(fit_track_point({{0, 0}, {0.02, 0}, {0.04, 0}}, {1.0, 1.0, 1.0}, Vec2(0, 1), opt));
+  EXPECT_FALSE(fit_track_point({{0, 0}, {0.02, 0}, {0.04, 0}, {0.06, 0}}, {1.0, 1.0, 1.0}, Vec2(0, 1), opt));
+}
+
+TEST(TrackFusion, PlacesNoisyAnglesOnTheReflector) {
+  // Doppler ratios off by 0.02 (own points up to several cm off), exact ranges: every detection
+  // is mapped, on the can's facing surface within 1 mm.
+  const Vec2 centre(0.1, 0.9);
+  const std::vector<Detection> t = can_track(centre, 0.033, -0.8, 0.8, 0.02);
+  ProjectionOptions opt;
+  opt.max_cross_range_sigma_m = 0.0;  // no gate: the comparison is with every own point
+  TrackFusion fusion(opt);
+  std::vector<FusedDetection> out;
+  for (const Detection& d : t) {
+    auto part = fusion.push(d, 1);
+    out.insert(out.end(), part.begin(), part.end());
+  }
+  auto rest = fusion.end_track(7);
+  out.insert(out.end(), rest.begin(), rest.end());
+  ASSERT_EQ(out.size(), t.size());
+  double own_error = 0.0;
+  for (const FusedDetection& f : out) {
+    ASSERT_TRUE(f.p_world);
+    EXPECT_EQ(f.side, 1);
+    const Vec3 truth = facing_point(f.detection, centre, 0.033);
+    EXPECT_LT((*f.p_world - truth).norm(), 1e-3);
+    own_error = std::max(own_error, (*own_planar_point(f.detection, 1) - truth).norm());
+  }
+  EXPECT_GT(own_error, 0.02);  // the detections' own angles were far off
+  EXPECT_EQ(fusion.fused(), static_cast<long>(t.size()));
+  EXPECT_TRUE(fusion.flush().empty());
+}
+
+TEST(TrackFusion, ADetectionWaitsAtMostMaxWaitDetections) {
+  // A reflector far ahead on the path: the ranges barely curve and no fit places it within
+  // release_sigma; still, detection k is out by the time detection k + max_wait arrives.
+  const std::vector<Detection> t = can_track(Vec2(6.0, 0.05), 0.03, 0.0, 2.0, 0.01);
+  ProjectionOptions opt;
+  opt.track_fusion_max_wait = 10;
+  TrackFusion fusion(opt);
+  std::size_t released = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    released += fusion.push(t[k], 1).size();
+    if (k >= 10) {
+      EXPECT_GE(released, k - 10 + 1) << k;
+    }
+  }
+  released += fusion.end_track(7).size();
+  EXPECT_EQ(released, t.size());
+}
+
+TEST(TrackFusion, YoungTracksWaitAndEndedTracksRelease) {
+  const std::vector<Detection> t = can_track(Vec2(0.0, 1.0), 0.03, -0.5, 0.5, 0.01);
+  ProjectionOptions opt;
+  TrackFusion fusion(opt);
+  for (int k = 0; k + 1 < opt.track_fusion_min_detections; ++k) EXPECT_TRUE(fusion.push(t[k], 1).empty());
+  const auto out = fusion.end_track(7);
+  EXPECT_EQ(out.size(), static_cast<std::size_t>(opt.track_fusion_min_detections - 1));
+  EXPECT_TRUE(fusion.end_track(7).empty());  // forgotten
+}
+
+TEST(TrackFusion, TheTracksSideIsKept) {
+  // On a straight path a reflector and its mirror image across the path have the same ranges:
+  // the side comes from the caller (side2d's looking side, forward2d's track decision), and a
+  // track declared right of the path (the radar turned to look right) is placed at the mirror
+  // points, never across.
+  const Vec2 centre(0.0, 1.0);
+  std::vector<Detection> t = can_track(centre, 0.03, -0.6, 0.6, 0.005);
+  for (Detection& d : t) d.q_world_radar = Eigen::Quaterniond(Eigen::AngleAxisd(-90.0 * kDeg, Vec3::UnitZ()));
+  ProjectionOptions opt;
+  TrackFusion fusion(opt);
+  std::vector<FusedDetection> out;
+  for (const Detection& d : t) {
+    auto part = fusion.push(d, -1);
+    out.insert(out.end(), part.begin(), part.end());
+  }
+  auto rest = fusion.end_track(7);
+  out.insert(out.end(), rest.begin(), rest.end());
+  ASSERT_EQ(out.size(), t.size());
+  for (const FusedDetection& f : out) {
+    ASSERT_TRUE(f.p_world);
+    Vec3 mirror = facing_point(f.detection, centre, 0.03);
+    mirror.y() = -mirror.y();
+    EXPECT_LT((*f.p_world - mirror).norm(), 2e-3);
+  }
+}
+
+}  // namespace
+}  // namespace omni
