@@ -92,10 +92,11 @@ std::string config_file_for(LayoutGeometry geometry) {
 }
 
 LayoutScore score_layout(LayoutGeometry geometry, std::uint64_t seed, const std::string& config_dir,
-                         const std::vector<std::string>& overrides) {
+                         const std::vector<std::string>& overrides, bool odometry_drift) {
   const std::string file = config_dir + "/" + config_file_for(geometry);
   AppConfig config = load_config(file, overrides);
   RandomLayout layout = random_layout(geometry, seed);
+  if (!odometry_drift) layout.scene.odometry_noise.reset();
   config.mount = layout.scene.radar_mounts.at(0);
   if (layout.scene.radar_mounts.size() > 1) config.mount2 = layout.scene.radar_mounts[1];
   config.sim.seed = seed;

@@ -45,10 +45,11 @@ struct LayoutScore {
 };
 
 // Maps layout `seed` of `geometry` with config_dir/config_file_for(geometry) and `overrides`
+// (odometry_drift false: the layout's odometry is exact, to tell what drift costs)
 // (KEY=VALUE as --set), the layout's true mounts as the configured ones and sim.seed = seed.
 // Throws what load_config and the simulator throw.
 LayoutScore score_layout(LayoutGeometry geometry, std::uint64_t seed, const std::string& config_dir,
-                         const std::vector<std::string>& overrides = {});
+                         const std::vector<std::string>& overrides = {}, bool odometry_drift = true);
 
 // Mean and worst over the layouts of one geometry (worst: the minimum, for the position error
 // the maximum); the position error's centre is the median of the layouts' medians; the side's

@@ -11,6 +11,8 @@ namespace {
 // A fused point further than this many two_sensor_gap_m from every own intersection point of
 // its pair is a wrong fit (another reflector's ranges joined the pair), not used.
 constexpr double kOwnAgreementGaps = 3.0;
+// RMS range residuals closer than this (m) do not tell a point from a pole.
+constexpr double kModelTie_m = 5e-4;
 
 }  // namespace
 
@@ -25,21 +27,34 @@ void PairFusion::refit(Track& track) {
   } else {
     return;
   }
-  const auto fit = detail::fit_round_reflector<3>(track.radar, track.range_m, initial,
-                                                  options_.track_fusion_max_radius_m, options_.track_fusion_max_rms_m);
-  if (!fit) {
-    track.centre.reset();
-    return;
+  const auto point = detail::fit_round_reflector<3>(
+      track.radar, track.range_m, initial, options_.track_fusion_max_radius_m, options_.track_fusion_max_rms_m);
+  std::vector<Vec2> radar_xy;
+  radar_xy.reserve(track.radar.size());
+  for (const Vec3& x : track.radar) radar_xy.push_back(x.head<2>());
+  const auto pole = detail::fit_round_reflector<2>(radar_xy, track.range_m, Vec2(initial.head<2>()),
+                                                   options_.track_fusion_max_radius_m, options_.track_fusion_max_rms_m);
+  track.centre.reset();
+  // The pole has one parameter fewer: it is kept unless the point explains the ranges clearly
+  // better (a pole's ranges are also a point's at the mid-height of two radars, exactly).
+  if (pole && (!point || pole->rms_m <= point->rms_m + kModelTie_m)) {
+    track.centre = Vec3(pole->centre.x(), pole->centre.y(), 0.0);
+    track.cov.setZero();
+    track.cov.topLeftCorner<2, 2>() = pole->cov;
+    track.vertical = true;
+  } else if (point) {
+    track.centre = point->centre;
+    track.cov = point->cov;
+    track.vertical = false;
   }
-  track.centre = fit->centre;
-  track.cov = fit->cov;
 }
 
 FusedPair PairFusion::place(const Track& track, const FusedPair& pair) const {
   FusedPair out = pair;
   out.p_world.reset();
   if (!track.centre) return out;
-  const Vec3 to = *track.centre - pair.a.p_world_radar;
+  Vec3 to = *track.centre - pair.a.p_world_radar;
+  if (track.vertical) to.z() = 0.0;  // a pole echoes at the radar's own height
   const double dist = to.norm();
   if (dist < 1e-6) return out;
   const Vec3 u = to / dist;

@@ -96,7 +96,9 @@ TEST_P(QualityFloors, HoldOnFixedSeeds) {
   EXPECT_GE(s.f1_worst, f.f1_worst);
   EXPECT_GE(s.object_recall_mean, f.object_recall_mean);
   EXPECT_GE(s.precision_mean, f.precision_mean);
-  if (f.side_mean > 0.0) EXPECT_GE(s.side_mean, f.side_mean);
+  if (f.side_mean > 0.0) {
+    EXPECT_GE(s.side_mean, f.side_mean);
+  }
   EXPECT_GE(s.position_error_median_m, 0.0);
   EXPECT_LE(s.position_error_median_m, f.position_error_max_m);
 }
@@ -104,16 +106,42 @@ TEST_P(QualityFloors, HoldOnFixedSeeds) {
 // Set a little below the figures of the current method on kSeeds (docs/quality.md).
 INSTANTIATE_TEST_SUITE_P(
     Geometries, QualityFloors,
-    // measured on kSeeds: side2d 0.789 [0.729] P 0.747 objects 1.000 side 1.000 pos 0.013;
-    // forward2d 0.777 [0.693] P 0.733 objects 0.748 side 0.999 pos 0.006; ring3d 0.542 [0.356]
-    // P 0.439 objects 0.917 pos 0.008 (0.281 [0.135] P 0.350 objects 0.694 before
-    // geometry.ring_elevation_sigma_deg); two_sensor3d 0.477 [0.409] P 0.334 objects 1.000 pos 0.012
+    // measured on kSeeds: side2d 0.824 [0.755] P 0.811 objects 1.000 side 1.000 pos 0.012;
+    // forward2d 0.887 [0.826] P 0.936 objects 0.748 side 0.999 pos 0.006; ring3d 0.542 [0.356]
+    // P 0.439 objects 0.917 pos 0.008; two_sensor3d 0.522 [0.455] P 0.379 objects 1.000 pos 0.017
+    // (before geometry.track_fusion: side2d 0.789 P 0.747, forward2d 0.777 P 0.733, two_sensor3d
+    // 0.477 P 0.334)
     ::testing::Values(
-        Floors{LayoutGeometry::Side, 0.76, 0.70, 0.99, 0.72, 0.99, 0.025},
-        Floors{LayoutGeometry::Forward, 0.75, 0.66, 0.70, 0.70, 0.98, 0.015},
+        Floors{LayoutGeometry::Side, 0.80, 0.73, 0.99, 0.79, 0.99, 0.025},
+        Floors{LayoutGeometry::Forward, 0.86, 0.80, 0.70, 0.90, 0.98, 0.015},
         Floors{LayoutGeometry::Ring, 0.51, 0.33, 0.9, 0.41, 0.0, 0.015},
-        Floors{LayoutGeometry::TwoSensor, 0.45, 0.38, 0.99, 0.30, 0.0, 0.025, {"geometry.free_space=false"}}),
+        Floors{LayoutGeometry::TwoSensor, 0.50, 0.43, 0.99, 0.36, 0.0, 0.025, {"geometry.free_space=false"}}),
     [](const auto& info) { return std::string(layout_geometry_name(info.param.geometry)); });
+
+// Track fusion (geometry.track_fusion) against the detections' own angles, same seeds: the
+// precision it gains per geometry (measured: side2d +0.064, forward2d +0.203, two_sensor3d +0.045).
+TEST(QualityScore, TrackFusionRaisesPrecision) {
+  struct Case {
+    LayoutGeometry geometry;
+    double gain;
+    std::vector<std::string> overrides;
+  };
+  for (const Case& c : {Case{LayoutGeometry::Side, 0.04, {}}, Case{LayoutGeometry::Forward, 0.15, {}},
+                        Case{LayoutGeometry::TwoSensor, 0.03, {"geometry.free_space=false"}}}) {
+    std::vector<LayoutScore> on, off;
+    std::vector<std::string> without = c.overrides;
+    without.push_back("geometry.track_fusion=false");
+    for (std::uint64_t seed : kSeeds) {
+      on.push_back(quality::score_layout(c.geometry, seed, std::string(OMNI_SOURCE_DIR) + "/config", c.overrides));
+      off.push_back(quality::score_layout(c.geometry, seed, std::string(OMNI_SOURCE_DIR) + "/config", without));
+      EXPECT_GT(on.back().report["counts"]["track_fused"].get<long>(), 0) << layout_geometry_name(c.geometry);
+      EXPECT_EQ(off.back().report["counts"]["track_fused"].get<long>(), 0);
+    }
+    const Summary a = quality::summarize(on), b = quality::summarize(off);
+    EXPECT_GE(a.precision_mean, b.precision_mean + c.gain) << layout_geometry_name(c.geometry);
+    EXPECT_GE(a.f1_mean, b.f1_mean) << layout_geometry_name(c.geometry);
+  }
+}
 
 TEST(QualityScore, SameSeedSameNumbers) {
   const LayoutScore a = quality::score_layout(LayoutGeometry::Side, 7, std::string(OMNI_SOURCE_DIR) + "/config");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "cone_projection/pair_fusion.hpp"
 #include "cone_projection/side2d.hpp"
 #include "cone_projection/track_fusion.hpp"
 
@@ -184,6 +185,84 @@ TEST(TrackFusion, TheTracksSideIsKept) {
     mirror.y() = -mirror.y();
     EXPECT_LT((*f.p_world - mirror).norm(), 2e-3);
   }
+}
+
+// Two radars 0.4 m apart in height on a body flying along +x at z = 1.3, both seeing a
+// reflector: a point at `p` (pole: false) or a vertical pole at p.xy of radius `radius_m`,
+// which each radar sees at its own height. One pair per 2 cm; `own` is a deliberately
+// offset intersection (the pair's own point), 3 cm off.
+struct PairSighting {
+  Detection a, b;
+  std::vector<WeightedPoint> own;
+};
+std::vector<PairSighting> pair_track(const Vec3& p, bool pole, double radius_m) {
+  std::vector<PairSighting> out;
+  for (double x = -1.0; x <= 1.0 + 1e-9; x += 0.02) {
+    PairSighting s;
+    for (int k = 0; k < 2; ++k) {
+      Detection& d = k == 0 ? s.a : s.b;
+      d.p_world_radar = Vec3(x, 0.0, k == 0 ? 1.5 : 1.1);
+      d.v_dir_world = Vec3::UnitX();
+      Vec3 to = p - d.p_world_radar;
+      if (pole) to.z() = 0.0;
+      d.range_m = to.norm() - radius_m;
+      d.track_id = 3 + k;
+    }
+    Vec3 facing = s.a.p_world_radar;
+    Vec3 to = p - facing;
+    if (pole) to.z() = 0.0;
+    facing += s.a.range_m * to.normalized();
+    s.own.push_back({facing + Vec3(0.0, 0.03, 0.0), 1.0});
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<FusedPair> fuse_pairs(const std::vector<PairSighting>& track) {
+  ProjectionOptions opt;
+  PairFusion fusion(opt);
+  std::vector<FusedPair> out;
+  for (const PairSighting& s : track) {
+    auto part = fusion.push(s.a, s.b, s.own);
+    out.insert(out.end(), part.begin(), part.end());
+  }
+  auto rest = fusion.end_track(0, 3);
+  out.insert(out.end(), rest.begin(), rest.end());
+  EXPECT_TRUE(fusion.flush().empty());
+  return out;
+}
+
+TEST(PairFusion, BothRadarsRangesPlaceAPointReflector) {
+  const Vec3 p(0.2, 1.0, 1.25);
+  const std::vector<PairSighting> track = pair_track(p, false, 0.0);
+  const std::vector<FusedPair> out = fuse_pairs(track);
+  ASSERT_EQ(out.size(), track.size());
+  for (const FusedPair& f : out) {
+    ASSERT_TRUE(f.p_world);
+    EXPECT_LT((*f.p_world - p).norm(), 1e-3);  // not the 3 cm offset own point
+  }
+}
+
+TEST(PairFusion, APoleEchoesAtEachRadarsOwnHeight) {
+  // A vertical pole: the ranges are a cylinder's, and each pair is placed on the pole's
+  // surface at radar a's height.
+  const Vec3 axis(0.1, 0.9, 0.0);
+  const std::vector<PairSighting> track = pair_track(axis, true, 0.03);
+  const std::vector<FusedPair> out = fuse_pairs(track);
+  ASSERT_EQ(out.size(), track.size());
+  for (const FusedPair& f : out) {
+    ASSERT_TRUE(f.p_world);
+    EXPECT_NEAR(f.p_world->z(), 1.5, 1e-9);
+    EXPECT_NEAR((f.p_world->head<2>() - axis.head<2>()).norm(), 0.03, 1e-3);
+  }
+}
+
+TEST(PairFusion, AFitFarFromThePairsOwnPointIsNotUsed) {
+  // Own intersections 0.5 m away from where the ranges put the reflector: a wrong association,
+  // so every pair keeps its own points.
+  std::vector<PairSighting> track = pair_track(Vec3(0.2, 1.0, 1.25), false, 0.0);
+  for (PairSighting& s : track) s.own.front().p_world += Vec3(0.0, 0.5, 0.0);
+  for (const FusedPair& f : fuse_pairs(track)) EXPECT_FALSE(f.p_world);
 }
 
 }  // namespace

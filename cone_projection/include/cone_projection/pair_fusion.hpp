@@ -2,9 +2,12 @@
 // two_sensor3d: the pairs of one track of each radar fused like planar tracks (track_fusion.hpp).
 // A static reflector seen by both radars while the body moves is one place in space; the
 // ranges of both tracks from both radars' positions trilaterate it, r = |c - x| - a, where one
-// radar's ranges alone leave a ring (its path is the ring's axis). Each pair is placed at radar
-// a's measured range on the bearing to c when the fit's covariance places it within the gate,
-// near the pair's own intersection (a wrong fit is not used); else the intersection stays.
+// radar's ranges alone leave a ring (its path is the ring's axis). A vertical pole echoes from
+// its point at each radar's own height, so its ranges are a cylinder's, r = |c_xy - x_xy| - a:
+// both models are fitted and the one with the smaller residual kept. Each pair is placed at
+// radar a's measured range on the bearing to c (horizontal for a pole) when the fit's
+// covariance places it within the gate, near the pair's own intersection (a wrong fit is not
+// used); else the intersection stays.
 
 #include <map>
 #include <optional>
@@ -52,6 +55,7 @@ class PairFusion {
     std::vector<Waiting> waiting;
     std::optional<Vec3> centre;
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    bool vertical = false;  // the fit is a vertical cylinder (a pole): centre.z unused
   };
   using Key = std::pair<long, long>;
   void refit(Track& track);

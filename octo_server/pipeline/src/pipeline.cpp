@@ -55,7 +55,8 @@ bool is_3d(GeometryMode mode) {
 
 }  // namespace
 
-MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map) : options_(options), map_(map) {
+MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
+    : options_(options), map_(map), pair_fusion_(options.geometry) {
   const AngleCompensation& table = options.doppler.angle_compensation;
   if (table.azimuth_deg.size() != table.factor.size() ||
       !std::is_sorted(table.azimuth_deg.begin(), table.azimuth_deg.end()))
@@ -99,6 +100,7 @@ void MappingPipeline::finish() {
     if (pending) stats_.two_sensor_unpaired += static_cast<long>(pending->detections.size());
     pending.reset();
   }
+  map_fused_pairs(pair_fusion_.flush());
 }
 
 double MappingPipeline::angle_factor(const Detection& d, const Vec3& p_world) const {
@@ -332,11 +334,25 @@ void MappingPipeline::map_two_sensor(std::size_t sensor, std::vector<Detection> 
   for (const SensorPairing& pair : pairs) {
     const Detection& da = a[pair.index_a];
     const Detection& db = b[pair.index_b];
-    const TwoSensorResult r = intersect_two_sensors(da, db, options_.geometry, doa_of(da), doa_of(db));
+    TwoSensorResult r = intersect_two_sensors(da, db, options_.geometry, doa_of(da), doa_of(db));
     if (r.points.empty()) ++stats_.two_sensor_rejected;
-    add_points(da, r.points, db.p_world_radar);
+    if (options_.geometry.track_fusion && !r.points.empty())
+      map_fused_pairs(pair_fusion_.push(da, db, std::move(r.points)));
+    else
+      add_points(da, r.points, db.p_world_radar);
   }
   theirs.reset();
+}
+
+void MappingPipeline::map_fused_pairs(const std::vector<FusedPair>& pairs) {
+  for (const FusedPair& f : pairs) {
+    if (f.p_world) {
+      ++stats_.track_fused;
+      add_points(f.a, {{*f.p_world, 1.0}}, f.b.p_world_radar);
+    } else {
+      add_points(f.a, f.own, f.b.p_world_radar);
+    }
+  }
 }
 
 void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) {
@@ -391,6 +407,8 @@ void MappingPipeline::map_line(std::size_t sensor, RangeLine line) {
   map_free_space(chain, line);
   if (options_.geometry.mode == GeometryMode::TwoSensor3d) {
     map_two_sensor(sensor, std::move(detections), line.stamp_s);
+    for (long id : chain.estimator.ended_tracks())
+      map_fused_pairs(pair_fusion_.end_track(static_cast<int>(sensor), id));
     return;
   }
   if (options_.geometry.mode == GeometryMode::Forward2d && options_.geometry.side_decision == SideDecision::Track) {

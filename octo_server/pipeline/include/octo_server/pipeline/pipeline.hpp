@@ -10,6 +10,7 @@
 
 #include "cone_projection/free_space.hpp"
 #include "cone_projection/options.hpp"
+#include "cone_projection/pair_fusion.hpp"
 #include "cone_projection/sample_split.hpp"
 #include "cone_projection/side2d.hpp"
 #include "cone_projection/track_fusion.hpp"
@@ -45,8 +46,8 @@ struct PipelineStats {
   long rejected_doa = 0;        // forward2d: Doppler angle and DOA bearing disagree (geometry.doa_tolerance_deg)
   long rejected_uncertain = 0;  // cross-range error too large (geometry.max_cross_range_sigma_m)
   long spread_uncertain = 0;    // forward2d: ... spread over their arc instead (geometry.spread_max_arc_m)
-  long track_fused = 0;         // side2d / forward2d: placed by their track's reflector fit (geometry.track_fusion)
-  long voxel_updates = 0;       // hit updates
+  long track_fused = 0;    // placed by their track's (two_sensor3d: track pair's) reflector fit (geometry.track_fusion)
+  long voxel_updates = 0;  // hit updates
   long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides of the projected detections
   long side_tracks_decided = 0;     // forward2d, side_decision track: tracks whose DOA decided their side
   long side_tracks_undecided = 0;   // ... tracks that ended undecided (their detections split or skipped)
@@ -128,6 +129,8 @@ class MappingPipeline {
   // forward2d: one detection on its own angle (no track fusion), after the side and DOA checks.
   void map_forward_own(const Detection& detection, int side);
   void map_two_sensor(std::size_t sensor, std::vector<Detection> detections, double stamp_s);
+  // two_sensor3d pairs a PairFusion released: at the fit's point, or at their own intersections.
+  void map_fused_pairs(const std::vector<FusedPair>& pairs);
   // Hits at points seen by d's radar (and, for two_sensor3d, also from also_seen_from).
   void add_points(const Detection& d, const std::vector<WeightedPoint>& points,
                   const std::optional<Vec3>& also_seen_from = std::nullopt);
@@ -142,6 +145,8 @@ class MappingPipeline {
   RadarMap& map_;
   std::vector<SensorChain> chains_;
   std::array<std::optional<PendingBatch>, 2> pending_;
+  // two_sensor3d, geometry.track_fusion: the live pairs of tracks.
+  PairFusion pair_fusion_{ProjectionOptions{}};
   PipelineStats stats_;
   PipelineObserver* observer_ = nullptr;
 };
