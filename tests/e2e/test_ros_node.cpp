@@ -223,10 +223,6 @@ class RosNodeTest : public ::testing::Test {
   std::vector<std::unique_ptr<test::ChildProcess>> tools_;
 };
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
 std::set<Key3> cloud_keys(const octomap::OcTree& t, const nlohmann::json& cloud) {
   std::set<Key3> keys;
   for (const auto& p : cloud) keys.insert(key_of(t, p[0].get<double>(), p[1].get<double>(), p[2].get<double>()));
@@ -328,7 +324,7 @@ TEST_F(RosNodeTest, PlayedBagMatchesOfflineMapAndServicesWork) {
     return n;
   };
   ASSERT_GT(count_in(cap["grid_occupied"], true), 0);
-  const double t_clear = now_s();
+  const double t_clear = test::wall_now_s();
   ASSERT_EQ(run({"/usr/bin/python3", kProbe, "clear_bbx", std::to_string(x_lo - 1.0), "-20", "-5",
                  std::to_string(x_mid), "20", "5"},
                 dir_ + "/clear.log"),
@@ -341,7 +337,7 @@ TEST_F(RosNodeTest, PlayedBagMatchesOfflineMapAndServicesWork) {
   EXPECT_TRUE(node_->wait_for_log("(~clear_bbx: [1-9][0-9]* voxels cleared)", kLong_s)) << node_->log();
 
   // rosservice call /octo_server/reset (the real tool): the map is empty.
-  const double t_reset = now_s();
+  const double t_reset = test::wall_now_s();
   ASSERT_EQ(run({"/usr/bin/rosservice", "call", "/octo_server/reset"}, dir_ + "/reset.log"), 0)
       << read_text(dir_ + "/reset.log");
   const nlohmann::json reset = capture("reset", t_reset);
@@ -422,7 +418,7 @@ TEST_F(RosNodeTest, TfGapAndRestartedPlayKeepTheMapAndMappingContinues) {
 
   // The rest of the drive without odometry or tf: every sweep waits ros.tf_timeout_s, is dropped
   // and counted; the reason is logged once; the map keeps what it had.
-  const double t_gap = now_s();
+  const double t_gap = test::wall_now_s();
   ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-s", "11", "--topics", "/omniradar_node/radar_raw"}, false));
   const nlohmann::json gap = capture("gap", t_gap);
   ASSERT_FALSE(gap.is_null());
@@ -435,7 +431,7 @@ TEST_F(RosNodeTest, TfGapAndRestartedPlayKeepTheMapAndMappingContinues) {
 
   // rosbag play restarted from the beginning: tf and radar stamps jump back; the tf buffer is
   // cleared and the whole drive is mapped again on top of the map.
-  const double t_again = now_s();
+  const double t_again = test::wall_now_s();
   ASSERT_NO_FATAL_FAILURE(play_bag("2"));
   const nlohmann::json again = capture("again", t_again);
   ASSERT_FALSE(again.is_null());
@@ -485,7 +481,7 @@ TEST_F(RosNodeTest, NodeRegistersAgainWithANewMasterAndKeepsMapping) {
       << node_->log();
 
   // Topics arrive again (the probe subscribes through the new master), and the drive's rest maps.
-  const double t_back = now_s();
+  const double t_back = test::wall_now_s();
   ASSERT_NO_FATAL_FAILURE(play_bag("2", {"-s", "10"}));
   const nlohmann::json again = capture("again", t_back);
   ASSERT_FALSE(again.is_null());

@@ -31,22 +31,6 @@ namespace {
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-std::uint16_t free_udp_port() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
 std::vector<RadarEcho> radar_messages(const std::string& path) {
   BagOptions o;
   BagReader reader(path, o);
@@ -62,24 +46,35 @@ bool same(const RadarEcho& a, const RadarEcho& b) {
          a.t_sweep_s == b.t_sweep_s && a.packed_echo == b.packed_echo;
 }
 
-TEST(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
+// Each test: a fresh folder named for it, and a rosmaster of its own on a free port (its own
+// ROS_MASTER_URI and ROS_HOME).
+class RosUsbDriver : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::path(OMNI_BINARY_DIR) / "test_data" /
+          (std::string("RosUsbDriver.") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::uint16_t port = test::free_tcp_port();
+    ASSERT_NE(port, 0);
+    test::use_ros_master(port, dir.string());
+    std::string why;
+    master = test::start_rosmaster(port, (dir / "master.log").string(), why);
+    ASSERT_TRUE(master) << why;
+  }
+  fs::path dir;
+  std::unique_ptr<test::ChildProcess> master;
+};
+
+TEST_F(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
   test::UmockdevKit kit{test::KitModel{}};
-  const fs::path dir = fs::path(OMNI_BINARY_DIR) / "test_data" / "RosUsbDriver.RosbagRecord";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::uint16_t port = test::free_tcp_port();
-  ASSERT_NE(port, 0);
-  test::use_ros_master(port, dir.string());
-  std::string why;
-  std::unique_ptr<test::ChildProcess> master = test::start_rosmaster(port, (dir / "master.log").string(), why);
-  ASSERT_TRUE(master) << why;
 
   // rosbag record first: it subscribes before the driver advertises, so it gets every message.
   const std::string ros_bag = (dir / "ros.bag").string();
   auto record = std::make_unique<test::ChildProcess>(
       std::vector<std::string>{"/usr/bin/rosbag", "record", "-O", ros_bag, "/omniradar_node/radar_raw"},
       (dir / "record.log").string());
-  const std::uint16_t pose_port = free_udp_port();
+  const std::uint16_t pose_port = test::free_udp_port();
   const std::vector<std::string> args = {std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server",
                                          "--config",
                                          "config/default.yaml",
@@ -108,7 +103,7 @@ TEST(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
   to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   // Poses along x at 0.2 m/s (the kit measures none); it streams for 2 s once rosbag record has
   // connected to the driver's topic.
-  const double t0 = now_s() - 1.0;
+  const double t0 = test::wall_now_s() - 1.0;
   double sent_until = t0;
   const auto deadline = std::chrono::steady_clock::now() + 300s;  // a hang guard, never a speed limit
   std::optional<std::chrono::steady_clock::time_point> connected_at;
@@ -116,7 +111,7 @@ TEST(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
     ASSERT_LT(std::chrono::steady_clock::now(), deadline) << server->log() << record->log();
     ASSERT_EQ(server->wait(0.0), -1) << "octo_server ended: " << server->log();
     std::string lines;
-    for (; sent_until < now_s() + 0.5; sent_until += 0.01) {
+    for (; sent_until < test::wall_now_s() + 0.5; sent_until += 0.01) {
       char line[96];
       std::snprintf(line, sizeof line, "%.6f odom %.6f 0 0 0 0 0 1\n", sent_until, 0.2 * (sent_until - t0));
       lines += line;
@@ -177,17 +172,8 @@ TEST(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
 // `--poses ros`: the kit's sweeps take their poses from tf. A rospy publisher drives the robot along x
 // on /odom stamped with the host clock (as a robot's driver on the same machine); octo_server maps
 // the emulated kit with them, and the report names the source and counts sweeps mapped.
-TEST(RosUsbDriver, KitPosesComeFromTf) {
+TEST_F(RosUsbDriver, KitPosesComeFromTf) {
   test::UmockdevKit kit{test::KitModel{}};
-  const fs::path dir = fs::path(OMNI_BINARY_DIR) / "test_data" / "RosUsbDriver.KitPosesComeFromTf";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::uint16_t port = test::free_tcp_port();
-  ASSERT_NE(port, 0);
-  test::use_ros_master(port, dir.string());
-  std::string why;
-  std::unique_ptr<test::ChildProcess> master = test::start_rosmaster(port, (dir / "master.log").string(), why);
-  ASSERT_TRUE(master) << why;
   auto drive = std::make_unique<test::ChildProcess>(
       std::vector<std::string>{"/usr/bin/python3", std::string(OMNI_SOURCE_DIR) + "/tests/support/ros_probe.py",
                                "drive", "--speed", "0.2"},

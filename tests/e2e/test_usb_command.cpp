@@ -20,6 +20,7 @@
 #include <sstream>
 #include <thread>
 
+#include "support/free_ports.hpp"
 #include "support/usb_kit/umockdev_kit.hpp"
 
 extern char** environ;
@@ -29,23 +30,6 @@ namespace {
 
 using namespace std::chrono_literals;
 namespace fs = std::filesystem;
-
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-// A UDP port nobody uses right now (bound and released).
-std::uint16_t free_udp_port() {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  close(fd);
-  return ntohs(a.sin_port);
-}
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p);
@@ -59,7 +43,7 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
   const fs::path dir = fs::temp_directory_path() / ("omni_usb_command_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path log = dir / "octo_server.log";
-  const std::uint16_t port = free_udp_port();
+  const std::uint16_t port = test::free_udp_port();
   const std::string poses = "udp:127.0.0.1:" + std::to_string(port);
   std::vector<std::string> args = {std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server",
                                    "--config",
@@ -103,7 +87,7 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
   to.sin_port = htons(port);
   to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   // The robot drives along x at 0.2 m/s; odometry lines every 10 ms, sent a little ahead.
-  const double t0 = now_s() - 1.0;
+  const double t0 = test::wall_now_s() - 1.0;
   double sent_until = t0;
   const auto deadline = std::chrono::steady_clock::now() + 60s;  // a hang guard
   std::optional<std::chrono::steady_clock::time_point> streaming_since;
@@ -112,7 +96,7 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
   while (waitpid(pid, &status, WNOHANG) == 0) {
     ASSERT_LT(std::chrono::steady_clock::now(), deadline) << read_file(log);
     std::string lines;
-    for (; sent_until < now_s() + 0.5; sent_until += 0.01) {
+    for (; sent_until < test::wall_now_s() + 0.5; sent_until += 0.01) {
       char line[96];
       std::snprintf(line, sizeof line, "%.6f odom %.6f 0 0 0 0 0 1\n", sent_until, 0.2 * (sent_until - t0));
       lines += line;

@@ -16,6 +16,7 @@
 #include "octo_server/config/loader.hpp"
 #include "octo_server/run/source_factory.hpp"
 #include "radar_io/link/posed_source.hpp"
+#include "support/free_ports.hpp"
 #include "support/usb_kit/umockdev_kit.hpp"
 
 namespace omni {
@@ -23,10 +24,6 @@ namespace {
 
 using test::KitModel;
 using test::UmockdevKit;
-
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 void send_udp(std::uint16_t port, const std::string& text) {
   const int fd = socket(AF_INET, SOCK_DGRAM, 0);
@@ -106,7 +103,7 @@ TEST(UsbServer, GivesTheKitsSweepsTheirPosesFromThePoseInput) {
   EXPECT_NE(log.front().find("RIC read-back 06FE0069607AC0000000002C0000000001DC64"), std::string::npos);
 
   // The robot drives along x at 0.1 m/s; its odometry covers the next 40 s.
-  const double t0 = now_s() - 1.0;
+  const double t0 = test::wall_now_s() - 1.0;
   for (int block = 0; block < 16; ++block) {
     std::string lines;
     for (int i = 0; i < 50; ++i) {

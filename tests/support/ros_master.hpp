@@ -15,22 +15,10 @@
 #include <memory>
 #include <string>
 
+#include "support/free_ports.hpp"
 #include "support/process_helper.hpp"
 
 namespace omni::test {
-
-// A TCP port of 127.0.0.1 nobody listens on right now (bound and released); 0 on failure.
-inline std::uint16_t free_tcp_port() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof a;
-  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
-                  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0;
-  ::close(fd);
-  return ok ? ntohs(a.sin_port) : 0;
-}
 
 // Whether something accepts connections on 127.0.0.1:port.
 inline bool tcp_port_open(std::uint16_t port) {
