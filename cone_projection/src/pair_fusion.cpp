@@ -13,6 +13,8 @@ namespace {
 constexpr double kOwnAgreementGaps = 3.0;
 // RMS range residuals closer than this (m) do not tell a point from a pole.
 constexpr double kModelTie_m = 5e-4;
+// The fit uses the newest this many sightings (two per pair), as TrackFusion does.
+constexpr std::size_t kMaxSightings = 2048;
 
 }  // namespace
 
@@ -73,7 +75,7 @@ FusedPair PairFusion::place(const Track& track, const FusedPair& pair) const {
 std::vector<FusedPair> PairFusion::release(Track& track, bool all) {
   std::vector<FusedPair> out;
   std::vector<Waiting> still;
-  const std::size_t n = track.range_m.size() / 2;
+  const std::size_t n = track.pushed;
   for (Waiting& w : track.waiting) {
     FusedPair f = place(track, w.pair);
     const bool sharp = f.p_world && f.cross_range_sigma_m <= options_.track_fusion_release_sigma_m;
@@ -91,7 +93,12 @@ std::vector<FusedPair> PairFusion::release(Track& track, bool all) {
 
 std::vector<FusedPair> PairFusion::push(const Detection& a, const Detection& b, std::vector<WeightedPoint> own) {
   Track& track = tracks_[Key(a.track_id, b.track_id)];
-  const std::size_t index = track.range_m.size() / 2;
+  const std::size_t index = track.pushed++;
+  if (track.radar.size() + 2 > kMaxSightings) {
+    const auto drop = static_cast<std::ptrdiff_t>(kMaxSightings / 4);
+    track.radar.erase(track.radar.begin(), track.radar.begin() + drop);
+    track.range_m.erase(track.range_m.begin(), track.range_m.begin() + drop);
+  }
   track.radar.push_back(a.p_world_radar);
   track.range_m.push_back(a.range_m);
   track.radar.push_back(b.p_world_radar);

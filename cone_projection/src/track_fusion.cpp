@@ -7,6 +7,19 @@
 #include "round_reflector_fit.hpp"
 
 namespace omni {
+namespace {
+
+// The fit uses the newest this many sightings of a track: bounded time and memory on a track
+// that lasts minutes (a wall passed slowly, a robot creeping); a reflector's place is long
+// settled by then. The oldest quarter goes when the bound is reached.
+constexpr std::size_t kMaxSightings = 1024;
+
+template <class T>
+void drop_oldest(std::vector<T>& v, std::size_t n) {
+  v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(n, v.size())));
+}
+
+}  // namespace
 
 std::optional<Vec3> own_planar_point(const Detection& d, int side) {
   const Vec3 vh(d.v_dir_world.x(), d.v_dir_world.y(), 0.0);
@@ -83,7 +96,7 @@ FusedDetection TrackFusion::place(const Track& track, const Detection& d) const 
 std::vector<FusedDetection> TrackFusion::release(Track& track, bool all) {
   std::vector<FusedDetection> out;
   std::vector<Waiting> still;
-  const std::size_t n = track.range_m.size();
+  const std::size_t n = track.pushed;
   for (const Waiting& w : track.waiting) {
     FusedDetection f = place(track, w.detection);
     const bool sharp = f.p_world && f.cross_range_sigma_m <= options_.track_fusion_release_sigma_m;
@@ -106,7 +119,7 @@ std::vector<FusedDetection> TrackFusion::push(const Detection& d, int side) {
     track = Track{};
     track.side = side;
   }
-  track.waiting.push_back({d, track.range_m.size()});
+  track.waiting.push_back({d, track.pushed++});
   track.radar_xy.push_back(d.p_world_radar.head<2>());
   track.range_m.push_back(d.range_m);
   if (const std::optional<Vec3> p = own_planar_point(d, side)) {
@@ -114,7 +127,14 @@ std::vector<FusedDetection> TrackFusion::push(const Detection& d, int side) {
     track.own_xy.push_back(p->head<2>());
     track.own_w.push_back(std::isfinite(s) ? 1.0 / (s * s) : 0.0);
   }
-  if (static_cast<int>(track.range_m.size()) < options_.track_fusion_min_detections) return {};
+  if (track.radar_xy.size() > kMaxSightings) {
+    const std::size_t drop = kMaxSightings / 4;
+    drop_oldest(track.radar_xy, drop);
+    drop_oldest(track.range_m, drop);
+    drop_oldest(track.own_xy, drop);
+    drop_oldest(track.own_w, drop);
+  }
+  if (track.pushed < static_cast<std::size_t>(options_.track_fusion_min_detections)) return {};
   refit(track);
   return release(track, false);
 }

@@ -151,6 +151,36 @@ TEST(TrackFusion, ADetectionWaitsAtMostMaxWaitDetections) {
   EXPECT_EQ(released, t.size());
 }
 
+TEST(TrackFusion, ALongTrackFitsItsNewestSightings) {
+  // 2500 detections of one reflector (a track longer than the fit keeps): every one is still
+  // released and placed on the reflector, with bounded work per detection.
+  const Vec2 centre(0.0, 1.0);
+  const std::vector<Detection> t = can_track(centre, 0.03, -25.0, 25.0, 0.01);
+  ASSERT_GT(t.size(), 2400u);
+  ProjectionOptions opt;
+  opt.max_cross_range_sigma_m = 0.0;
+  TrackFusion fusion(opt);
+  std::size_t released = 0, near = 0;
+  auto count = [&](const std::vector<FusedDetection>& part) {
+    for (const FusedDetection& f : part) {
+      ++released;
+      if (f.p_world && (*f.p_world - facing_point(f.detection, centre, 0.03)).norm() < 1e-3) ++near;
+    }
+  };
+  for (const Detection& d : t) count(fusion.push(d, 1));
+  count(fusion.end_track(7));
+  EXPECT_EQ(released, t.size());
+  // Far along the path the reflector lies outside the 80 deg field of view, where nothing is
+  // placed; inside it every detection is on the reflector.
+  std::size_t in_fov = 0;
+  for (const Detection& d : t) {
+    const Vec2 to = centre - d.p_world_radar.head<2>();
+    if (std::atan2(std::abs(to.x()), to.y()) <= opt.fov_azimuth_deg * kDeg) ++in_fov;
+  }
+  EXPECT_GT(in_fov, 500u);
+  EXPECT_GE(near, in_fov - 5);
+}
+
 TEST(TrackFusion, YoungTracksWaitAndEndedTracksRelease) {
   const std::vector<Detection> t = can_track(Vec2(0.0, 1.0), 0.03, -0.5, 0.5, 0.01);
   ProjectionOptions opt;

@@ -55,7 +55,8 @@ class PairFusion {
     std::vector<Waiting> waiting;
     std::optional<Vec3> centre;
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    bool vertical = false;  // the fit is a vertical cylinder (a pole): centre.z unused
+    std::size_t pushed = 0;  // pairs so far (the sightings keep the newest)
+    bool vertical = false;   // the fit is a vertical cylinder (a pole): centre.z unused
   };
   using Key = std::pair<long, long>;
   void refit(Track& track);

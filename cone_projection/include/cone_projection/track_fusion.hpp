@@ -74,6 +74,7 @@ class TrackFusion {
     std::vector<double> own_w;  // their inverse cross-range variances
     std::vector<Waiting> waiting;
     std::optional<TrackPointFit> fit;
+    std::size_t pushed = 0;  // detections of the track so far (the sightings keep the newest)
   };
   void refit(Track& track);
   FusedDetection place(const Track& track, const Detection& detection) const;
