@@ -96,11 +96,6 @@ TEST_F(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
   auto server = std::make_unique<test::ChildProcess>(args, (dir / "octo_server.log").string());
   ASSERT_GT(server->pid(), 0);
 
-  const int sock = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(pose_port);
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   // Poses along x at 0.2 m/s (the kit measures none); it streams for 2 s once rosbag record has
   // connected to the driver's topic.
   const double t0 = test::wall_now_s() - 1.0;
@@ -110,20 +105,14 @@ TEST_F(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
   while (!connected_at || std::chrono::steady_clock::now() - *connected_at < 2s) {
     ASSERT_LT(std::chrono::steady_clock::now(), deadline) << server->log() << record->log();
     ASSERT_EQ(server->wait(0.0), -1) << "octo_server ended: " << server->log();
-    std::string lines;
-    for (; sent_until < test::wall_now_s() + 0.5; sent_until += 0.01) {
-      char line[96];
-      std::snprintf(line, sizeof line, "%.6f odom %.6f 0 0 0 0 0 1\n", sent_until, 0.2 * (sent_until - t0));
-      lines += line;
-    }
-    ::sendto(sock, lines.data(), lines.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+    const std::string lines = test::odom_lines_along_x(sent_until, test::wall_now_s() + 0.5, t0, 0.2);
+    if (!lines.empty()) test::send_udp_loopback(pose_port, lines);
     // rosbag record writes ros.bag.active from its first message on.
     std::error_code ec;
     if (!connected_at && fs::file_size(ros_bag + ".active", ec) > 20000 && !ec)
       connected_at = std::chrono::steady_clock::now();
     std::this_thread::sleep_for(20ms);
   }
-  ::close(sock);
   server->signal(SIGTERM);
   ASSERT_EQ(server->wait(300), 0) << server->log();
   EXPECT_NE(server->log().find("ros: /octo_server publishing /omniradar_node/radar_raw (omniradar/RadarEcho)"),

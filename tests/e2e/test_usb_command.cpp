@@ -81,11 +81,6 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
     }
   } reaper{pid};
 
-  const int sock = socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(port);
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   // The robot drives along x at 0.2 m/s; odometry lines every 10 ms, sent a little ahead.
   const double t0 = test::wall_now_s() - 1.0;
   double sent_until = t0;
@@ -95,13 +90,8 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
   int status = 0;
   while (waitpid(pid, &status, WNOHANG) == 0) {
     ASSERT_LT(std::chrono::steady_clock::now(), deadline) << read_file(log);
-    std::string lines;
-    for (; sent_until < test::wall_now_s() + 0.5; sent_until += 0.01) {
-      char line[96];
-      std::snprintf(line, sizeof line, "%.6f odom %.6f 0 0 0 0 0 1\n", sent_until, 0.2 * (sent_until - t0));
-      lines += line;
-    }
-    if (!lines.empty()) sendto(sock, lines.data(), lines.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+    const std::string lines = test::odom_lines_along_x(sent_until, test::wall_now_s() + 0.5, t0, 0.2);
+    if (!lines.empty()) test::send_udp_loopback(port, lines);
     if (!streaming_since && read_file(log).find("RIC read-back") != std::string::npos)
       streaming_since = std::chrono::steady_clock::now();
     if (streaming_since && !terminated && std::chrono::steady_clock::now() - *streaming_since > 1500ms) {
@@ -111,7 +101,6 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
     std::this_thread::sleep_for(20ms);
   }
   reaper.reaped = true;
-  close(sock);
   const std::string text = read_file(log);
   ASSERT_TRUE(WIFEXITED(status)) << text;
   EXPECT_EQ(WEXITSTATUS(status), 0) << text;

@@ -26,15 +26,7 @@ using test::KitModel;
 using test::UmockdevKit;
 
 void send_udp(std::uint16_t port, const std::string& text) {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  ASSERT_GE(fd, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(port);
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(sendto(fd, text.data(), text.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to),
-            static_cast<ssize_t>(text.size()));
-  close(fd);
+  ASSERT_EQ(test::send_udp_loopback(port, text), static_cast<long>(text.size()));
 }
 
 class UsbConfig : public ::testing::Test {

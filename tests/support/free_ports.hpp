@@ -1,5 +1,5 @@
 #pragma once
-// Free loopback ports and the wall clock, for tests that start servers and stamp messages.
+// Free loopback ports, UDP pose lines and the wall clock, for tests that start servers and feed them.
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -8,6 +8,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
+#include <string>
 
 namespace omni::test {
 
@@ -39,6 +41,31 @@ inline std::uint16_t free_udp_port() {
 // Seconds since the epoch on the system clock (the host's wall time, as a robot driver stamps).
 inline double wall_now_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// Sends `text` as one UDP datagram to 127.0.0.1:port; the bytes sent, -1 on failure.
+inline long send_udp_loopback(std::uint16_t port, const std::string& text) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return -1;
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(port);
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const long sent = ::sendto(fd, text.data(), text.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+  ::close(fd);
+  return sent;
+}
+
+// Pose lines (docs/command-line.md, pose input) of a robot driving along x at speed_mps since
+// t0_s: one per 10 ms from next_s up to until_s; next_s advances past the last line.
+inline std::string odom_lines_along_x(double& next_s, double until_s, double t0_s, double speed_mps) {
+  std::string lines;
+  for (; next_s < until_s; next_s += 0.01) {
+    char line[96];
+    std::snprintf(line, sizeof line, "%.6f odom %.6f 0 0 0 0 0 1\n", next_s, speed_mps * (next_s - t0_s));
+    lines += line;
+  }
+  return lines;
 }
 
 }  // namespace omni::test
