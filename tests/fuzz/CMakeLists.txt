@@ -10,6 +10,9 @@
 add_custom_target(fuzz_harnesses)
 set(RADAR_FUZZ_RUNS_SCALE 1 CACHE STRING "Multiplier of every harness's CTest execution count")
 set(RADAR_FUZZ_MAX_S 90 CACHE STRING "Upper bound of each harness's CTest run in seconds")
+# CTest runs are reproducible: one seed, the same inputs every time (a CI verdict does not hang on
+# the draw); campaigns (scripts/fuzz) draw a new seed each run.
+set(RADAR_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the CTest runs")
 
 # radar_add_fuzzer(NAME RUNS N LIBS libs...): fuzz_NAME from NAME/fuzz_NAME.cpp, run N times in CTest.
 function(radar_add_fuzzer name)
@@ -23,7 +26,7 @@ function(radar_add_fuzzer name)
   add_test(NAME fuzz_${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_harness.sh $<TARGET_FILE:fuzz_${name}>
                    ${CMAKE_CURRENT_SOURCE_DIR}/${name} ${CMAKE_CURRENT_BINARY_DIR}/work/${name} -runs=${runs}
-                   -max_total_time=${RADAR_FUZZ_MAX_S})
+                   -max_total_time=${RADAR_FUZZ_MAX_S} -seed=${RADAR_FUZZ_SEED})
   set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 900)
 endfunction()
 

@@ -58,7 +58,13 @@ std::string ot_problem(const std::string& bytes, std::string& tree_id) {
   }
   if (!data || tree_id.empty()) return "not a readable OctoMap .ot file (its header lacks \"id\" or \"data\")";
   if (tree_id != "OcTree" || size == 0) return "";  // read as octomap does: another type, or no nodes
-  std::size_t pos = static_cast<std::size_t>(s.tellg());
+  // octomap reads the nodes even from a stream its header skip left at the end of the file, and
+  // then recurses on child flags it never read (fuzz_ot's second find): the "data" line must end
+  // before the file does.
+  const std::streampos data_at = s.good() ? s.tellg() : std::streampos(-1);
+  if (data_at < 0 || static_cast<std::size_t>(data_at) >= bytes.size())
+    return "the file ends in its \"data\" line: it holds no node data";
+  std::size_t pos = static_cast<std::size_t>(data_at);
   std::vector<unsigned> depths{0};  // nodes still to read, by depth
   std::size_t nodes = 0;
   while (!depths.empty()) {

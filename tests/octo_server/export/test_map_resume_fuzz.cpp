@@ -1,5 +1,6 @@
 // What fuzz_ot (tests/fuzz/ot) found in `--resume PREFIX.ot`, kept as unit tests: a node stream
-// octomap would recurse through without end is refused with its reason before octomap reads it.
+// octomap would recurse through without end (too deep, or not there at all) is refused with its
+// reason before octomap reads it.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -26,6 +27,17 @@ TEST(MapResumeFuzzRegressions, ANodeStreamDeeperThanTheTreeIsRefusedNotRecursedT
   } catch (const MapLoadError& e) {
     EXPECT_NE(std::string(e.what()).find("node 43 has children below the tree's 16 levels"), std::string::npos)
         << e.what();
+  }
+}
+
+TEST(MapResumeFuzzRegressions, AFileEndingInItsDataLineIsRefused) {
+  // The "data" line runs to the end of the file (no newline after it): octomap's header skip
+  // leaves the stream at its end, and readNodesRecurs recursed on child flags it never read.
+  try {
+    (void)load_map_ot(kCorpus + "regression_no_node_data.ot", coarse());
+    ADD_FAILURE() << "no error";
+  } catch (const MapLoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("ends in its \"data\" line"), std::string::npos) << e.what();
   }
 }
 
