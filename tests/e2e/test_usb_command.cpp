@@ -53,13 +53,9 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
                                    "--poses",
                                    poses,
                                    "--out",
-                                   (dir / "usb").string(),
-                                   "--set",
-                                   "radar.t_sweep_s=0.001",
-                                   "--set",
-                                   "radar.usb.n_sweeps=2",
-                                   "--set",
-                                   "radar.usb.reset_hold_s=0.01"};
+                                   (dir / "usb").string()};
+  const std::vector<std::string> quick = test::quick_kit_settings();
+  args.insert(args.end(), quick.begin(), quick.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

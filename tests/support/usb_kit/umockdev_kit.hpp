@@ -84,4 +84,10 @@ class UmockdevKit {
   std::vector<unsigned long> unknown_;
 };
 
+// octo_server arguments that make the emulated kit quick: 1 ms sweeps, 2 per message, a short
+// reset hold (append them to a `--source usb:...` command line).
+inline std::vector<std::string> quick_kit_settings() {
+  return {"--set", "radar.t_sweep_s=0.001", "--set", "radar.usb.n_sweeps=2", "--set", "radar.usb.reset_hold_s=0.01"};
+}
+
 }  // namespace omni::test
