@@ -11,6 +11,21 @@
 
 namespace omni::detail {
 
+// A direction of arrival seen from sighting x (planar fits only): the unit bearing b and its
+// standard error (rad). The fit then also minimises the bearings' angular residuals, which fix
+// the cross-range place of a reflector whose ranges cannot (one near the line of travel, where
+// the range curve tells the reflector's distance from the path only to second order).
+struct BearingSighting {
+  Eigen::Vector2d x = Eigen::Vector2d::Zero();
+  Eigen::Vector2d b = Eigen::Vector2d::UnitX();
+  double sigma_rad = 0.0;
+};
+
+// The range error the bearings' residuals are weighed against (m): about the sub-bin peak's.
+constexpr double kBearingFitRangeSigma_m = 1e-3;
+// The largest mean squared bearing residual, in units of the bearings' own errors.
+constexpr double kMaxBearingChi2 = 4.0;
+
 template <int D>
 struct RoundFit {
   Eigen::Matrix<double, D, 1> centre;
@@ -18,6 +33,7 @@ struct RoundFit {
   Eigen::Matrix<double, D, D> cov;  // of the centre (m^2), scaled by the residual RMS
   double rms_m = 0.0;
   int n = 0;
+  double cost = 0.0;  // the minimised sum of squared (weighted) residuals
 };
 
 // nullopt when the sightings are fewer than D + 2, the fit does not converge or needs a radius
@@ -26,15 +42,20 @@ struct RoundFit {
 template <int D>
 std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<double, D, 1>>& x,
                                                const std::vector<double>& r, const Eigen::Matrix<double, D, 1>& initial,
-                                               double max_radius_m, double max_rms_m) {
+                                               double max_radius_m, double max_rms_m,
+                                               const std::vector<BearingSighting>& bearings = {}) {
+  static_assert(D == 2 || D == 3, "planar or spatial fits");
   using VecD = Eigen::Matrix<double, D, 1>;
   constexpr int kMaxIterations = 40;
   constexpr double kStepTolerance_m = 1e-7;
+  constexpr double kRelativeCostTolerance = 1e-7;
   // The residual RMS the covariance is scaled by never falls below this (m): a handful of
   // sightings can fit by chance better than the ranges are known.
   constexpr double kMinRangeSigma_m = 5e-4;
   const std::size_t n = x.size();
   if (n < static_cast<std::size_t>(D + 2) || r.size() != n) return std::nullopt;
+  // Bearings enter planar fits only; each is one more residual row, in units of the range error.
+  const std::size_t m = D == 2 ? bearings.size() : 0;
 
   struct Solution {
     Eigen::Matrix<double, D + 1, 1> theta;
@@ -44,8 +65,8 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
   };
   auto solve = [&](bool fit_radius) {
     const int p = fit_radius ? D + 1 : D;
-    Eigen::MatrixXd J(static_cast<Eigen::Index>(n), p);
-    Eigen::VectorXd e(static_cast<Eigen::Index>(n));
+    Eigen::MatrixXd J(static_cast<Eigen::Index>(n + m), p);
+    Eigen::VectorXd e(static_cast<Eigen::Index>(n + m));
     auto evaluate = [&](const Eigen::Matrix<double, D + 1, 1>& t, bool jacobian) {
       double cost = 0.0;
       for (std::size_t k = 0; k < n; ++k) {
@@ -58,6 +79,26 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
           J.row(i).template head<D>() = (d / len).transpose();
           if (fit_radius) J(i, D) = -1.0;
           e(i) = res;
+        }
+      }
+      if constexpr (D == 2) {
+        for (std::size_t k = 0; k < m; ++k) {
+          const BearingSighting& o = bearings[k];
+          const Eigen::Vector2d d = t.template head<2>() - o.x;
+          const double len = std::max(d.norm(), 1e-9);
+          // sin of the angle from the bearing to the centre, over the bearing's error, times the
+          // range error: the row is commensurate with the range rows.
+          const double scale = kBearingFitRangeSigma_m / std::max(o.sigma_rad, 1e-6);
+          const double s = (o.b.x() * d.y() - o.b.y() * d.x()) / len;
+          const double res = scale * s;
+          cost += res * res;
+          if (jacobian) {
+            const Eigen::Index i = static_cast<Eigen::Index>(n + k);
+            const Eigen::Vector2d b_perp(-o.b.y(), o.b.x());
+            J.row(i).template head<2>() = (scale * (b_perp / len - s * d / (len * len))).transpose();
+            if (fit_radius) J(i, 2) = 0.0;
+            e(i) = res;
+          }
         }
       }
       return cost;
@@ -78,10 +119,13 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
       next.head(p) += step;
       const double next_cost = evaluate(next, false);
       if (next_cost < cost) {
+        const double cost_before = cost;
         s.theta = next;
         cost = evaluate(s.theta, true);
         lambda = std::max(lambda * 0.1, 1e-9);
-        if (step.norm() < kStepTolerance_m) {
+        // Converged when the step is tiny or no longer lowers the cost noticeably (a reflector
+        // near the line of travel leaves a long, flat valley across the path).
+        if (step.norm() < kStepTolerance_m || cost_before - cost <= kRelativeCostTolerance * cost_before) {
           s.converged = true;
           break;
         }
@@ -98,27 +142,48 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
     return s;
   };
 
-  Solution s = solve(true);
-  bool fit_radius = true;
-  if (s.theta(D) < 0.0) {
-    s = solve(false);
-    fit_radius = false;
+  // A fit of centre and radius; when the radius cannot be told from the distance (a reflector
+  // near the line of travel: its ranges are those of a point a little farther on) the radius
+  // fit does not converge, runs off or leaves a singular normal matrix; then the sightings are
+  // fitted as a point (a = 0), whose bearing from the track is the same.
+  auto finish = [&](const Solution& s, bool fit_radius) -> std::optional<RoundFit<D>> {
+    if (!s.converged || !s.theta.allFinite() || s.theta(D) > max_radius_m) return std::nullopt;
+    const int p = fit_radius ? D + 1 : D;
+    if (static_cast<int>(n) <= p) return std::nullopt;
+    RoundFit<D> fit;
+    fit.centre = s.theta.template head<D>();
+    fit.radius_m = std::max(0.0, s.theta(D));
+    fit.n = static_cast<int>(n);
+    double range_cost = 0.0;  // the RMS gate judges the ranges alone
+    for (std::size_t k = 0; k < n; ++k) {
+      const double res = (s.theta.template head<D>() - x[k]).norm() - s.theta(D) - r[k];
+      range_cost += res * res;
+    }
+    fit.cost = s.cost;
+    fit.rms_m = std::sqrt(range_cost / static_cast<double>(n));
+    if (fit.rms_m > max_rms_m) return std::nullopt;
+    // The bearings must agree with one reflector too: a wall's specular point slides along it,
+    // and its bearings keep their direction instead of converging on a point.
+    if (m > 0) {
+      const double chi2 = (s.cost - range_cost) / (kBearingFitRangeSigma_m * kBearingFitRangeSigma_m);
+      if (chi2 / static_cast<double>(m) > kMaxBearingChi2) return std::nullopt;
+    }
+    const double sigma =
+        std::max(std::sqrt(s.cost / static_cast<double>(static_cast<int>(n + m) - p)), kMinRangeSigma_m);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(s.normal);
+    if (!lu.isInvertible()) return std::nullopt;
+    fit.cov = sigma * sigma * lu.inverse().topLeftCorner(D, D);
+    if (!fit.cov.allFinite()) return std::nullopt;
+    return fit;
+  };
+  const Solution with_radius = solve(true);
+  if (with_radius.theta(D) >= 0.0) {
+    std::optional<RoundFit<D>> fit = finish(with_radius, true);
+    // Without bearings a point fit would take a wall's ranges for a distant point: only a
+    // negative radius falls back to it then.
+    if (fit || m == 0) return fit;
   }
-  if (!s.converged || !s.theta.allFinite() || s.theta(D) > max_radius_m) return std::nullopt;
-  const int p = fit_radius ? D + 1 : D;
-  if (static_cast<int>(n) <= p) return std::nullopt;
-  RoundFit<D> fit;
-  fit.centre = s.theta.template head<D>();
-  fit.radius_m = std::max(0.0, s.theta(D));
-  fit.n = static_cast<int>(n);
-  fit.rms_m = std::sqrt(s.cost / static_cast<double>(n));
-  if (fit.rms_m > max_rms_m) return std::nullopt;
-  const double sigma = std::max(std::sqrt(s.cost / static_cast<double>(static_cast<int>(n) - p)), kMinRangeSigma_m);
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(s.normal);
-  if (!lu.isInvertible()) return std::nullopt;
-  fit.cov = sigma * sigma * lu.inverse().topLeftCorner(D, D);
-  if (!fit.cov.allFinite()) return std::nullopt;
-  return fit;
+  return finish(solve(false), false);
 }
 
 }  // namespace omni::detail

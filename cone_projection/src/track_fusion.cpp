@@ -31,13 +31,26 @@ std::optional<Vec3> own_planar_point(const Detection& d, int side) {
 }
 
 std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, const std::vector<double>& range_m,
-                                             const Vec2& initial_xy, const ProjectionOptions& options) {
+                                             const Vec2& initial_xy, const ProjectionOptions& options,
+                                             const std::vector<DoaBearing>& bearings) {
   // Short tracks see too little of the range curve to tell the radius from the distance: the
   // centre then slides along the line of sight, which leaves the bearing, and so the placed
   // points, alone (their error is taken from the bearing's covariance). A wall's ranges are a
   // distant point's; beyond the largest radius the track keeps its own angles.
-  const auto fit = detail::fit_round_reflector<2>(radar_xy, range_m, initial_xy, options.track_fusion_max_radius_m,
-                                                  options.track_fusion_max_rms_m);
+  std::vector<detail::BearingSighting> rows;
+  rows.reserve(bearings.size());
+  for (const DoaBearing& b : bearings) rows.push_back({b.radar_xy, b.bearing, b.sigma_rad});
+  auto fit = detail::fit_round_reflector<2>(radar_xy, range_m, initial_xy, options.track_fusion_max_radius_m,
+                                            options.track_fusion_max_rms_m, rows);
+  if (!rows.empty() && radar_xy.size() >= 2 && (radar_xy.back() - radar_xy.front()).norm() > 1e-6) {
+    // The ranges of a straight track are the same from a reflector and from its mirror image
+    // across the path: two minima, which the bearings tell apart. Both are tried.
+    const Vec2 a = radar_xy.front(), u = (radar_xy.back() - a).normalized(), left(-u.y(), u.x());
+    const Vec2 mirrored = initial_xy - 2.0 * (initial_xy - a).dot(left) * left;
+    auto other = detail::fit_round_reflector<2>(radar_xy, range_m, mirrored, options.track_fusion_max_radius_m,
+                                                options.track_fusion_max_rms_m, rows);
+    if (other && (!fit || other->cost < fit->cost)) fit = std::move(other);
+  }
   if (!fit) return std::nullopt;
   TrackPointFit out;
   out.centre_xy = fit->centre;

@@ -42,4 +42,21 @@ struct SideEvidenceModel {
 };
 double side_log_likelihood_ratio(const Detection& detection, const SideEvidenceModel& model);
 
+// A detection's DOA as a horizontal bearing in the world from its radar position, with the
+// standard error of that bearing (rad) by the model above, widened by sqrt(window_points) since
+// consecutive detections of a track share all but one line of their windows (a track's
+// bearings together count as its independent ones). nullopt without a DOA estimate.
+struct DoaBearing {
+  Vec2 radar_xy = Vec2::Zero();
+  Vec2 bearing = Vec2::UnitX();  // unit
+  double sigma_rad = 0.0;
+};
+std::optional<DoaBearing> doa_bearing(const Detection& detection, const SideEvidenceModel& model);
+
+// The same evidence with the candidates of a reflector known to lie at reflector_xy or at its
+// mirror image across the radar's path line (a track's fit, track_side.hpp): the bearings from
+// the detection's radar position to the two points, instead of +-acos(ratio).
+double side_log_likelihood_ratio_toward(const Detection& detection, const Vec2& reflector_xy,
+                                        const SideEvidenceModel& model);
+
 }  // namespace omni

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cone_projection/options.hpp"
+#include "cone_projection/side_choice.hpp"
 #include "doppler/range_line.hpp"
 #include "radar_io/core/types.hpp"
 
@@ -31,9 +32,12 @@ struct TrackPointFit {
 // Fits r_k = |c - x_k| - a to the sightings (radar position xy, range) by damped Gauss-Newton
 // from `initial_xy`. nullopt when the fit does not converge, needs a radius beyond
 // options.track_fusion_max_radius_m, leaves an RMS residual above options.track_fusion_max_rms_m
-// or has fewer than 4 sightings. Pure.
+// or has fewer than 4 sightings. `bearings` (DOA, optional) also weigh the centre's direction
+// from their radar positions: they place a reflector near the line of travel, whose distance
+// from the path its ranges tell only to second order. Pure.
 std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, const std::vector<double>& range_m,
-                                             const Vec2& initial_xy, const ProjectionOptions& options);
+                                             const Vec2& initial_xy, const ProjectionOptions& options,
+                                             const std::vector<DoaBearing>& bearings = {});
 
 // A planar detection ready to map: at `p_world` when the track's fit placed it (`fused`), else
 // projected on its own (p_world unset: the caller runs the ordinary single-detection projection).

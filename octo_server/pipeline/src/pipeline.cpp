@@ -49,6 +49,18 @@ DoaObservation doa_of(const Detection& d) {
   return o;
 }
 
+// The DOA's error model (cone_projection/side_choice.hpp) of these radar, Doppler and geometry options.
+SideEvidenceModel side_evidence_model(const PipelineOptions& options) {
+  const ProjectionOptions& g = options.geometry;
+  SideEvidenceModel model;
+  model.phase_to_sine = options.radar.wavelength_m() / (2.0 * M_PI * options.radar.rx_spacing_m);
+  model.window_points = window_points(options.doppler);
+  model.floor_deg = g.side_doa_sigma_deg;
+  model.tolerance_deg = g.doa_tolerance_deg;
+  model.max_abs = 0.25 * g.side_decision_llr;
+  return model;
+}
+
 bool is_3d(GeometryMode mode) {
   return mode == GeometryMode::Ring3d || mode == GeometryMode::TwoSensor3d;
 }
@@ -268,25 +280,33 @@ void MappingPipeline::map_side_tracks(SensorChain& chain, const std::vector<Dete
 
 void MappingPipeline::flush_undecided(SensorChain& chain, TrackSide& track) {
   ++stats_.side_tracks_undecided;
-  for (const Detection& d : track.pending) map_forward_detection(chain, d, static_cast<int>(PathSide::Unknown), true);
+  const bool split = options_.geometry.unknown_side == UnknownSide::Split;
+  for (const Detection& d : track.pending) {
+    if (split && options_.geometry.track_fusion && track.vote && track.vote->fit()) {
+      // The track's fit knows where its reflector is but not on which side: on the path line.
+      ++stats_.side_unknown;
+      const UndecidedPlacement placed = place_undecided(d, *track.vote->fit(), options_.geometry);
+      count_reject(placed.reject);
+      if (!placed.points.empty()) ++stats_.track_fused;
+      add_points(d, placed.points);
+      continue;
+    }
+    map_forward_detection(chain, d, static_cast<int>(PathSide::Unknown), true);
+  }
   track.pending.clear();
   track.pending.shrink_to_fit();
 }
 
 void MappingPipeline::map_forward_tracks(SensorChain& chain, const std::vector<Detection>& detections) {
   const ProjectionOptions& g = options_.geometry;
-  SideEvidenceModel model;
-  model.phase_to_sine = options_.radar.wavelength_m() / (2.0 * M_PI * options_.radar.rx_spacing_m);
-  model.window_points = window_points(options_.doppler);
-  model.floor_deg = g.side_doa_sigma_deg;
-  model.tolerance_deg = g.doa_tolerance_deg;
-  model.max_abs = 0.25 * g.side_decision_llr;
+  const SideEvidenceModel model = side_evidence_model(options_);
   for (const Detection& d : detections) {
     TrackSide& track = chain.track_sides[d.track_id];
     if (track.side == 0) {
-      track.llr += side_log_likelihood_ratio(d, model);
-      if (track.llr >= g.side_decision_llr) track.side = static_cast<int>(PathSide::Left);
-      if (track.llr <= -g.side_decision_llr) track.side = static_cast<int>(PathSide::Right);
+      if (!track.vote) track.vote.emplace(g, model);
+      const double llr = track.vote->add(d);
+      if (llr >= g.side_decision_llr) track.side = static_cast<int>(PathSide::Left);
+      if (llr <= -g.side_decision_llr) track.side = static_cast<int>(PathSide::Right);
       if (track.side == 0) {
         track.pending.push_back(d);
         if (track.pending.size() >= kMaxPendingPerTrack) {

@@ -143,6 +143,22 @@ TEST(ForwardTracks, TrackFusionPlacesTheNearAxisDetectionsOfTheCanAhead) {
   EXPECT_TRUE(object(*fused.quality, "can_ahead")->found);
 }
 
+TEST(ForwardTracks, ACanOnThePathLineIsMappedAsTheObstacleAhead) {
+  // Straight ahead, no DOA decides the can's side: its track ends undecided. Its fit (ranges and
+  // bearings) places it on the path line; on their own angles its detections are all rejected.
+  const std::string scene = kScenes + "forward_on_path.yaml";
+  const RunResult own = map_forward(scene, {"geometry.track_fusion=false"});
+  const RunResult fused = map_forward(scene);
+  std::printf("own angles: mapped %ld, undecided tracks %ld; fit: mapped %ld fused %ld P %.3f R %.3f\n",
+              count(own, "mapped"), count(own, "side_tracks_undecided"), count(fused, "mapped"),
+              count(fused, "track_fused"), fused.quality->precision, fused.quality->recall);
+  EXPECT_GE(count(fused, "side_tracks_undecided"), 1);
+  EXPECT_FALSE(object(*own.quality, "can_on_path")->found);
+  EXPECT_TRUE(object(*fused.quality, "can_on_path")->found);
+  EXPECT_GT(count(fused, "track_fused"), 30);
+  EXPECT_GE(fused.quality->precision, 0.99);
+}
+
 TEST(ForwardTracks, TargetWalkingTowardsTheRadarIsStillSuppressed) {
   // A person straight ahead walks towards the robot (0.2 m/s) at 0.06 m/s for 6 s: v_D / v_R =
   // 1.3, well beyond the fit's noise; then stands (v_D / v_R = 1: still suppressed while

@@ -14,6 +14,7 @@
 #include "cone_projection/sample_split.hpp"
 #include "cone_projection/side2d.hpp"
 #include "cone_projection/track_fusion.hpp"
+#include "cone_projection/track_side.hpp"
 #include "doppler/binning.hpp"
 #include "doppler/interference.hpp"
 #include "doppler/options.hpp"
@@ -90,8 +91,8 @@ class MappingPipeline {
 
  private:
   struct TrackSide {
-    double llr = 0.0;                // accumulated side_log_likelihood_ratio (+ left)
-    int side = 0;                    // PathSide once decided (0 = undecided)
+    std::optional<TrackSideVote> vote;  // the side evidence so far (cone_projection/track_side.hpp)
+    int side = 0;                       // PathSide once decided (0 = undecided)
     std::vector<Detection> pending;  // detections mapped when the track decides or ends
   };
   struct SensorChain {
