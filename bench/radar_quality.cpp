@@ -1,13 +1,14 @@
 // radar_quality: the random-scene quality benchmark (bench/quality/layout_score.hpp).
 //   radar_quality [--layouts N] [--first-seed S] [--geometry G[,G...]] [--config-dir DIR]
-//                 [--set KEY=VALUE ...] [--jobs J] [--verbose] [--dump DIR] [--no-drift]
+//                 [--set KEY=VALUE ...] [--jobs J] [--verbose] [--dump DIR] [--no-drift | --heading-drift]
 // draws N seeded layouts (seeds S .. S+N-1, default 1 .. 20) per geometry (side2d, forward2d,
 // ring3d, two_sensor3d; default all), maps each with DIR/<its configuration> (default: the
 // source tree's config/) and prints per geometry mean [worst] of F1, recall, precision, object
 // recall, side accuracy and position error. --verbose adds one line per layout; --dump writes
 // every layout's scene YAML, its run's report and a picture of its slice (PPM) and its mapped detections (CSV) into
 // DIR;
-// --no-drift maps the same layouts with exact odometry (what the drift costs)
+// --no-drift maps the same layouts with exact odometry (what the drift costs); --heading-drift
+// keeps only the heading's random walk (exact distances: what a wheel odometry's heading does)
 // (map one again with octo_server --source sim:FILE). Exit status: 0 done, 2 bad usage, 1 a layout failed to map.
 #include <atomic>
 #include <cstdio>
@@ -32,7 +33,7 @@ int usage(const char* why) {
   std::fprintf(stderr,
                "usage: radar_quality [--layouts N] [--first-seed S] [--geometry side2d,forward2d,ring3d,two_sensor3d]\n"
                "                     [--config-dir DIR] [--set KEY=VALUE ...] [--jobs J] [--verbose] [--dump DIR]\n"
-               "                     [--no-drift]\n");
+               "                     [--no-drift | --heading-drift]\n");
   return 2;
 }
 
@@ -59,7 +60,8 @@ bool parse_geometries(const std::string& list, std::vector<LayoutGeometry>& out)
 int main(int argc, char** argv) {
   int layouts = 20, jobs = 1;
   long first_seed = 1;
-  bool verbose = false, drift = true;
+  bool verbose = false;
+  omni::quality::Odometry odometry = omni::quality::Odometry::Drift;
   std::string config_dir = std::string(OMNI_SOURCE_DIR) + "/config", dump_dir;
   std::vector<LayoutGeometry> geometries;
   std::vector<std::string> overrides;
@@ -75,7 +77,9 @@ int main(int argc, char** argv) {
     } else if (a == "--verbose") {
       verbose = true;
     } else if (a == "--no-drift") {
-      drift = false;
+      odometry = omni::quality::Odometry::Exact;
+    } else if (a == "--heading-drift") {
+      odometry = omni::quality::Odometry::HeadingDrift;
     } else if (a == "--layouts" || a == "--first-seed" || a == "--jobs") {
       const char* v = value();
       char* end = nullptr;
@@ -119,7 +123,7 @@ int main(int argc, char** argv) {
           const omni::RandomLayout l = omni::random_layout(work[i].geometry, work[i].seed);
           std::ofstream(dump_dir + "/" + l.scene.name + ".yaml") << l.yaml;
         }
-        scores[i] = omni::quality::score_layout(work[i].geometry, work[i].seed, config_dir, overrides, drift);
+        scores[i] = omni::quality::score_layout(work[i].geometry, work[i].seed, config_dir, overrides, odometry);
         if (!dump_dir.empty()) {
           const omni::RandomLayout l = omni::random_layout(work[i].geometry, work[i].seed);
           std::ofstream(dump_dir + "/" + l.scene.name + "_report.json") << scores[i].report.dump(2) << "\n";

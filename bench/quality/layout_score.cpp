@@ -92,11 +92,13 @@ std::string config_file_for(LayoutGeometry geometry) {
 }
 
 LayoutScore score_layout(LayoutGeometry geometry, std::uint64_t seed, const std::string& config_dir,
-                         const std::vector<std::string>& overrides, bool odometry_drift) {
+                         const std::vector<std::string>& overrides, Odometry odometry) {
   const std::string file = config_dir + "/" + config_file_for(geometry);
   AppConfig config = load_config(file, overrides);
   RandomLayout layout = random_layout(geometry, seed);
-  if (!odometry_drift) layout.scene.odometry_noise.reset();
+  if (odometry == Odometry::Exact) layout.scene.odometry_noise.reset();
+  if (odometry == Odometry::HeadingDrift && layout.scene.odometry_noise)
+    layout.scene.odometry_noise->translation_per_m = 0.0;
   config.mount = layout.scene.radar_mounts.at(0);
   if (layout.scene.radar_mounts.size() > 1) config.mount2 = layout.scene.radar_mounts[1];
   config.sim.seed = seed;

@@ -44,12 +44,16 @@ struct LayoutScore {
   double side_accuracy() const { return side_judged > 0 ? double(side_right) / side_judged : -1.0; }
 };
 
+// The odometry the layouts are mapped with: the layout's drift (translation and heading random
+// walks, sim/odometry_drift.hpp), its heading walk alone (what a gyro-less wheel odometry's
+// heading does, with exact distances), or exact.
+enum class Odometry { Drift, HeadingDrift, Exact };
+
 // Maps layout `seed` of `geometry` with config_dir/config_file_for(geometry) and `overrides`
-// (odometry_drift false: the layout's odometry is exact, to tell what drift costs)
-// (KEY=VALUE as --set), the layout's true mounts as the configured ones and sim.seed = seed.
-// Throws what load_config and the simulator throw.
+// (KEY=VALUE as --set), the layout's true mounts as the configured ones, sim.seed = seed and
+// `odometry`. Throws what load_config and the simulator throw.
 LayoutScore score_layout(LayoutGeometry geometry, std::uint64_t seed, const std::string& config_dir,
-                         const std::vector<std::string>& overrides = {}, bool odometry_drift = true);
+                         const std::vector<std::string>& overrides = {}, Odometry odometry = Odometry::Drift);
 
 // Mean and worst over the layouts of one geometry (worst: the minimum, for the position error
 // the maximum); the position error's centre is the median of the layouts' medians; the side's

@@ -44,8 +44,8 @@ const OptionKeys<ProjectionOptions>& projection_option_keys() {
                                       "forward2d: a detection over max_cross_range_sigma_m is spread over its possible "
                                       "arc when that is at most this long (m; 0 = rejected)"),
       keys::flag<ProjectionOptions>("track_fusion", OMNI_KEY_FIELD(track_fusion),
-                                    "side2d / forward2d: place a track's detections by the fit of one round "
-                                    "reflector to the track's ranges when it beats their own angles"),
+                                    "place a track's detections by the fit of one round reflector to the track's "
+                                    "ranges when it beats their own angles (ring3d: their cone angles)"),
       keys::integer<ProjectionOptions>("track_fusion_min_detections", OMNI_KEY_FIELD(track_fusion_min_detections), 4,
                                        1000, "track fusion: detections of a track before its first fit"),
       keys::number<ProjectionOptions>("track_fusion_release_sigma_m", OMNI_KEY_FIELD(track_fusion_release_sigma_m),

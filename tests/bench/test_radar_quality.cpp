@@ -107,27 +107,30 @@ TEST_P(QualityFloors, HoldOnFixedSeeds) {
 INSTANTIATE_TEST_SUITE_P(
     Geometries, QualityFloors,
     // measured on kSeeds: side2d 0.824 [0.755] P 0.811 objects 1.000 side 1.000 pos 0.012;
-    // forward2d 0.887 [0.826] P 0.936 objects 0.748 side 0.999 pos 0.006; ring3d 0.542 [0.356]
-    // P 0.439 objects 0.917 pos 0.008; two_sensor3d 0.522 [0.455] P 0.379 objects 1.000 pos 0.017
+    // forward2d 0.888 [0.826] P 0.934 objects 0.785 side 0.999 pos 0.007; ring3d 0.618 [0.364]
+    // P 0.579 objects 0.833 pos 0.008 (before its track fusion: 0.542 [0.356] P 0.439 objects
+    // 0.917); two_sensor3d 0.522 [0.455] P 0.379 objects 1.000 pos 0.017
     // (before geometry.track_fusion: side2d 0.789 P 0.747, forward2d 0.777 P 0.733, two_sensor3d
     // 0.477 P 0.334)
     ::testing::Values(
         Floors{LayoutGeometry::Side, 0.80, 0.73, 0.99, 0.79, 0.99, 0.025},
-        Floors{LayoutGeometry::Forward, 0.86, 0.80, 0.70, 0.90, 0.98, 0.015},
-        Floors{LayoutGeometry::Ring, 0.51, 0.33, 0.9, 0.41, 0.0, 0.015},
+        Floors{LayoutGeometry::Forward, 0.86, 0.80, 0.75, 0.90, 0.98, 0.015},
+        Floors{LayoutGeometry::Ring, 0.59, 0.34, 0.8, 0.55, 0.0, 0.015},
         Floors{LayoutGeometry::TwoSensor, 0.50, 0.43, 0.99, 0.36, 0.0, 0.025, {"geometry.free_space=false"}}),
     [](const auto& info) { return std::string(layout_geometry_name(info.param.geometry)); });
 
 // Track fusion (geometry.track_fusion) against the detections' own angles, same seeds: the
-// precision it gains per geometry (measured: side2d +0.064, forward2d +0.203, two_sensor3d +0.045).
+// precision it gains per geometry (measured: side2d +0.064, forward2d +0.203, ring3d +0.140,
+// two_sensor3d +0.045).
 TEST(QualityScore, TrackFusionRaisesPrecision) {
   struct Case {
     LayoutGeometry geometry;
     double gain;
     std::vector<std::string> overrides;
   };
-  for (const Case& c : {Case{LayoutGeometry::Side, 0.04, {}}, Case{LayoutGeometry::Forward, 0.15, {}},
-                        Case{LayoutGeometry::TwoSensor, 0.03, {"geometry.free_space=false"}}}) {
+  for (const Case& c :
+       {Case{LayoutGeometry::Side, 0.04, {}}, Case{LayoutGeometry::Forward, 0.15, {}},
+        Case{LayoutGeometry::Ring, 0.10, {}}, Case{LayoutGeometry::TwoSensor, 0.03, {"geometry.free_space=false"}}}) {
     std::vector<LayoutScore> on, off;
     std::vector<std::string> without = c.overrides;
     without.push_back("geometry.track_fusion=false");

@@ -53,7 +53,8 @@ struct ProjectionOptions {
   double spread_max_arc_m = 0.0;
   // side2d, forward2d (decided side): every detection of a track placed by the track's fit of a
   // round reflector to its ranges (track_fusion.hpp) when that fit places it better than its
-  // own Doppler angle does.
+  // own Doppler angle does; ring3d (level passes): its cone angle taken from that fit;
+  // two_sensor3d: the pairs of tracks fitted (pair_fusion.hpp).
   bool track_fusion = true;
   int track_fusion_min_detections = 8;          // detections of a track before its first fit
   double track_fusion_release_sigma_m = 0.005;  // a waiting detection is mapped once the fit places it this well

@@ -106,7 +106,10 @@ void MappingPipeline::finish() {
     for (auto& [id, track] : chain.track_sides)
       if (!track.pending.empty()) flush_undecided(chain, track);
     chain.track_sides.clear();
-    map_fused(chain.fusion.flush());
+    if (options_.geometry.mode == GeometryMode::Ring3d)
+      map_fused_rings(chain.fusion.flush());
+    else
+      map_fused(chain.fusion.flush());
   }
   for (auto& pending : pending_) {
     if (pending) stats_.two_sensor_unpaired += static_cast<long>(pending->detections.size());
@@ -278,6 +281,42 @@ void MappingPipeline::map_side_tracks(SensorChain& chain, const std::vector<Dete
   for (long id : chain.estimator.ended_tracks()) map_fused(chain.fusion.end_track(id));
 }
 
+void MappingPipeline::map_ring_tracks(SensorChain& chain, const std::vector<Detection>& detections) {
+  for (const Detection& d : detections) {
+    const int side = looking_side(d.v_dir_world, d.q_world_radar, kMinSideAngleDeg);
+    const Vec3& v = d.v_dir_world;
+    // Level travel only: the track's planar fit is the ring's (along-track place, radius) then.
+    const bool level = Vec2(v.x(), v.y()).norm() > 0.995 * v.norm() && v.norm() > 1e-9;
+    if (side == 0 || !level) {
+      map_ring(d);
+      continue;
+    }
+    map_fused_rings(chain.fusion.push(d, side));
+  }
+  for (long id : chain.estimator.ended_tracks()) map_fused_rings(chain.fusion.end_track(id));
+}
+
+void MappingPipeline::map_fused_rings(const std::vector<FusedDetection>& fused) {
+  for (const FusedDetection& f : fused) {
+    if (!f.p_world) {
+      map_ring(f.detection);
+      continue;
+    }
+    // On a level straight pass a reflector's ranges are a point's in the plane of the path at its
+    // ring's radius, sqrt((s - s_c)^2 + rho^2): the track's planar fit knows the ring (its place
+    // along the path and its radius) far better than one detection's v_D / v_R, whose v_R carries
+    // the odometry's noise. The detection's cone angle is taken from the fit.
+    Detection d = f.detection;
+    const Vec2 u = (f.p_world->head<2>() - d.p_world_radar.head<2>()).normalized();
+    const Vec2 v = d.v_dir_world.head<2>().normalized();
+    d.ratio = std::clamp(u.dot(v), -1.0, 1.0);
+    const double sin_alpha = std::sqrt(std::max(0.0, 1.0 - d.ratio * d.ratio));
+    d.ratio_sigma = d.range_m > 0.0 ? f.cross_range_sigma_m * sin_alpha / d.range_m : d.ratio_sigma;
+    ++stats_.track_fused;
+    map_ring(d);
+  }
+}
+
 void MappingPipeline::flush_undecided(SensorChain& chain, TrackSide& track) {
   ++stats_.side_tracks_undecided;
   const bool split = options_.geometry.unknown_side == UnknownSide::Split;
@@ -436,6 +475,10 @@ void MappingPipeline::map_line(std::size_t sensor, RangeLine line) {
   }
   if (options_.geometry.mode == GeometryMode::Side2d && options_.geometry.track_fusion) {
     map_side_tracks(chain, detections);
+    return;
+  }
+  if (options_.geometry.mode == GeometryMode::Ring3d && options_.geometry.track_fusion) {
+    map_ring_tracks(chain, detections);
     return;
   }
   map_detections(detections);

@@ -93,7 +93,7 @@ class MappingPipeline {
   struct TrackSide {
     std::optional<TrackSideVote> vote;  // the side evidence so far (cone_projection/track_side.hpp)
     int side = 0;                       // PathSide once decided (0 = undecided)
-    std::vector<Detection> pending;  // detections mapped when the track decides or ends
+    std::vector<Detection> pending;     // detections mapped when the track decides or ends
   };
   struct SensorChain {
     Iso3 T_base_radar;
@@ -115,6 +115,9 @@ class MappingPipeline {
   };
 
   void map_line(std::size_t sensor, RangeLine line);
+  // ring3d with geometry.track_fusion: each detection's cone angle from its track's fit.
+  void map_ring_tracks(SensorChain& chain, const std::vector<Detection>& detections);
+  void map_fused_rings(const std::vector<FusedDetection>& fused);
   void map_free_space(SensorChain& chain, const RangeLine& line);
   void map_detections(const std::vector<Detection>& detections);
   // side2d with geometry.track_fusion: each detection through its track's fit.
