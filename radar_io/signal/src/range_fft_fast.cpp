@@ -73,17 +73,23 @@ int max_time_steps(int factor, int taps) {
   return std::max(1, kMaxTapTable / (factor * taps));
 }
 
-// FFT size L and its stage 3: among the 2^a 3^b 5^c in [l_min, 2 l_min] with at least 2 D1
-// samples per output, the one with the coarsest time grid P (1 or 2 when L divides n_half),
-// the smallest of those; the smallest such size when none has 2 D1 samples per output.
+// FFT size L and its stage 3: the smallest 2^a 3^b 5^c in [l_min, 2 l_min] with at least 2 D1
+// samples per output whose time grid P is exact (not capped): the FFTs are the largest part of
+// the transform's time and kissfft's time grows with L (500 points take 1.4 times as long as
+// 375), while the FIR's work (L outputs of T ~ 4 D / D1 taps) hardly depends on L. When every
+// such size needs a capped grid, the one with the coarsest grid, the smallest of those; the
+// smallest such size when none has 2 D1 samples per output.
 void choose_fft_size(long n_half, int l_min, int factor, double gamma, FastRangeDesign& d) {
   d.fft_size = 0;
-  for (int l = l_min; l <= 2 * l_min; ++l) {
+  bool exact = false;
+  for (int l = l_min; l <= 2 * l_min && !exact; ++l) {
     const double decimation = static_cast<double>(n_half) / l;
     if (!only_small_factors(l) || decimation < 2.0 * factor) continue;
     const int taps = spline_taps(decimation, factor);
-    const int steps = time_steps(n_half, l, gamma, max_time_steps(factor, taps));
-    if (d.fft_size == 0 || steps < d.time_steps) {
+    const int cap = max_time_steps(factor, taps);
+    const int steps = time_steps(n_half, l, gamma, cap);
+    exact = steps < cap;
+    if (d.fft_size == 0 || exact || steps < d.time_steps) {
       d.fft_size = l;
       d.time_steps = steps;
     }

@@ -62,8 +62,11 @@ TEST(RangeFft, RangeAxisOfTheDefaultSweep) {
     EXPECT_EQ(p.rx2_down.size(), p.rx1_up.size());
   }
   const FastRangeFft fast(62500, params.n_range_bins());
-  EXPECT_EQ(fast.design().fft_size, 500);  // 62500 / 500 = 125 samples per output, exactly
-  EXPECT_DOUBLE_EQ(fast.design().decimation, 125.0);
+  // The smallest FFT size with exact output times: 62500 / 375 = 166.67 samples per output, on a
+  // grid of 1/6 sample.
+  EXPECT_EQ(fast.design().fft_size, 375);
+  EXPECT_NEAR(fast.design().decimation, 62500.0 / 375.0, 1e-12);
+  EXPECT_EQ(fast.design().time_steps, 6);
 }
 
 TEST(RangeFft, FastFallsBackToFullWhenTheBandIsTooWide) {
