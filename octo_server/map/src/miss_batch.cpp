@@ -10,6 +10,7 @@
 // early abort is kept: a leaf (pruned or not) already at the free clamp is not descended into
 // by misses. The leaves and their log-odds are the same as with one updateNode per key.
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "octo_server/map/radar_map.hpp"
@@ -17,15 +18,22 @@
 namespace omni {
 namespace {
 
+// Bits 0..7 of v spread to bits 0, 3, .., 21.
+constexpr std::array<std::uint64_t, 256> kSpread = [] {
+  std::array<std::uint64_t, 256> t{};
+  for (unsigned v = 0; v < 256; ++v)
+    for (unsigned b = 0; b < 8; ++b) t[v] |= static_cast<std::uint64_t>((v >> b) & 1u) << (3 * b);
+  return t;
+}();
+
+std::uint64_t spread16(std::uint16_t v) {
+  return kSpread[v & 0xFFu] | (kSpread[v >> 8] << 24);
+}
+
 // The child index of every level, root first, as one number: bit 3 (15 - level) + axis holds
 // bit (15 - level) of key[axis] (OctoMap's computeChildIdx for a 16-level tree).
 std::uint64_t traversal_order(const octomap::OcTreeKey& k) {
-  std::uint64_t code = 0;
-  for (int b = 15; b >= 0; --b) {
-    code = (code << 3) |
-           static_cast<std::uint64_t>(((k[0] >> b) & 1u) | (((k[1] >> b) & 1u) << 1) | (((k[2] >> b) & 1u) << 2));
-  }
-  return code;
+  return spread16(k[0]) | (spread16(k[1]) << 1) | (spread16(k[2]) << 2);
 }
 
 }  // namespace
@@ -45,8 +53,10 @@ std::size_t RadarMap::add_misses(const std::vector<MissUpdate>& misses, const Ve
     }
     batch_.push_back({traversal_order(key), key, 0.0f, i});
   }
-  std::stable_sort(batch_.begin(), batch_.end(),
-                   [](const KeyedUpdate& a, const KeyedUpdate& b) { return a.order < b.order; });
+  // By voxel, then by input (no allocation, unlike stable_sort): unique keeps the first update.
+  std::sort(batch_.begin(), batch_.end(), [](const KeyedUpdate& a, const KeyedUpdate& b) {
+    return a.order < b.order || (a.order == b.order && a.source < b.source);
+  });
   batch_.erase(std::unique(batch_.begin(), batch_.end(),
                            [](const KeyedUpdate& a, const KeyedUpdate& b) { return a.order == b.order; }),
                batch_.end());

@@ -1,5 +1,6 @@
 #include "octo_server/map/radar_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -88,6 +89,7 @@ void RadarMap::remember_view(const octomap::OcTreeKey& key, const Vec3& view_wor
   if (view_cos_ < -1.5 || !(std::isfinite(norm) && norm > 0.0)) return;  // cone 180: not needed
   const Eigen::Vector3f d = (view_world / norm).cast<float>();
   HitViews& v = views_[key];
+  mark_view(key);
   int nearest = 0;
   float best = -2.0f;
   for (int i = 0; i < v.n; ++i) {
@@ -106,7 +108,7 @@ void RadarMap::add_miss(const Vec3& p_world, double weight) {
 }
 
 bool RadarMap::miss_in_view(const octomap::OcTreeKey& key, const Vec3& view_world) const {
-  if (view_cos_ < -1.5 || views_.empty()) return true;
+  if (view_cos_ < -1.5 || views_.empty() || !maybe_viewed(key)) return true;
   const auto it = views_.find(key);
   if (it == views_.end()) return true;
   const double norm = view_world.norm();
@@ -144,6 +146,7 @@ void RadarMap::clear() {
   tree_.clear();
   intensity_.clear();
   views_.clear();
+  std::fill(view_bits_.begin(), view_bits_.end(), 0);
   n_updates_ = 0;
   n_rejected_ = 0;
   n_misses_out_of_view_ = 0;

@@ -111,7 +111,10 @@ class RadarMap {
   // Every voxel's hit directions (for saving them, octo_server/export/hit_views_file.hpp).
   const HitViewMap& all_hit_views() const { return views_; }
   // Replaces the hit directions of `key` (loading a saved map).
-  void set_hit_views(const octomap::OcTreeKey& key, const HitViews& views) { views_[key] = views; }
+  void set_hit_views(const octomap::OcTreeKey& key, const HitViews& views) {
+    views_[key] = views;
+    mark_view(key);
+  }
 
   // Forgets all evidence, intensities and counters; options stay.
   void clear();
@@ -152,6 +155,20 @@ class RadarMap {
   std::vector<KeyedUpdate> batch_;  // reused
 
   HitViewMap views_;
+  // A superset of views_'s keys: one bit per hash of a key, set when a key gets views and only
+  // cleared with the map, so a clear bit proves there are none. Most misses fall on voxels never
+  // hit, and the bit spares them the hash-map lookup (RadarMap::miss_in_view).
+  static constexpr std::size_t kViewBits = std::size_t{1} << 18;
+  static std::size_t view_bit(const octomap::OcTreeKey& k) {
+    return (k[0] * 73856093u ^ k[1] * 19349663u ^ k[2] * 83492791u) & (kViewBits - 1);
+  }
+  void mark_view(const octomap::OcTreeKey& k) {
+    view_bits_[view_bit(k) / 64] |= std::uint64_t{1} << (view_bit(k) % 64);
+  }
+  bool maybe_viewed(const octomap::OcTreeKey& k) const {
+    return (view_bits_[view_bit(k) / 64] >> (view_bit(k) % 64)) & 1u;
+  }
+  std::vector<std::uint64_t> view_bits_ = std::vector<std::uint64_t>(kViewBits / 64, 0);
   double view_cos_ = -1.0;       // cos(miss_view_cone_deg)
   double view_merge_cos_ = 1.0;  // cos(miss_view_cone_deg / 2)
   std::size_t n_updates_ = 0;
