@@ -53,7 +53,7 @@ class WindowTest {
   static constexpr double kUndecided = 1e-9;
   // 1: clearly inside the azimuth limits, 0: clearly outside, -1: near a limit (or x = y = 0).
   int azimuth_side(double x, double y) const {
-    const double h = std::hypot(x, y);
+    const double h = std::sqrt(x * x + y * y);  // not hypot: its care for overflow is slow, the margin covers its ulp
     if (!(h > 0.0)) return -1;
     const double c = (x * cos_mid_ + y * sin_mid_) / h;
     if (c > cos_half_ + kUndecided) return 1;
