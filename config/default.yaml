@@ -39,6 +39,7 @@ geometry:
   mode: side2d             # side-looking planar reprojection
   fov_azimuth_deg: 80.0    # half-angle of the azimuth field of view about the boresight (deg)
   free_space: true         # empty range bins nearer than the first echo clear their arc (miss updates)
+  free_space_every_lines: 4  # free space every 4th line (8 cm of travel) with 4 lines' weight: 1/4 of the work
 
 map:
   resolution_m: 0.025      # voxel edge (m), just above the 2.14 cm range resolution

@@ -52,6 +52,7 @@ geometry:
   fov_elevation_deg: 15.0  # half-angle in elevation (deg)
   free_space: true         # empty range bins nearer than the first echo clear their shell (miss updates);
                            # map.miss_view_cone_deg keeps the passes at other headings from clearing the panel
+  free_space_every_lines: 4  # free space every 4th line (8 cm of travel) with 4 lines' weight: 1/4 of the work
 
 map:
   resolution_m: 0.025      # voxel edge (m), just above the 2.14 cm range resolution

@@ -92,6 +92,8 @@ const OptionKeys<ProjectionOptions>& projection_option_keys() {
       keys::number<ProjectionOptions>("free_space_shell_step_voxels", OMNI_KEY_FIELD(free_space_shell_step_voxels),
                                       key_range::closed(0.05, 20),
                                       "3D free space: sample spacing on the shell (voxels)"),
+      keys::integer<ProjectionOptions>("free_space_every_lines", OMNI_KEY_FIELD(free_space_every_lines), 1, 100,
+                                       "free space from every n-th line, weighing n lines (1: every line)"),
   };
   return table;
 }

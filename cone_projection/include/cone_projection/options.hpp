@@ -89,6 +89,9 @@ struct ProjectionOptions {
   double free_space_peak_margin_m = 0.03;     // bins within a peak's FWHM / 2 + this are not free
   double free_space_arc_step_voxels = 0.5;    // 2D stencil sample spacing along the arc (voxels)
   double free_space_shell_step_voxels = 4.0;  // 3D spacing on the shell (voxels; moving scans fill in)
+  // Free space from every n-th line that would free space, as the evidence of the n lines since
+  // the last: weight n * free_space_weight, a bin occupied in any of them is not free. 1: every line.
+  int free_space_every_lines = 1;
   // forward2d: unknown side -> both mirror positions with half weight each (Split), or none.
   UnknownSide unknown_side = UnknownSide::Split;
   // forward2d: the DOA bearing must be this much closer (deg) to one mirror candidate.

@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "octo_server/map/radar_map.hpp"
 
@@ -43,6 +45,8 @@ std::size_t RadarMap::add_misses(const std::vector<MissUpdate>& misses, const Ve
   // Keys first, in the tree's order, each voxel once (the first of its updates); then
   // add_miss's checks and counts per voxel, then one walk.
   batch_.clear();
+  if (misses.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("RadarMap::add_misses: more than 2^32 misses in one batch");
   for (std::size_t i = 0; i < misses.size(); ++i) {
     const MissUpdate& m = misses[i];
     octomap::OcTreeKey key;
@@ -51,7 +55,7 @@ std::size_t RadarMap::add_misses(const std::vector<MissUpdate>& misses, const Ve
       ++n_rejected_;
       continue;
     }
-    batch_.push_back({traversal_order(key), key, 0.0f, i});
+    batch_.push_back({traversal_order(key), key, 0.0f, static_cast<std::uint32_t>(i)});
   }
   // By voxel, then by input (no allocation, unlike stable_sort): unique keeps the first update.
   std::sort(batch_.begin(), batch_.end(), [](const KeyedUpdate& a, const KeyedUpdate& b) {

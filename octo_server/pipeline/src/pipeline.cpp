@@ -385,13 +385,28 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
     const auto first = std::find(occupied.begin(), occupied.end(), true);
     std::fill(first, occupied.end(), true);
   }
+  double weight = g.free_space_weight;
+  if (g.free_space_every_lines > 1) {
+    // The evidence of this line and the ones since the last update, placed at this line's pose.
+    if (chain.free_space_lines == 0 || chain.free_space_occupied.size() != occupied.size()) {
+      chain.free_space_occupied = occupied;
+      chain.free_space_lines = 0;
+    } else {
+      for (std::size_t k = 0; k < occupied.size(); ++k)
+        if (chain.free_space_occupied[k]) occupied[k] = true;
+      chain.free_space_occupied = occupied;
+    }
+    if (++chain.free_space_lines < g.free_space_every_lines) return;
+    weight *= chain.free_space_lines;
+    chain.free_space_lines = 0;
+  }
   Iso3 T_world_radar = Iso3::Identity();
   T_world_radar.linear() = line.q_world_radar.toRotationMatrix();
   T_world_radar.translation() = line.p_world_radar;
   // The line's misses as one batch: each voxel once, the tree walked once (RadarMap::add_misses).
   free_space_candidates(*chain.stencil, T_world_radar, occupied, keep_normal, miss_keys_);
   misses_.clear();
-  for (const VoxelKey& key : miss_keys_) misses_.push_back({voxel_centre(key, resolution_m), g.free_space_weight});
+  for (const VoxelKey& key : miss_keys_) misses_.push_back({voxel_centre(key, resolution_m), weight});
   std::size_t out_of_view = 0;
   stats_.free_space_updates += static_cast<long>(map_.add_misses(misses_, line.p_world_radar, &out_of_view));
   stats_.free_space_out_of_view += static_cast<long>(out_of_view);

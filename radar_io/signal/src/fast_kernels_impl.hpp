@@ -211,21 +211,26 @@ void fir(const FirArgs& a) {
     fir_position(a, m, phase, first);
     const float* c = a.taps + phase * a.taps_stride;
     const float* x = a.shifted + 4 * first;
-    __m256 acc0 = _mm256_setzero_ps(), acc1 = _mm256_setzero_ps();
+    // Four independent sums: the FMA's latency, not its throughput, bounds a tap row this short.
+    __m256 acc0 = _mm256_setzero_ps(), acc1 = _mm256_setzero_ps(), acc2 = _mm256_setzero_ps(),
+           acc3 = _mm256_setzero_ps();
     int t = 0;
     for (; t + 8 <= a.taps_stride; t += 8) {
       const __m256 c8 = _mm256_loadu_ps(c + t);
       acc0 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[0]), _mm256_loadu_ps(x + 4 * t), acc0);
       acc1 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[1]), _mm256_loadu_ps(x + 4 * t + 8), acc1);
-      acc0 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[2]), _mm256_loadu_ps(x + 4 * t + 16), acc0);
-      acc1 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[3]), _mm256_loadu_ps(x + 4 * t + 24), acc1);
+      acc2 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[2]), _mm256_loadu_ps(x + 4 * t + 16), acc2);
+      acc3 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[3]), _mm256_loadu_ps(x + 4 * t + 24), acc3);
     }
     if (t < a.taps_stride) {  // 1 to 3 pairs left; c8 reads into the table's padding
       const __m256 c8 = _mm256_loadu_ps(c + t);
-      for (int j = 0; t + 2 * j < a.taps_stride; ++j)
-        acc0 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[j]), _mm256_loadu_ps(x + 4 * (t + 2 * j)), acc0);
+      acc0 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[0]), _mm256_loadu_ps(x + 4 * t), acc0);
+      if (t + 2 < a.taps_stride)
+        acc1 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[1]), _mm256_loadu_ps(x + 4 * t + 8), acc1);
+      if (t + 4 < a.taps_stride)
+        acc2 = _mm256_fmadd_ps(_mm256_permutevar8x32_ps(c8, pair_idx[2]), _mm256_loadu_ps(x + 4 * t + 16), acc2);
     }
-    const __m256 acc = _mm256_add_ps(acc0, acc1);
+    const __m256 acc = _mm256_add_ps(_mm256_add_ps(acc0, acc1), _mm256_add_ps(acc2, acc3));
     const __m128 sum =
         _mm_mul_ps(_mm_add_ps(_mm256_castps256_ps128(acc), _mm256_extractf128_ps(acc, 1)), _mm_set1_ps(a.weight[m]));
     _mm_storel_pi(reinterpret_cast<__m64*>(a.z1 + 2 * m), sum);

@@ -225,6 +225,16 @@ FastRangeFft::FastRangeFft(long samples_per_half, int n_bins, SimdPath simd)
     correction_[static_cast<std::size_t>(k)] =
         std::polar(static_cast<float>(1.0 / (weight_sum * droop)), static_cast<float>(phase));
   }
+  correction_falling_.resize(correction_.size());
+  std::transform(correction_.begin(), correction_.end(), correction_falling_.begin(),
+                 [](const cfloat& c) { return std::conj(c); });
+  for (int falling = 0; falling < 2; ++falling) {
+    fft_index_[falling].resize(static_cast<std::size_t>(n_bins_));
+    for (int k = 0; k < n_bins_; ++k) {
+      const int q = falling ? design_.centre_bin - k : k - design_.centre_bin;
+      fft_index_[falling][static_cast<std::size_t>(k)] = (q + L) % L;
+    }
+  }
   groups_.resize(static_cast<std::size_t>(2 * n_ / box_ + 2 * box_margin_ + 8));
   shifted_.assign(static_cast<std::size_t>(n_box_ + taps_stride_), Quad{});
   for (auto* v : {&z1_, &z2_, &spectrum1_, &spectrum2_}) v->resize(static_cast<std::size_t>(L));
@@ -276,13 +286,17 @@ void FastRangeFft::half(long half_start, bool falling, RangeProfile& out) {
   std::vector<cfloat>& o2 = falling ? out.rx2_down : out.rx2_up;
   o1.resize(static_cast<std::size_t>(n_bins_));
   o2.resize(static_cast<std::size_t>(n_bins_));
-  for (int k = 0; k < n_bins_; ++k) {
-    const int q = falling ? design_.centre_bin - k : k - design_.centre_bin;
-    const auto idx = static_cast<std::size_t>((q + L) % L);
-    const cfloat corr = rephase * (falling ? std::conj(correction_[static_cast<std::size_t>(k)])
-                                           : correction_[static_cast<std::size_t>(k)]);
-    o1[static_cast<std::size_t>(k)] = spectrum1_[idx] * corr;
-    o2[static_cast<std::size_t>(k)] = spectrum2_[idx] * corr;
+  const int* index = fft_index_[falling ? 1 : 0].data();
+  const cfloat* correction = (falling ? correction_falling_ : correction_).data();
+  // Products written out: std::complex's operator* checks every result for NaN (Annex G).
+  const auto times = [](const cfloat& a, const cfloat& b) {
+    return cfloat(a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real());
+  };
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n_bins_); ++k) {
+    const cfloat corr = times(rephase, correction[k]);
+    const auto idx = static_cast<std::size_t>(index[k]);
+    o1[k] = times(spectrum1_[idx], corr);
+    o2[k] = times(spectrum2_[idx], corr);
   }
 }
 

@@ -211,6 +211,8 @@ TEST(ConfigErrors, OutOfRangeAndBadEnumAreRejected) {
   const fs::path mode = dir.write("mode.yaml", "geometry:\n  mode: sideways\n");
   expect_error(mode, {}, {"geometry.mode: expected one of side2d|forward2d|ring3d|two_sensor3d, got 'sideways'"});
   expect_error(dir.write("ok.yaml", ""), {"doppler.mean=mode"}, {"--set doppler.mean: expected one of harmonic|"});
+  expect_error(dir.write("ok.yaml", ""), {"geometry.free_space_every_lines=0"},
+               {"--set geometry.free_space_every_lines:", "(got 0)"});
 }
 
 TEST(ConfigErrors, CrossKeyRulesAreChecked) {

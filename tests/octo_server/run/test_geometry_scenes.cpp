@@ -2,9 +2,13 @@
 // of the forward-looking (DOA side), ring3d, two-sensor and free-space requirements.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "cone_projection/side_choice.hpp"
@@ -171,6 +175,47 @@ INSTANTIATE_TEST_SUITE_P(Shipped, FreeSpaceScenes,
                                            FreeSpaceCase{"default.yaml", "office_chair.yaml"},
                                            FreeSpaceCase{"forward.yaml", ""}, FreeSpaceCase{"demo_drone.yaml", ""},
                                            FreeSpaceCase{"demo_two_sensor.yaml", ""}));
+
+// geometry.free_space_every_lines: every n-th line's misses with n lines' weight. On the 2D
+// scenes, n = 4 against n = 1: about a quarter of the miss updates, the same F1, and most of the
+// same voxels free (FreeSpaceScenes covers the 3D configs, which ship n = 4).
+TEST(GeometryScenes, FreeSpaceEveryNthLineStandsForTheLinesBetween) {
+  for (const char* config : {"default.yaml", "forward.yaml"}) {
+    struct Mapped {
+      long updates = 0;
+      double f1 = 0.0;
+      std::set<std::array<std::uint16_t, 3>> free;
+    };
+    const auto run = [&](int every) {
+      const std::string file = kRoot + "/config/" + config;
+      const AppConfig app =
+          load_config(file, {"geometry.free_space=true", "geometry.free_space_every_lines=" + std::to_string(every)});
+      auto source = open_source(app.source_uri, app);
+      RadarMap map(app.map);
+      RunControls controls;
+      controls.config_file = file;
+      const RunResult r = run_offline(app, *source, map, controls);
+      Mapped m;
+      m.updates = r.report["counts"]["free_space_updates"].get<long>();
+      m.f1 = r.quality ? r.quality->f1 : 0.0;
+      for (auto it = map.tree().begin_leafs(); it != map.tree().end_leafs(); ++it) {
+        if (it->getLogOdds() >= 0.0f) continue;
+        for_each_finest_key(map.tree(), it, [&](const octomap::OcTreeKey& k) { m.free.insert({k[0], k[1], k[2]}); });
+      }
+      return m;
+    };
+    const Mapped one = run(1), four = run(4);
+    std::size_t both = 0;
+    for (const auto& k : four.free) both += one.free.count(k);
+    const double jaccard = static_cast<double>(both) / static_cast<double>(one.free.size() + four.free.size() - both);
+    std::printf("%s: free-space updates %ld -> %ld, F1 %.4f -> %.4f, free voxels %zu -> %zu, Jaccard %.3f\n", config,
+                one.updates, four.updates, one.f1, four.f1, one.free.size(), four.free.size(), jaccard);
+    EXPECT_GT(four.updates, 0) << config;
+    EXPECT_LT(four.updates, one.updates * 0.3) << config;
+    EXPECT_GE(four.f1, one.f1 - 0.005) << config;
+    EXPECT_GT(jaccard, 0.5) << config;
+  }
+}
 
 // The two-sensor drone flies past the drywall panel at three headings: passes that see it
 // edge-on get no echo from it and, judging every miss, would clear what the face-on pass mapped

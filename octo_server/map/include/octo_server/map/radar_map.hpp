@@ -146,7 +146,7 @@ class RadarMap {
     std::uint64_t order = 0;
     octomap::OcTreeKey key;
     float log_odds = 0.0f;
-    std::size_t source = 0;  // index of the input it came from
+    std::uint32_t source = 0;  // index of the input it came from (24 bytes in all: the sort moves less)
   };
   void apply_batch(std::vector<KeyedUpdate>& updates, bool sorted);
   // Applies [begin, end) (all in node's subtree) below node at `depth`; created: node is new.

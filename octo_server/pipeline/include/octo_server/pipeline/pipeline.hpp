@@ -101,6 +101,10 @@ class MappingPipeline {
     InterferenceGuard interference;
     std::optional<FreeSpaceStencil> stencil;
     std::optional<Vec3> last_line_p_world;  // for the travel direction of free space
+    // geometry.free_space_every_lines: lines since the last free-space update and the union of
+    // their occupied bins.
+    int free_space_lines = 0;
+    std::vector<bool> free_space_occupied;
     // forward2d, side_decision track: the side evidence of every live track (by track id) and
     // its detections waiting for the decision.
     std::map<long, TrackSide> track_sides;

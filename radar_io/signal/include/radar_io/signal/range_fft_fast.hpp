@@ -92,14 +92,16 @@ class FastRangeFft {
   std::vector<int> phase_;
   std::vector<float> weight_;  // per output m: Blackman at its exact time
   const fast_kernels::Kernels* kernels_ = nullptr;
-  int taps_stride_ = 0;                // taps rounded up to even (zeros after)
-  std::vector<float> taps_;            // [phase 0 .. D1 P - 1][taps_stride_]: B-spline at the stage-1 centres
-  std::vector<int> tap_start_;         // per phase: first stage-1 output relative to the index
-  std::vector<cfloat> shift_;          // exp(-j 2 pi f_c D1 b / fs), b = 0 .. n_box - 1
-  std::vector<cfloat> correction_;     // per kept bin: centring / (window sum * droop)
-  std::vector<std::uint64_t> groups_;  // stage 1 output for one sweep (+ margins)
-  long groups_first_ = 0;              // global stage-1 index of groups_[0]
-  std::vector<Quad> shifted_;          // stage 2 output for one half (+ taps_stride_ zero quads)
+  int taps_stride_ = 0;                     // taps rounded up to even (zeros after)
+  std::vector<float> taps_;                 // [phase 0 .. D1 P - 1][taps_stride_]: B-spline at the stage-1 centres
+  std::vector<int> tap_start_;              // per phase: first stage-1 output relative to the index
+  std::vector<cfloat> shift_;               // exp(-j 2 pi f_c D1 b / fs), b = 0 .. n_box - 1
+  std::vector<cfloat> correction_;          // per kept bin: centring / (window sum * droop)
+  std::vector<cfloat> correction_falling_;  // its conjugate
+  std::vector<int> fft_index_[2];           // per kept bin: its FFT index, rising [0] and falling [1] half
+  std::vector<std::uint64_t> groups_;       // stage 1 output for one sweep (+ margins)
+  long groups_first_ = 0;                   // global stage-1 index of groups_[0]
+  std::vector<Quad> shifted_;               // stage 2 output for one half (+ taps_stride_ zero quads)
   std::vector<cfloat> z1_, z2_, spectrum1_, spectrum2_;
 };
 
