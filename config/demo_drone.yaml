@@ -44,7 +44,8 @@ geometry:
   ring_elevation_sigma_deg: 1.0  # a detection's evidence along its rim: Gaussian in elevation about the
                            # beam plane (vertical structures echo from the radar's height); measured on
                            # 20 random layouts (docs/quality.md): F1 0.418 (off), 0.502 (3), 0.560 (2), 0.661 (1)
-  free_space: false        # measured: F1 0.530 -> 0.532 with it (unchanged at seeds 2, 3; report F1 0.959 both) for 31x the time
+  free_space: false        # measured: F1 0.530 -> 0.532 with it (unchanged at seeds 2, 3; report F1 0.959 both, also
+                           # with free_space_every_lines 4) for 5.4x the time (20x with every line)
   free_space_every_lines: 4  # free space every 4th line (8 cm of travel) with 4 lines' weight: 1/4 of the work
 
 map:
