@@ -10,22 +10,32 @@
 // early abort is kept: a leaf (pruned or not) already at the free clamp is not descended into
 // by misses. The leaves and their log-odds are the same as with one updateNode per key.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include "octo_server/map/radar_map.hpp"
 
 namespace omni {
 namespace {
 
+// Bits 0..7 of v spread to bits 0, 3, .., 21.
+constexpr std::array<std::uint64_t, 256> kSpread = [] {
+  std::array<std::uint64_t, 256> t{};
+  for (unsigned v = 0; v < 256; ++v)
+    for (unsigned b = 0; b < 8; ++b) t[v] |= static_cast<std::uint64_t>((v >> b) & 1u) << (3 * b);
+  return t;
+}();
+
+std::uint64_t spread16(std::uint16_t v) {
+  return kSpread[v & 0xFFu] | (kSpread[v >> 8] << 24);
+}
+
 // The child index of every level, root first, as one number: bit 3 (15 - level) + axis holds
 // bit (15 - level) of key[axis] (OctoMap's computeChildIdx for a 16-level tree).
 std::uint64_t traversal_order(const octomap::OcTreeKey& k) {
-  std::uint64_t code = 0;
-  for (int b = 15; b >= 0; --b) {
-    code = (code << 3) |
-           static_cast<std::uint64_t>(((k[0] >> b) & 1u) | (((k[1] >> b) & 1u) << 1) | (((k[2] >> b) & 1u) << 2));
-  }
-  return code;
+  return spread16(k[0]) | (spread16(k[1]) << 1) | (spread16(k[2]) << 2);
 }
 
 }  // namespace
@@ -35,6 +45,8 @@ std::size_t RadarMap::add_misses(const std::vector<MissUpdate>& misses, const Ve
   // Keys first, in the tree's order, each voxel once (the first of its updates); then
   // add_miss's checks and counts per voxel, then one walk.
   batch_.clear();
+  if (misses.size() > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("RadarMap::add_misses: more than 2^32 misses in one batch");
   for (std::size_t i = 0; i < misses.size(); ++i) {
     const MissUpdate& m = misses[i];
     octomap::OcTreeKey key;
@@ -43,10 +55,12 @@ std::size_t RadarMap::add_misses(const std::vector<MissUpdate>& misses, const Ve
       ++n_rejected_;
       continue;
     }
-    batch_.push_back({traversal_order(key), key, 0.0f, i});
+    batch_.push_back({traversal_order(key), key, 0.0f, static_cast<std::uint32_t>(i)});
   }
-  std::stable_sort(batch_.begin(), batch_.end(),
-                   [](const KeyedUpdate& a, const KeyedUpdate& b) { return a.order < b.order; });
+  // By voxel, then by input (no allocation, unlike stable_sort): unique keeps the first update.
+  std::sort(batch_.begin(), batch_.end(), [](const KeyedUpdate& a, const KeyedUpdate& b) {
+    return a.order < b.order || (a.order == b.order && a.source < b.source);
+  });
   batch_.erase(std::unique(batch_.begin(), batch_.end(),
                            [](const KeyedUpdate& a, const KeyedUpdate& b) { return a.order == b.order; }),
                batch_.end());

@@ -73,17 +73,23 @@ int max_time_steps(int factor, int taps) {
   return std::max(1, kMaxTapTable / (factor * taps));
 }
 
-// FFT size L and its stage 3: among the 2^a 3^b 5^c in [l_min, 2 l_min] with at least 2 D1
-// samples per output, the one with the coarsest time grid P (1 or 2 when L divides n_half),
-// the smallest of those; the smallest such size when none has 2 D1 samples per output.
+// FFT size L and its stage 3: the smallest 2^a 3^b 5^c in [l_min, 2 l_min] with at least 2 D1
+// samples per output whose time grid P is exact (not capped): the FFTs are the largest part of
+// the transform's time and kissfft's time grows with L (500 points take 1.4 times as long as
+// 375), while the FIR's work (L outputs of T ~ 4 D / D1 taps) hardly depends on L. When every
+// such size needs a capped grid, the one with the coarsest grid, the smallest of those; the
+// smallest such size when none has 2 D1 samples per output.
 void choose_fft_size(long n_half, int l_min, int factor, double gamma, FastRangeDesign& d) {
   d.fft_size = 0;
-  for (int l = l_min; l <= 2 * l_min; ++l) {
+  bool exact = false;
+  for (int l = l_min; l <= 2 * l_min && !exact; ++l) {
     const double decimation = static_cast<double>(n_half) / l;
     if (!only_small_factors(l) || decimation < 2.0 * factor) continue;
     const int taps = spline_taps(decimation, factor);
-    const int steps = time_steps(n_half, l, gamma, max_time_steps(factor, taps));
-    if (d.fft_size == 0 || steps < d.time_steps) {
+    const int cap = max_time_steps(factor, taps);
+    const int steps = time_steps(n_half, l, gamma, cap);
+    exact = steps < cap;
+    if (d.fft_size == 0 || exact || steps < d.time_steps) {
       d.fft_size = l;
       d.time_steps = steps;
     }
@@ -219,6 +225,16 @@ FastRangeFft::FastRangeFft(long samples_per_half, int n_bins, SimdPath simd)
     correction_[static_cast<std::size_t>(k)] =
         std::polar(static_cast<float>(1.0 / (weight_sum * droop)), static_cast<float>(phase));
   }
+  correction_falling_.resize(correction_.size());
+  std::transform(correction_.begin(), correction_.end(), correction_falling_.begin(),
+                 [](const cfloat& c) { return std::conj(c); });
+  for (int falling = 0; falling < 2; ++falling) {
+    fft_index_[falling].resize(static_cast<std::size_t>(n_bins_));
+    for (int k = 0; k < n_bins_; ++k) {
+      const int q = falling ? design_.centre_bin - k : k - design_.centre_bin;
+      fft_index_[falling][static_cast<std::size_t>(k)] = (q + L) % L;
+    }
+  }
   groups_.resize(static_cast<std::size_t>(2 * n_ / box_ + 2 * box_margin_ + 8));
   shifted_.assign(static_cast<std::size_t>(n_box_ + taps_stride_), Quad{});
   for (auto* v : {&z1_, &z2_, &spectrum1_, &spectrum2_}) v->resize(static_cast<std::size_t>(L));
@@ -270,13 +286,17 @@ void FastRangeFft::half(long half_start, bool falling, RangeProfile& out) {
   std::vector<cfloat>& o2 = falling ? out.rx2_down : out.rx2_up;
   o1.resize(static_cast<std::size_t>(n_bins_));
   o2.resize(static_cast<std::size_t>(n_bins_));
-  for (int k = 0; k < n_bins_; ++k) {
-    const int q = falling ? design_.centre_bin - k : k - design_.centre_bin;
-    const auto idx = static_cast<std::size_t>((q + L) % L);
-    const cfloat corr = rephase * (falling ? std::conj(correction_[static_cast<std::size_t>(k)])
-                                           : correction_[static_cast<std::size_t>(k)]);
-    o1[static_cast<std::size_t>(k)] = spectrum1_[idx] * corr;
-    o2[static_cast<std::size_t>(k)] = spectrum2_[idx] * corr;
+  const int* index = fft_index_[falling ? 1 : 0].data();
+  const cfloat* correction = (falling ? correction_falling_ : correction_).data();
+  // Products written out: std::complex's operator* checks every result for NaN (Annex G).
+  const auto times = [](const cfloat& a, const cfloat& b) {
+    return cfloat(a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real());
+  };
+  for (std::size_t k = 0; k < static_cast<std::size_t>(n_bins_); ++k) {
+    const cfloat corr = times(rephase, correction[k]);
+    const auto idx = static_cast<std::size_t>(index[k]);
+    o1[k] = times(spectrum1_[idx], corr);
+    o2[k] = times(spectrum2_[idx], corr);
   }
 }
 
