@@ -8,9 +8,14 @@
 namespace omni {
 namespace {
 
-// A fused point further than this many two_sensor_gap_m from every own intersection point of
-// its pair is a wrong fit (another reflector's ranges joined the pair), not used.
-constexpr double kOwnAgreementGaps = 3.0;
+// Whether the direction u (world) lies in the field of view of the radar of detection d.
+bool in_view(const Detection& d, const Vec3& u, const ProjectionOptions& options) {
+  const Vec3 r = d.q_world_radar.conjugate() * u;
+  const double azimuth = std::atan2(r.y(), r.x());
+  const double elevation = std::atan2(r.z(), std::hypot(r.x(), r.y()));
+  return std::abs(azimuth) <= options.fov_azimuth_deg * M_PI / 180.0 &&
+         std::abs(elevation) <= options.fov_elevation_deg * M_PI / 180.0;
+}
 // RMS range residuals closer than this (m) do not tell a point from a pole.
 constexpr double kModelTie_m = 5e-4;
 // The fit uses the newest this many sightings (two per pair), as TrackFusion does.
@@ -63,10 +68,15 @@ FusedPair PairFusion::place(const Track& track, const FusedPair& pair) const {
   const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - u * u.transpose();
   const double sigma = pair.a.range_m / dist * std::sqrt(std::max(0.0, (P * track.cov * P).trace()));
   const Vec3 q = pair.a.p_world_radar + pair.a.range_m * u;
-  double nearest = 1e300;
-  for (const WeightedPoint& w : pair.own) nearest = std::min(nearest, (w.p_world - q).norm());
   const double gate = options_.max_cross_range_sigma_m > 0.0 ? options_.max_cross_range_sigma_m : 1e300;
-  if (sigma > gate || nearest > kOwnAgreementGaps * options_.two_sensor_gap_m) return out;
+  if (sigma > gate) return out;
+  // The ranges of a straight pass are the same from the fitted point's mirror image across the
+  // path: a fit on the far side, out of both radars' view, is not the reflector. (Its own
+  // intersections are no check: they carry each detection's v_D / v_R, and so the odometry's
+  // velocity noise, and lie centimetres to decimetres off where the fit is millimetres.)
+  Vec3 to_b = *track.centre - pair.b.p_world_radar;
+  if (track.vertical) to_b.z() = 0.0;
+  if (!in_view(pair.a, u, options_) || to_b.norm() < 1e-6 || !in_view(pair.b, to_b.normalized(), options_)) return out;
   out.p_world = q;
   out.cross_range_sigma_m = sigma;
   return out;

@@ -109,14 +109,15 @@ INSTANTIATE_TEST_SUITE_P(
     // measured on kSeeds: side2d 0.824 [0.755] P 0.811 objects 1.000 side 1.000 pos 0.012;
     // forward2d 0.888 [0.826] P 0.934 objects 0.785 side 0.999 pos 0.007; ring3d 0.618 [0.364]
     // P 0.579 objects 0.833 pos 0.008 (before its track fusion: 0.542 [0.356] P 0.439 objects
-    // 0.917); two_sensor3d 0.522 [0.455] P 0.379 objects 1.000 pos 0.017
+    // 0.917); two_sensor3d 0.645 [0.541] P 0.525 objects 1.000 pos 0.016 (before the pair fits
+    // stopped needing their own intersections' agreement: 0.522 [0.455] P 0.379)
     // (before geometry.track_fusion: side2d 0.789 P 0.747, forward2d 0.777 P 0.733, two_sensor3d
     // 0.477 P 0.334)
     ::testing::Values(
         Floors{LayoutGeometry::Side, 0.80, 0.73, 0.99, 0.79, 0.99, 0.025},
         Floors{LayoutGeometry::Forward, 0.86, 0.80, 0.75, 0.90, 0.98, 0.015},
         Floors{LayoutGeometry::Ring, 0.59, 0.34, 0.8, 0.55, 0.0, 0.015},
-        Floors{LayoutGeometry::TwoSensor, 0.50, 0.43, 0.99, 0.36, 0.0, 0.025, {"geometry.free_space=false"}}),
+        Floors{LayoutGeometry::TwoSensor, 0.62, 0.52, 0.99, 0.50, 0.0, 0.025, {"geometry.free_space=false"}}),
     [](const auto& info) { return std::string(layout_geometry_name(info.param.geometry)); });
 
 // Track fusion (geometry.track_fusion) against the detections' own angles, same seeds: the

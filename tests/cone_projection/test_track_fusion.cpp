@@ -217,15 +217,15 @@ TEST(TrackFusion, TheTracksSideIsKept) {
   }
 }
 
-// Two radars 0.4 m apart in height on a body flying along +x at z = 1.3, both seeing a
-// reflector: a point at `p` (pole: false) or a vertical pole at p.xy of radius `radius_m`,
-// which each radar sees at its own height. One pair per 2 cm; `own` is a deliberately
-// offset intersection (the pair's own point), 3 cm off.
+// Two radars 0.4 m apart in height on a body flying along +x at z = 1.3, looking left (yaw_deg
+// 90) or right (-90), both seeing a reflector: a point at `p` (pole: false) or a vertical pole at
+// p.xy of radius `radius_m`, which each radar sees at its own height. One pair per 2 cm; `own` is
+// a deliberately offset intersection (the pair's own point), 3 cm off.
 struct PairSighting {
   Detection a, b;
   std::vector<WeightedPoint> own;
 };
-std::vector<PairSighting> pair_track(const Vec3& p, bool pole, double radius_m) {
+std::vector<PairSighting> pair_track(const Vec3& p, bool pole, double radius_m, double yaw_deg = 90.0) {
   std::vector<PairSighting> out;
   for (double x = -1.0; x <= 1.0 + 1e-9; x += 0.02) {
     PairSighting s;
@@ -233,6 +233,7 @@ std::vector<PairSighting> pair_track(const Vec3& p, bool pole, double radius_m) 
       Detection& d = k == 0 ? s.a : s.b;
       d.p_world_radar = Vec3(x, 0.0, k == 0 ? 1.5 : 1.1);
       d.v_dir_world = Vec3::UnitX();
+      d.q_world_radar = Eigen::Quaterniond(Eigen::AngleAxisd(yaw_deg * kDeg, Vec3::UnitZ()));
       Vec3 to = p - d.p_world_radar;
       if (pole) to.z() = 0.0;
       d.range_m = to.norm() - radius_m;
@@ -287,12 +288,23 @@ TEST(PairFusion, APoleEchoesAtEachRadarsOwnHeight) {
   }
 }
 
-TEST(PairFusion, AFitFarFromThePairsOwnPointIsNotUsed) {
-  // Own intersections 0.5 m away from where the ranges put the reflector: a wrong association,
-  // so every pair keeps its own points.
-  std::vector<PairSighting> track = pair_track(Vec3(0.2, 1.0, 1.25), false, 0.0);
-  for (PairSighting& s : track) s.own.front().p_world += Vec3(0.0, 0.5, 0.0);
+TEST(PairFusion, AFitOutOfTheRadarsViewIsNotUsed) {
+  // The ranges of a straight pass are the same from a point and from its mirror image across
+  // the path: with the radars looking right, a fit on the left is that mirror image, not the
+  // reflector, so every pair keeps its own points.
+  const std::vector<PairSighting> track = pair_track(Vec3(0.2, 1.0, 1.25), false, 0.0, -90.0);
   for (const FusedPair& f : fuse_pairs(track)) EXPECT_FALSE(f.p_world);
+}
+
+TEST(PairFusion, OwnIntersectionsFarFromTheFitDoNotVetoIt) {
+  // Own intersections carry each detection's v_D / v_R, and with it the odometry's velocity
+  // noise: decimetres off where the ranges place the reflector to a millimetre. The fit is used.
+  std::vector<PairSighting> track = pair_track(Vec3(0.2, 1.0, 1.25), false, 0.0);
+  for (PairSighting& s : track) s.own.front().p_world += Vec3(0.0, 0.3, 0.0);
+  for (const FusedPair& f : fuse_pairs(track)) {
+    ASSERT_TRUE(f.p_world);
+    EXPECT_LT((*f.p_world - Vec3(0.2, 1.0, 1.25)).norm(), 1e-3);
+  }
 }
 
 }  // namespace

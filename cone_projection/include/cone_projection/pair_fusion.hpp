@@ -6,8 +6,8 @@
 // its point at each radar's own height, so its ranges are a cylinder's, r = |c_xy - x_xy| - a:
 // both models are fitted and the one with the smaller residual kept. Each pair is placed at
 // radar a's measured range on the bearing to c (horizontal for a pole) when the fit's
-// covariance places it within the gate, near the pair's own intersection (a wrong fit is not
-// used); else the intersection stays.
+// covariance places it within the gate and c lies in both radars' fields of view (the mirror
+// image across the path, which has the same ranges, does not); else the intersection stays.
 
 #include <map>
 #include <optional>
