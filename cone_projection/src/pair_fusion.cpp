@@ -60,8 +60,13 @@ FusedPair PairFusion::place(const Track& track, const FusedPair& pair) const {
   FusedPair out = pair;
   out.p_world.reset();
   if (!track.centre) return out;
-  Vec3 to = *track.centre - pair.a.p_world_radar;
-  if (track.vertical) to.z() = 0.0;  // a pole echoes at the radar's own height
+  // From a radar to where the fit echoes: a pole at the radar's own height.
+  auto towards = [&](const Vec3& radar) {
+    Vec3 to = *track.centre - radar;
+    if (track.vertical) to.z() = 0.0;
+    return to;
+  };
+  const Vec3 to = towards(pair.a.p_world_radar);
   const double dist = to.norm();
   if (dist < 1e-6) return out;
   const Vec3 u = to / dist;
@@ -74,8 +79,7 @@ FusedPair PairFusion::place(const Track& track, const FusedPair& pair) const {
   // path: a fit on the far side, out of both radars' view, is not the reflector. (Its own
   // intersections are no check: they carry each detection's v_D / v_R, and so the odometry's
   // velocity noise, and lie centimetres to decimetres off where the fit is millimetres.)
-  Vec3 to_b = *track.centre - pair.b.p_world_radar;
-  if (track.vertical) to_b.z() = 0.0;
+  const Vec3 to_b = towards(pair.b.p_world_radar);
   if (!in_view(pair.a, u, options_) || to_b.norm() < 1e-6 || !in_view(pair.b, to_b.normalized(), options_)) return out;
   out.p_world = q;
   out.cross_range_sigma_m = sigma;

@@ -61,6 +61,20 @@ SideEvidenceModel side_evidence_model(const PipelineOptions& options) {
   return model;
 }
 
+// ring3d: a detection whose track's fit placed it, with its cone angle from that fit. On a level
+// straight pass a reflector's ranges are a point's in the plane of the path at its ring's radius,
+// sqrt((s - s_c)^2 + rho^2): the track's planar fit knows the ring (its place along the path and
+// its radius) far better than one detection's v_D / v_R, whose v_R carries the odometry's noise.
+Detection with_fitted_cone_angle(const FusedDetection& f) {
+  Detection d = f.detection;
+  const Vec2 u = (f.p_world->head<2>() - d.p_world_radar.head<2>()).normalized();
+  const Vec2 v = d.v_dir_world.head<2>().normalized();
+  d.ratio = std::clamp(u.dot(v), -1.0, 1.0);
+  const double sin_alpha = std::sqrt(std::max(0.0, 1.0 - d.ratio * d.ratio));
+  d.ratio_sigma = d.range_m > 0.0 ? f.cross_range_sigma_m * sin_alpha / d.range_m : d.ratio_sigma;
+  return d;
+}
+
 bool is_3d(GeometryMode mode) {
   return mode == GeometryMode::Ring3d || mode == GeometryMode::TwoSensor3d;
 }
@@ -106,10 +120,7 @@ void MappingPipeline::finish() {
     for (auto& [id, track] : chain.track_sides)
       if (!track.pending.empty()) flush_undecided(chain, track);
     chain.track_sides.clear();
-    if (options_.geometry.mode == GeometryMode::Ring3d)
-      map_fused_rings(chain.fusion.flush());
-    else
-      map_fused(chain.fusion.flush());
+    map_fused(chain.fusion.flush());
   }
   for (auto& pending : pending_) {
     if (pending) stats_.two_sensor_unpaired += static_cast<long>(pending->detections.size());
@@ -255,66 +266,44 @@ void MappingPipeline::map_forward_own(const Detection& d, int side_value) {
   add_points(d, r.points);
 }
 
+void MappingPipeline::map_own(const Detection& d) {
+  if (options_.geometry.mode == GeometryMode::Ring3d)
+    map_ring(d);
+  else
+    add_points(d, project_planar_mode(d));
+}
+
 void MappingPipeline::map_fused(const std::vector<FusedDetection>& fused) {
   for (const FusedDetection& f : fused) {
-    if (f.p_world) {
-      ++stats_.track_fused;
-      add_points(f.detection, {{*f.p_world, 1.0}});
-    } else if (options_.geometry.mode == GeometryMode::Forward2d) {
-      map_forward_own(f.detection, f.side);
-    } else {
-      add_points(f.detection, project_planar_mode(f.detection));
-    }
-  }
-}
-
-void MappingPipeline::map_side_tracks(SensorChain& chain, const std::vector<Detection>& detections) {
-  for (const Detection& d : detections) {
-    const int side = looking_side(d.v_dir_world, d.q_world_radar, kMinSideAngleDeg);
-    const bool moving = Vec2(d.v_dir_world.x(), d.v_dir_world.y()).norm() > 1e-9;
-    if (side == 0 || !moving) {
-      add_points(d, project_planar_mode(d));  // rejected, and counted, as without fusion
+    if (!f.p_world) {
+      if (options_.geometry.mode == GeometryMode::Forward2d)
+        map_forward_own(f.detection, f.side);
+      else
+        map_own(f.detection);
       continue;
     }
-    map_fused(chain.fusion.push(d, side));
+    ++stats_.track_fused;
+    if (options_.geometry.mode == GeometryMode::Ring3d)
+      map_ring(with_fitted_cone_angle(f));
+    else
+      add_points(f.detection, {{*f.p_world, 1.0}});
   }
-  for (long id : chain.estimator.ended_tracks()) map_fused(chain.fusion.end_track(id));
 }
 
-void MappingPipeline::map_ring_tracks(SensorChain& chain, const std::vector<Detection>& detections) {
+void MappingPipeline::map_looking_tracks(SensorChain& chain, const std::vector<Detection>& detections) {
+  const bool ring = options_.geometry.mode == GeometryMode::Ring3d;
   for (const Detection& d : detections) {
     const int side = looking_side(d.v_dir_world, d.q_world_radar, kMinSideAngleDeg);
     const Vec3& v = d.v_dir_world;
-    // Level travel only: the track's planar fit is the ring's (along-track place, radius) then.
-    const bool level = Vec2(v.x(), v.y()).norm() > 0.995 * v.norm() && v.norm() > 1e-9;
-    if (side == 0 || !level) {
-      map_ring(d);
-      continue;
-    }
-    map_fused_rings(chain.fusion.push(d, side));
+    const double horizontal = Vec2(v.x(), v.y()).norm();
+    // ring3d: level travel only; the track's planar fit is the ring's (along-track place, radius) then.
+    const bool fitted = side != 0 && horizontal > 1e-9 && (!ring || horizontal > 0.995 * v.norm());
+    if (fitted)
+      map_fused(chain.fusion.push(d, side));
+    else
+      map_own(d);  // rejected, and counted, as without fusion
   }
-  for (long id : chain.estimator.ended_tracks()) map_fused_rings(chain.fusion.end_track(id));
-}
-
-void MappingPipeline::map_fused_rings(const std::vector<FusedDetection>& fused) {
-  for (const FusedDetection& f : fused) {
-    if (!f.p_world) {
-      map_ring(f.detection);
-      continue;
-    }
-    // On a level straight pass a reflector's ranges are a point's in the plane of the path at its
-    // ring's radius, sqrt((s - s_c)^2 + rho^2): the track's planar fit knows the ring (its place
-    // along the path and its radius) far better than one detection's v_D / v_R, whose v_R carries
-    // the odometry's noise. The detection's cone angle is taken from the fit.
-    Detection d = f.detection;
-    const Vec2 u = (f.p_world->head<2>() - d.p_world_radar.head<2>()).normalized();
-    const Vec2 v = d.v_dir_world.head<2>().normalized();
-    d.ratio = std::clamp(u.dot(v), -1.0, 1.0);
-    const double sin_alpha = std::sqrt(std::max(0.0, 1.0 - d.ratio * d.ratio));
-    d.ratio_sigma = d.range_m > 0.0 ? f.cross_range_sigma_m * sin_alpha / d.range_m : d.ratio_sigma;
-    ++stats_.track_fused;
-    map_ring(d);
-  }
+  for (long id : chain.estimator.ended_tracks()) map_fused(chain.fusion.end_track(id));
 }
 
 void MappingPipeline::flush_undecided(SensorChain& chain, TrackSide& track) {
@@ -355,6 +344,7 @@ void MappingPipeline::map_forward_tracks(SensorChain& chain, const std::vector<D
         continue;
       }
       ++stats_.side_tracks_decided;
+      track.vote.reset();  // decided: its sightings are no longer needed
       for (const Detection& p : track.pending) map_forward_detection(chain, p, track.side);
       track.pending.clear();
       track.pending.shrink_to_fit();
@@ -488,12 +478,9 @@ void MappingPipeline::map_line(std::size_t sensor, RangeLine line) {
     map_forward_tracks(chain, detections);
     return;
   }
-  if (options_.geometry.mode == GeometryMode::Side2d && options_.geometry.track_fusion) {
-    map_side_tracks(chain, detections);
-    return;
-  }
-  if (options_.geometry.mode == GeometryMode::Ring3d && options_.geometry.track_fusion) {
-    map_ring_tracks(chain, detections);
+  const bool looking = options_.geometry.mode == GeometryMode::Side2d || options_.geometry.mode == GeometryMode::Ring3d;
+  if (looking && options_.geometry.track_fusion) {
+    map_looking_tracks(chain, detections);
     return;
   }
   map_detections(detections);

@@ -119,15 +119,16 @@ class MappingPipeline {
   };
 
   void map_line(std::size_t sensor, RangeLine line);
-  // ring3d with geometry.track_fusion: each detection's cone angle from its track's fit.
-  void map_ring_tracks(SensorChain& chain, const std::vector<Detection>& detections);
-  void map_fused_rings(const std::vector<FusedDetection>& fused);
   void map_free_space(SensorChain& chain, const RangeLine& line);
   void map_detections(const std::vector<Detection>& detections);
-  // side2d with geometry.track_fusion: each detection through its track's fit.
-  void map_side_tracks(SensorChain& chain, const std::vector<Detection>& detections);
-  // Detections a TrackFusion released: at the fit's point, or projected on their own.
+  // side2d, ring3d with geometry.track_fusion (a radar looking to one side): each detection
+  // through its track's fit.
+  void map_looking_tracks(SensorChain& chain, const std::vector<Detection>& detections);
+  // Detections a TrackFusion released: at the fit's point (ring3d: with the fit's cone angle), or
+  // projected on their own.
   void map_fused(const std::vector<FusedDetection>& fused);
+  // One detection projected on its own, by the mode's projection (side2d, ring3d).
+  void map_own(const Detection& d);
   // forward2d with side_decision track: side evidence per track, deferred detections.
   void map_forward_tracks(SensorChain& chain, const std::vector<Detection>& detections);
   void flush_undecided(SensorChain& chain, TrackSide& track);
