@@ -75,20 +75,10 @@ TEST_F(RosUsbDriver, RosbagRecordOfTheKitsRadarTopicHoldsWhatTheKitSent) {
       std::vector<std::string>{"/usr/bin/rosbag", "record", "-O", ros_bag, "/omniradar_node/radar_raw"},
       (dir / "record.log").string());
   const std::uint16_t pose_port = test::free_udp_port();
-  std::vector<std::string> args = {std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server",
-                                   "--config",
-                                   "config/default.yaml",
-                                   "--source",
-                                   "usb:RDK00042",
-                                   "--poses",
-                                   "udp:127.0.0.1:" + std::to_string(pose_port),
-                                   "--out",
-                                   (dir / "usb").string(),
-                                   "--record",
-                                   (dir / "direct.bag").string(),
-                                   "--ros-publish-raw"};
-  const std::vector<std::string> quick = test::quick_kit_settings();
-  args.insert(args.end(), quick.begin(), quick.end());
+  std::vector<std::string> args =
+      test::kit_server_command(std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server",
+                               "udp:127.0.0.1:" + std::to_string(pose_port), (dir / "usb").string());
+  args.insert(args.end(), {"--record", (dir / "direct.bag").string(), "--ros-publish-raw"});
   auto server = std::make_unique<test::ChildProcess>(args, (dir / "octo_server.log").string());
   ASSERT_GT(server->pid(), 0);
 
@@ -164,17 +154,8 @@ TEST_F(RosUsbDriver, KitPosesComeFromTf) {
                                "drive", "--speed", "0.2"},
       (dir / "drive.log").string());
   ASSERT_TRUE(drive->wait_for_log("(drive: publishing /odom)", 300)) << drive->log();
-  std::vector<std::string> args = {std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server",
-                                   "--config",
-                                   "config/default.yaml",
-                                   "--source",
-                                   "usb:RDK00042",
-                                   "--poses",
-                                   "ros",
-                                   "--out",
-                                   (dir / "usb").string()};
-  const std::vector<std::string> quick = test::quick_kit_settings();
-  args.insert(args.end(), quick.begin(), quick.end());
+  std::vector<std::string> args = test::kit_server_command(
+      std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server", "ros", (dir / "usb").string());
   auto server = std::make_unique<test::ChildProcess>(args, (dir / "octo_server.log").string());
   ASSERT_GT(server->pid(), 0);
   ASSERT_TRUE(server->wait_for_log("(RIC read-back)", 300)) << server->log();

@@ -45,17 +45,8 @@ TEST(UsbCommand, OctoServerMapsFromTheKitUntilSigterm) {
   const fs::path log = dir / "octo_server.log";
   const std::uint16_t port = test::free_udp_port();
   const std::string poses = "udp:127.0.0.1:" + std::to_string(port);
-  std::vector<std::string> args = {std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server",
-                                   "--config",
-                                   "config/default.yaml",
-                                   "--source",
-                                   "usb:RDK00042",
-                                   "--poses",
-                                   poses,
-                                   "--out",
-                                   (dir / "usb").string()};
-  const std::vector<std::string> quick = test::quick_kit_settings();
-  args.insert(args.end(), quick.begin(), quick.end());
+  std::vector<std::string> args = test::kit_server_command(
+      std::string(OMNI_BINARY_DIR) + "/octo_server/apps/octo_server", poses, (dir / "usb").string());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

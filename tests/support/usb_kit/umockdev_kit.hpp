@@ -84,10 +84,27 @@ class UmockdevKit {
   std::vector<unsigned long> unknown_;
 };
 
-// octo_server arguments that make the emulated kit quick: 1 ms sweeps, 2 per message, a short
-// reset hold (append them to a `--source usb:...` command line).
-inline std::vector<std::string> quick_kit_settings() {
-  return {"--set", "radar.t_sweep_s=0.001", "--set", "radar.usb.n_sweeps=2", "--set", "radar.usb.reset_hold_s=0.01"};
+// The octo_server command line of the emulated kit (KitModel's serial RDK00042) mapped with
+// config/default.yaml, poses from `poses` (--poses), maps to `out_prefix`, the kit made quick:
+// 1 ms sweeps, 2 per message, a short reset hold. `octo_server` is the program's path. Append
+// what a test adds.
+inline std::vector<std::string> kit_server_command(const std::string& octo_server, const std::string& poses,
+                                                   const std::string& out_prefix) {
+  return {octo_server,
+          "--config",
+          "config/default.yaml",
+          "--source",
+          "usb:RDK00042",
+          "--poses",
+          poses,
+          "--out",
+          out_prefix,
+          "--set",
+          "radar.t_sweep_s=0.001",
+          "--set",
+          "radar.usb.n_sweeps=2",
+          "--set",
+          "radar.usb.reset_hold_s=0.01"};
 }
 
 }  // namespace omni::test
