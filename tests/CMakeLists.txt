@@ -94,7 +94,7 @@ radar_add_test(test_doppler_with_sources  # peaks and direct FMCW Doppler on sim
 radar_add_test(test_cone_projection
   SOURCES cone_projection/test_side2d.cpp cone_projection/test_sample_split.cpp cone_projection/test_side_choice.cpp
           cone_projection/test_ring3d.cpp cone_projection/test_two_sensor.cpp cone_projection/test_circle_meeting.cpp
-          cone_projection/test_free_space.cpp cone_projection/test_forward2d.cpp cone_projection/test_track_fusion.cpp cone_projection/test_track_side.cpp
+          cone_projection/test_free_space.cpp cone_projection/test_forward2d.cpp cone_projection/test_track_fusion.cpp cone_projection/test_track_wall.cpp cone_projection/test_track_side.cpp
   LIBS cone_projection)
 
 # octo_server

@@ -60,6 +60,9 @@ const OptionKeys<ProjectionOptions>& projection_option_keys() {
       keys::number<ProjectionOptions>("track_fusion_max_rms_m", OMNI_KEY_FIELD(track_fusion_max_rms_m),
                                       key_range::left_open(0, 1),
                                       "track fusion: largest RMS range residual of an accepted fit (m)"),
+      keys::flag<ProjectionOptions>("track_fusion_walls", OMNI_KEY_FIELD(track_fusion_walls),
+                                    "track fusion (side2d, forward2d): a track no round reflector explains is "
+                                    "fitted as a wall seen at its foot points; its detections share its normal"),
       keys::number<ProjectionOptions>(
           "max_cross_range_sigma_m", OMNI_KEY_FIELD(max_cross_range_sigma_m), key_range::closed(0, 10),
           "largest cross-range standard error R sigma(v_D/v_R) / sin(alpha) still mapped (m; 0 = off)"),

@@ -19,6 +19,22 @@ void drop_oldest(std::vector<T>& v, std::size_t n) {
   v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(n, v.size())));
 }
 
+// A wall fit is trusted only when the track saw enough of its ranges to tell a wall from a
+// point: the ranges a point reflector at the wall's middle foot point would give depart from
+// the wall's by kWallApertureFactor times the range error somewhere along the track (a short
+// track of a can, whose round fit failed, is nearly straight too).
+constexpr double kWallApertureFactor = 8.0;
+constexpr double kWallRangeSigma_m = 1e-3;
+
+bool told_from_a_point(const std::vector<Vec2>& radar_xy, const TrackWallFit& wall) {
+  const Vec2& mid = radar_xy[radar_xy.size() / 2];
+  const Vec2 foot = mid + (wall.offset_m - wall.normal_xy.dot(mid)) * wall.normal_xy;
+  double departure = 0.0;
+  for (const Vec2& x : radar_xy)
+    departure = std::max(departure, (foot - x).norm() - (wall.offset_m - wall.normal_xy.dot(x)));
+  return departure >= kWallApertureFactor * std::max(wall.rms_m, kWallRangeSigma_m);
+}
+
 }  // namespace
 
 std::optional<Vec3> own_planar_point(const Detection& d, int side) {
@@ -61,6 +77,91 @@ std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, 
   return out;
 }
 
+std::optional<TrackWallFit> fit_track_wall(const std::vector<Vec2>& radar_xy, const std::vector<double>& range_m,
+                                           const Vec2& initial_normal_xy, const ProjectionOptions& options) {
+  constexpr int kMaxIterations = 30;
+  constexpr double kStepTolerance_rad = 1e-9;
+  constexpr double kMinRangeSigma_m = 5e-4;  // as the round fit's: the covariance's RMS floor
+  const std::size_t n = radar_xy.size();
+  if (n < 4 || range_m.size() != n || !(initial_normal_xy.norm() > 1e-9)) return std::nullopt;
+  // Positions about their mean: the offset is then nearly uncorrelated with the direction.
+  Vec2 mean = Vec2::Zero();
+  for (const Vec2& x : radar_xy) mean += x;
+  mean /= static_cast<double>(n);
+  // The offset is linear given the direction: c(phi) = mean of (r_k + n . (x_k - mean)).
+  auto cost_at = [&](double phi, double& offset) {
+    const Vec2 nrm(std::cos(phi), std::sin(phi));
+    offset = 0.0;
+    for (std::size_t k = 0; k < n; ++k) offset += range_m[k] + nrm.dot(radar_xy[k] - mean);
+    offset /= static_cast<double>(n);
+    double cost = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double e = offset - nrm.dot(radar_xy[k] - mean) - range_m[k];
+      cost += e * e;
+    }
+    return cost;
+  };
+  double phi = std::atan2(initial_normal_xy.y(), initial_normal_xy.x());
+  double offset = 0.0;
+  double cost = cost_at(phi, offset);
+  double lambda = 1e-3;
+  bool converged = false;
+  for (int it = 0; it < kMaxIterations && !converged; ++it) {
+    // Residual e_k = c - n(phi) . y_k - r_k with y_k = x_k - mean; de/dphi = -t(phi) . y_k, t = n'.
+    const Vec2 t(-std::sin(phi), std::cos(phi));
+    double jtj = 0.0, jte = 0.0, jsum = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 y = radar_xy[k] - mean;
+      const double j = -t.dot(y);
+      const double e = offset - Vec2(std::cos(phi), std::sin(phi)).dot(y) - range_m[k];
+      jtj += j * j;
+      jte += j * e;
+      jsum += j;
+    }
+    // The offset's own column is constant (1); with centred positions its cross term is jsum.
+    jtj -= jsum * jsum / static_cast<double>(n);
+    if (!(jtj > 1e-18)) return std::nullopt;  // no travel across the normal: its direction is free
+    bool stepped = false;
+    for (int tries = 0; tries < 10 && !stepped; ++tries) {
+      const double step = -jte / (jtj * (1.0 + lambda));
+      double trial_offset = 0.0;
+      const double trial = cost_at(phi + step, trial_offset);
+      if (trial <= cost) {
+        converged = std::abs(step) < kStepTolerance_rad || cost - trial <= 1e-12 * cost;
+        phi += step;
+        offset = trial_offset;
+        cost = trial;
+        lambda = std::max(lambda * 0.1, 1e-9);
+        stepped = true;
+      } else {
+        lambda *= 10.0;
+      }
+    }
+    if (!stepped) converged = true;  // no descent left: at the minimum to rounding
+  }
+  if (!converged) return std::nullopt;
+  const Vec2 nrm(std::cos(phi), std::sin(phi));
+  double jtj = 0.0, jsum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double j = Vec2(std::sin(phi), -std::cos(phi)).dot(radar_xy[k] - mean);
+    jtj += j * j;
+    jsum += j;
+    if (offset - nrm.dot(radar_xy[k] - mean) <= 0.0) return std::nullopt;  // behind the wall
+  }
+  jtj -= jsum * jsum / static_cast<double>(n);
+  const double rms = std::sqrt(cost / static_cast<double>(n));
+  if (rms > options.track_fusion_max_rms_m || !(jtj > 1e-18)) return std::nullopt;
+  TrackWallFit out;
+  out.normal_xy = nrm;
+  out.offset_m = offset + nrm.dot(mean);
+  const double dof = static_cast<double>(n) - 2.0;  // n >= 4
+  const double sigma = std::max(rms * std::sqrt(static_cast<double>(n) / dof), kMinRangeSigma_m);
+  out.normal_sigma_rad = sigma / std::sqrt(jtj);
+  out.rms_m = rms;
+  out.n = static_cast<int>(n);
+  return out;
+}
+
 void TrackFusion::refit(Track& track) {
   Vec2 initial = Vec2::Zero();
   if (track.fit) {
@@ -75,7 +176,25 @@ void TrackFusion::refit(Track& track) {
     if (!(total > 0.0)) return;
     initial /= total;
   }
+  const std::optional<TrackPointFit> before = track.fit;
   track.fit = fit_track_point(track.radar_xy, track.range_m, initial, options_);
+  if (track.fit || !options_.track_fusion_walls) {
+    track.wall.reset();
+    return;
+  }
+  // No round reflector: a wall, its normal started from the last wall fit or the direction
+  // towards the start point (the detections' own points, or the last round fit).
+  Vec2 normal = Vec2::Zero();
+  if (track.wall) {
+    normal = track.wall->normal_xy;
+  } else {
+    Vec2 from = Vec2::Zero();
+    for (const Vec2& x : track.radar_xy) from += x;
+    from /= static_cast<double>(track.radar_xy.size());
+    normal = (before ? before->centre_xy : initial) - from;
+  }
+  track.wall = fit_track_wall(track.radar_xy, track.range_m, normal, options_);
+  if (track.wall && !told_from_a_point(track.radar_xy, *track.wall)) track.wall.reset();
 }
 
 FusedDetection TrackFusion::place(const Track& track, const Detection& d) const {
@@ -83,16 +202,23 @@ FusedDetection TrackFusion::place(const Track& track, const Detection& d) const 
   out.detection = d;
   out.side = track.side;
   out.cross_range_sigma_m = cross_range_sigma_m(d.range_m, d.ratio, d.ratio_sigma);
-  if (!track.fit) return out;
-  const TrackPointFit& f = *track.fit;
-  const Vec2 x = d.p_world_radar.head<2>();
-  const Vec2 to_centre = f.centre_xy - x;
-  const double dist = to_centre.norm();
   const Vec3 vh(d.v_dir_world.x(), d.v_dir_world.y(), 0.0);
-  if (dist < 1e-6 || vh.norm() < 1e-9) return out;
-  const Vec2 u = to_centre / dist;
-  const Vec2 u_perp(-u.y(), u.x());
-  const double sigma = d.range_m / dist * std::sqrt(std::max(0.0, u_perp.dot(f.cov_xy * u_perp)));
+  if ((!track.fit && !track.wall) || vh.norm() < 1e-9) return out;
+  // The bearing u the fit gives from this detection's radar position and its cross-range error.
+  Vec2 u;
+  double sigma = 0.0;
+  if (track.fit) {
+    const TrackPointFit& f = *track.fit;
+    const Vec2 to_centre = f.centre_xy - d.p_world_radar.head<2>();
+    const double dist = to_centre.norm();
+    if (dist < 1e-6) return out;
+    u = to_centre / dist;
+    const Vec2 u_perp(-u.y(), u.x());
+    sigma = d.range_m / dist * std::sqrt(std::max(0.0, u_perp.dot(f.cov_xy * u_perp)));
+  } else {
+    u = track.wall->normal_xy;
+    sigma = d.range_m * track.wall->normal_sigma_rad;
+  }
   const Vec2 v = vh.head<2>().normalized();
   const double cross = v.x() * u.y() - v.y() * u.x();  // > 0: left of the path
   const bool same_side = cross * static_cast<double>(track.side) >= -1e-3;
@@ -103,6 +229,7 @@ FusedDetection TrackFusion::place(const Track& track, const Detection& d) const 
   if (!same_side || !in_fov || !(sigma < out.cross_range_sigma_m) || sigma > gate) return out;
   out.p_world = Vec3(d.p_world_radar + d.range_m * Vec3(u.x(), u.y(), 0.0));
   out.cross_range_sigma_m = sigma;
+  out.by_wall = !track.fit;
   return out;
 }
 

@@ -61,6 +61,9 @@ struct ProjectionOptions {
   int track_fusion_max_wait = 50;               // ... or after this many more detections of its track
   double track_fusion_max_radius_m = 1.0;       // largest reflector radius a fit may use (larger: a wall)
   double track_fusion_max_rms_m = 0.01;         // largest RMS range residual of an accepted fit (m)
+  // side2d, forward2d: a track no round reflector explains is fitted as a wall (a plane seen at
+  // its foot points, track_fusion.hpp, fit_track_wall): its detections share the wall's normal.
+  bool track_fusion_walls = true;
 
   // ring3d: a detection's unit of evidence is shared along its visible arc by arc length times a
   // Gaussian in the elevation about the sensor's beam plane with this standard deviation (deg;

@@ -7,7 +7,12 @@
 // every detection of the track at its measured range on the bearing towards c, with the error
 // of the fit, which shrinks as the track grows and its angles spread (issue 17 item 3: later
 // lines at larger angles sharpen the early, near-axis ones). A track whose ranges no round
-// reflector explains (a wall: its specular point slides along it) keeps its own angles.
+// reflector explains (a wall: its specular point slides along it) is fitted as a plane: seen
+// from anywhere, a wall echoes from the foot of the perpendicular, so every detection of the
+// track lies along the wall's one normal, r_k = offset - n . x_k. On a straight pass that is the
+// track's whole range-over-travel slope instead of each short window's, and the radar's
+// positions (the odometry integrated) enter instead of its speed. Only when neither explains
+// the ranges does a track keep its own angles.
 
 #include <map>
 #include <optional>
@@ -39,6 +44,23 @@ std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, 
                                              const Vec2& initial_xy, const ProjectionOptions& options,
                                              const std::vector<DoaBearing>& bearings = {});
 
+// The least-squares wall of one track: r_k = offset_m - normal_xy . x_k.
+struct TrackWallFit {
+  Vec2 normal_xy = Vec2::UnitX();  // unit, world: from the radar towards the wall
+  double offset_m = 0.0;           // normal_xy . x of the wall's points
+  double normal_sigma_rad = 0.0;   // standard error of the normal's direction, scaled by the residual RMS
+  double rms_m = 0.0;              // RMS range residual
+  int n = 0;                       // sightings used
+};
+
+// Fits r_k = offset - n . x_k to the sightings by damped Gauss-Newton in the normal's direction
+// from `initial_normal_xy` (a straight pass leaves the normal's mirror image across the path
+// equally good: the start picks the side). nullopt with fewer than 4 sightings, without
+// convergence, with an RMS residual above options.track_fusion_max_rms_m, or when a range is not
+// in front of the wall. Pure.
+std::optional<TrackWallFit> fit_track_wall(const std::vector<Vec2>& radar_xy, const std::vector<double>& range_m,
+                                           const Vec2& initial_normal_xy, const ProjectionOptions& options);
+
 // A planar detection ready to map: at `p_world` when the track's fit placed it (`fused`), else
 // projected on its own (p_world unset: the caller runs the ordinary single-detection projection).
 struct FusedDetection {
@@ -46,6 +68,7 @@ struct FusedDetection {
   int side = 0;  // +1 left of the path, -1 right
   std::optional<Vec3> p_world;
   double cross_range_sigma_m = 0.0;  // of p_world (fused) or of the detection's own angle
+  bool by_wall = false;              // p_world from the track's wall fit (else its round reflector's)
 };
 
 // The per-track bookkeeping. A detection waits until its track's fit places it within
@@ -78,7 +101,8 @@ class TrackFusion {
     std::vector<double> own_w;  // their inverse cross-range variances
     std::vector<Waiting> waiting;
     std::optional<TrackPointFit> fit;
-    std::size_t pushed = 0;  // detections of the track so far (the sightings keep the newest)
+    std::optional<TrackWallFit> wall;  // only when no round reflector fits (fit unset)
+    std::size_t pushed = 0;            // detections of the track so far (the sightings keep the newest)
   };
   void refit(Track& track);
   FusedDetection place(const Track& track, const Detection& detection) const;

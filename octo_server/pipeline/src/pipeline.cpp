@@ -92,7 +92,10 @@ MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
     chains_.push_back(SensorChain{mount.T_base_radar(), SweepBinner(options.doppler),
                                   PeakGradientEstimator(options.doppler, options.radar),
                                   InterferenceGuard(options.doppler.interference), std::nullopt, std::nullopt});
-    chains_.back().fusion = TrackFusion(options.geometry);
+    // ring3d fits no walls: its wall tracks keep their own cone angles (docs/quality.md, session 9).
+    ProjectionOptions fusion_options = options.geometry;
+    if (options.geometry.mode == GeometryMode::Ring3d) fusion_options.track_fusion_walls = false;
+    chains_.back().fusion = TrackFusion(fusion_options);
   }
 }
 
@@ -283,6 +286,7 @@ void MappingPipeline::map_fused(const std::vector<FusedDetection>& fused) {
       continue;
     }
     ++stats_.track_fused;
+    if (f.by_wall) ++stats_.track_fused_walls;
     if (options_.geometry.mode == GeometryMode::Ring3d)
       map_ring(with_fitted_cone_angle(f));
     else

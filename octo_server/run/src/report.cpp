@@ -44,6 +44,7 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"rejected_uncertain", stats.rejected_uncertain},
                       {"spread_uncertain", stats.spread_uncertain},
                       {"track_fused", stats.track_fused},
+                      {"track_fused_walls", stats.track_fused_walls},
                       {"rejected_doa_mismatch", stats.rejected_doa},
                       {"voxel_updates", stats.voxel_updates},
                       {"tracks", stats.doppler.tracks},

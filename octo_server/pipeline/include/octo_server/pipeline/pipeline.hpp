@@ -47,8 +47,9 @@ struct PipelineStats {
   long rejected_doa = 0;        // forward2d: Doppler angle and DOA bearing disagree (geometry.doa_tolerance_deg)
   long rejected_uncertain = 0;  // cross-range error too large (geometry.max_cross_range_sigma_m)
   long spread_uncertain = 0;    // forward2d: ... spread over their arc instead (geometry.spread_max_arc_m)
-  long track_fused = 0;    // placed by their track's (two_sensor3d: track pair's) reflector fit (geometry.track_fusion)
-  long voxel_updates = 0;  // hit updates
+  long track_fused = 0;  // placed by their track's (two_sensor3d: track pair's) reflector fit (geometry.track_fusion)
+  long track_fused_walls = 0;  // ... of those, by their track's wall fit (geometry.track_fusion_walls)
+  long voxel_updates = 0;      // hit updates
   long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides of the projected detections
   long side_tracks_decided = 0;     // forward2d, side_decision track: tracks whose DOA decided their side
   long side_tracks_undecided = 0;   // ... tracks that ended undecided (their detections split or skipped)
