@@ -33,17 +33,21 @@ struct RoundFit {
   Eigen::Matrix<double, D, D> cov;  // of the centre (m^2), scaled by the residual RMS
   double rms_m = 0.0;
   int n = 0;
-  double cost = 0.0;  // the minimised sum of squared (weighted) residuals
+  double cost = 0.0;           // the minimised sum of squared (weighted) residuals
+  bool radius_failed = false;  // a point stands in for a radius fit that failed (point_fallback)
 };
 
 // nullopt when the sightings are fewer than D + 2, the fit does not converge or needs a radius
 // above max_radius_m, its RMS residual exceeds max_rms_m, or its normal matrix is singular.
-// A negative radius is refitted with a = 0 (a point reflector).
+// A negative radius is refitted with a = 0 (a point reflector); so is a failed radius fit when
+// `point_fallback` (always with bearings): for a caller that lets a wall's fit compete with the
+// point's, since a wall's ranges, like a near-axis reflector's, run the radius off.
 template <int D>
 std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<double, D, 1>>& x,
                                                const std::vector<double>& r, const Eigen::Matrix<double, D, 1>& initial,
                                                double max_radius_m, double max_rms_m,
-                                               const std::vector<BearingSighting>& bearings = {}) {
+                                               const std::vector<BearingSighting>& bearings = {},
+                                               bool point_fallback = false) {
   static_assert(D == 2 || D == 3, "planar or spatial fits");
   using VecD = Eigen::Matrix<double, D, 1>;
   constexpr int kMaxIterations = 40;
@@ -179,11 +183,24 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
   const Solution with_radius = solve(true);
   if (with_radius.theta(D) >= 0.0) {
     std::optional<RoundFit<D>> fit = finish(with_radius, true);
-    // Without bearings a point fit would take a wall's ranges for a distant point: only a
-    // negative radius falls back to it then.
-    if (fit || m == 0) return fit;
+    if (fit) {
+      // The radius earns its parameter only when it lowers the cost by more than Akaike's
+      // criterion asks (n ln(cost_point / cost_round) > 2): a reflector whose aspect barely
+      // changes along the track (near the line of travel, or seen briefly) has the ranges of a
+      // point, and the radius fit then trades radius for distance along a flat valley that
+      // carries the bearing off with it.
+      std::optional<RoundFit<D>> point = finish(solve(false), false);
+      const double rows = static_cast<double>(n + m);
+      if (point && rows * std::log(std::max(point->cost, 1e-30) / std::max(fit->cost, 1e-30)) <= 2.0) return point;
+      return fit;
+    }
+    // Without bearings (and no wall fit competing) a point fit would take a wall's ranges for
+    // a point's: only a negative radius falls back to it then.
+    if (m == 0 && !point_fallback) return fit;
   }
-  return finish(solve(false), false);
+  std::optional<RoundFit<D>> point = finish(solve(false), false);
+  if (point) point->radius_failed = with_radius.theta(D) >= 0.0;
+  return point;
 }
 
 }  // namespace omni::detail

@@ -35,6 +35,17 @@ bool told_from_a_point(const std::vector<Vec2>& radar_xy, const TrackWallFit& wa
   return departure >= kWallApertureFactor * std::max(wall.rms_m, kWallRangeSigma_m);
 }
 
+// Within this angle of the track's direction of travel (seen from the track's middle), a
+// reflector's range curve cannot tell its radius (see fit_round_reflector's point fallback).
+constexpr double kNearAxisDeg = 30.0;
+
+bool near_line_of_travel(const std::vector<Vec2>& radar_xy, const Vec2& centre_xy) {
+  const Vec2 travel = radar_xy.back() - radar_xy.front();
+  const Vec2 to = centre_xy - radar_xy[radar_xy.size() / 2];
+  if (travel.norm() < 1e-9 || to.norm() < 1e-9) return false;
+  return travel.normalized().dot(to.normalized()) >= std::cos(kNearAxisDeg * M_PI / 180.0);
+}
+
 }  // namespace
 
 std::optional<Vec3> own_planar_point(const Detection& d, int side) {
@@ -56,15 +67,18 @@ std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, 
   std::vector<detail::BearingSighting> rows;
   rows.reserve(bearings.size());
   for (const DoaBearing& b : bearings) rows.push_back({b.radar_xy, b.bearing, b.sigma_rad});
+  // A near-axis track's radius fit need not converge; its point fit is tried when a wall's fit
+  // competes with it (TrackFusion::refit) or the bearings tell it from a wall.
+  const bool point_fallback = options.track_fusion_walls;
   auto fit = detail::fit_round_reflector<2>(radar_xy, range_m, initial_xy, options.track_fusion_max_radius_m,
-                                            options.track_fusion_max_rms_m, rows);
+                                            options.track_fusion_max_rms_m, rows, point_fallback);
   if (!rows.empty() && radar_xy.size() >= 2 && (radar_xy.back() - radar_xy.front()).norm() > 1e-6) {
     // The ranges of a straight track are the same from a reflector and from its mirror image
     // across the path: two minima, which the bearings tell apart. Both are tried.
     const Vec2 a = radar_xy.front(), u = (radar_xy.back() - a).normalized(), left(-u.y(), u.x());
     const Vec2 mirrored = initial_xy - 2.0 * (initial_xy - a).dot(left) * left;
     auto other = detail::fit_round_reflector<2>(radar_xy, range_m, mirrored, options.track_fusion_max_radius_m,
-                                                options.track_fusion_max_rms_m, rows);
+                                                options.track_fusion_max_rms_m, rows, point_fallback);
     if (other && (!fit || other->cost < fit->cost)) fit = std::move(other);
   }
   if (!fit) return std::nullopt;
@@ -74,6 +88,7 @@ std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, 
   out.cov_xy = fit->cov;
   out.rms_m = fit->rms_m;
   out.n = fit->n;
+  out.radius_failed = fit->radius_failed;
   return out;
 }
 
@@ -178,12 +193,12 @@ void TrackFusion::refit(Track& track) {
   }
   const std::optional<TrackPointFit> before = track.fit;
   track.fit = fit_track_point(track.radar_xy, track.range_m, initial, options_);
-  if (track.fit || !options_.track_fusion_walls) {
+  if (!options_.track_fusion_walls) {
     track.wall.reset();
     return;
   }
-  // No round reflector: a wall, its normal started from the last wall fit or the direction
-  // towards the start point (the detections' own points, or the last round fit).
+  // A wall, its normal started from the last wall fit or the direction towards the start point
+  // (the round fit, the detections' own points, or the last round fit).
   Vec2 normal = Vec2::Zero();
   if (track.wall) {
     normal = track.wall->normal_xy;
@@ -191,10 +206,28 @@ void TrackFusion::refit(Track& track) {
     Vec2 from = Vec2::Zero();
     for (const Vec2& x : track.radar_xy) from += x;
     from /= static_cast<double>(track.radar_xy.size());
-    normal = (before ? before->centre_xy : initial) - from;
+    normal = (track.fit ? track.fit->centre_xy : before ? before->centre_xy : initial) - from;
   }
   track.wall = fit_track_wall(track.radar_xy, track.range_m, normal, options_);
-  if (track.wall && !told_from_a_point(track.radar_xy, *track.wall)) track.wall.reset();
+  // A point standing in for a failed radius fit is what a reflector near the line of travel
+  // leaves (its aspect barely turns); abeam, a failed radius fit is a wall's or a panel's.
+  const bool stand_in = track.fit && track.fit->radius_failed;
+  if (stand_in && !near_line_of_travel(track.radar_xy, track.fit->centre_xy)) track.fit.reset();
+  // A wall needs a track long enough to tell it from a point, unless it competes with the point
+  // that stands in (near the line of travel neither is told from the other by its aperture,
+  // only by its residuals: a panel across the path, tilted, slides its specular point).
+  if (track.wall && !(track.fit && stand_in) && !told_from_a_point(track.radar_xy, *track.wall)) track.wall.reset();
+  // Both explain the ranges: the better by Akaike's criterion (a radius is a third parameter).
+  if (track.fit && track.wall) {
+    const double n = static_cast<double>(track.range_m.size());
+    auto aic = [n](double rms_m, int parameters) {
+      return n * std::log(std::max(rms_m * rms_m, 1e-30)) + 2.0 * parameters;
+    };
+    if (aic(track.wall->rms_m, 2) < aic(track.fit->rms_m, track.fit->radius_m > 0.0 ? 3 : 2))
+      track.fit.reset();
+    else
+      track.wall.reset();
+  }
 }
 
 FusedDetection TrackFusion::place(const Track& track, const Detection& d) const {

@@ -85,6 +85,29 @@ TEST(FitTrackPoint, TheCovarianceCoversTheErrorOfNoisyRanges) {
   }
 }
 
+TEST(FitTrackPoint, AReflectorWhoseAspectBarelyChangesIsFittedAsAPoint) {
+  // A pole 0.3 m off the path and 2-4 m ahead: over the track its aspect turns by a few degrees,
+  // so its ranges are a point's; the radius earns no parameter (Akaike) and the point fit keeps
+  // the bearing, 1 mm range noise, 20 seeds.
+  const Vec2 centre(4.0, -0.3);
+  ProjectionOptions opt;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    std::vector<Detection> t = can_track(centre, 0.04, 0.0, 1.6, 0.0, seed, 1e-3);
+    const auto fit = fit_track_point(positions(t), ranges(t), Vec2(3.5, -0.2), opt);
+    ASSERT_TRUE(fit) << seed;
+    EXPECT_EQ(fit->radius_m, 0.0) << seed;
+    const Vec2 x = positions(t).back();
+    const double bearing_error = std::abs(std::atan2((fit->centre_xy - x).y(), (fit->centre_xy - x).x()) -
+                                          std::atan2((centre - x).y(), (centre - x).x()));
+    EXPECT_LT(bearing_error, 2.0 * kDeg) << seed;
+  }
+  // A can passed beside the path turns its aspect by 90 degrees: the radius is told and kept.
+  const std::vector<Detection> side = can_track(Vec2(0.3, 0.8), 0.033, -1.0, 1.0, 0.0, 1, 1e-3);
+  const auto fit = fit_track_point(positions(side), ranges(side), Vec2(0.2, 0.6), opt);
+  ASSERT_TRUE(fit);
+  EXPECT_NEAR(fit->radius_m, 0.033, 0.01);
+}
+
 TEST(FitTrackPoint, AWallIsNotARoundReflector) {
   // A wall along y = 1: the specular range is 1 m from every position, the range curve of no
   // reflector within track_fusion_max_radius_m.

@@ -32,6 +32,7 @@ struct TrackPointFit {
   Eigen::Matrix2d cov_xy = Eigen::Matrix2d::Zero();  // of centre_xy (m^2), scaled by the residual RMS
   double rms_m = 0.0;                                // RMS range residual
   int n = 0;                                         // sightings used
+  bool radius_failed = false;                        // a point (a = 0) stands in for a failed radius fit
 };
 
 // Fits r_k = |c - x_k| - a to the sightings (radar position xy, range) by damped Gauss-Newton
