@@ -8,6 +8,7 @@
 #include "cone_projection/pair_fusion.hpp"
 #include "cone_projection/side2d.hpp"
 #include "cone_projection/track_fusion.hpp"
+#include "support/cone_geometry_fixtures.hpp"
 
 namespace omni {
 namespace {
@@ -45,17 +46,8 @@ Vec3 facing_point(const Detection& d, const Vec2& centre, double radius_m) {
   return Vec3(p.x(), p.y(), d.p_world_radar.z());
 }
 
-std::vector<Vec2> positions(const std::vector<Detection>& ds) {
-  std::vector<Vec2> out;
-  for (const Detection& d : ds) out.push_back(d.p_world_radar.head<2>());
-  return out;
-}
-
-std::vector<double> ranges(const std::vector<Detection>& ds) {
-  std::vector<double> out;
-  for (const Detection& d : ds) out.push_back(d.range_m);
-  return out;
-}
+using testing_geo::positions;
+using testing_geo::ranges;
 
 TEST(FitTrackPoint, ExactRangesGiveTheCentreAndRadius) {
   const Vec2 centre(0.3, 0.8);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "cone_projection/track_fusion.hpp"
+#include "support/cone_geometry_fixtures.hpp"
 
 namespace omni {
 namespace {
@@ -36,17 +37,8 @@ std::vector<Detection> wall_track(const Vec2& n, double offset_m, double x0, dou
   return out;
 }
 
-std::vector<Vec2> positions(const std::vector<Detection>& ds) {
-  std::vector<Vec2> out;
-  for (const Detection& d : ds) out.push_back(d.p_world_radar.head<2>());
-  return out;
-}
-
-std::vector<double> ranges(const std::vector<Detection>& ds) {
-  std::vector<double> out;
-  for (const Detection& d : ds) out.push_back(d.range_m);
-  return out;
-}
+using testing_geo::positions;
+using testing_geo::ranges;
 
 const Vec2 kNormal(std::cos(60.0 * kDeg), std::sin(60.0 * kDeg));  // a wall 30 deg off the path, to the left
 

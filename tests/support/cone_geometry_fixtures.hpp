@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "doppler/range_line.hpp"
 #include "radar_io/core/mount.hpp"
@@ -51,6 +52,19 @@ inline bool sees(const Vec3& d_radar, double fov_azimuth_deg, double fov_elevati
   const double el = std::atan2(d_radar.z(), std::hypot(d_radar.x(), d_radar.y()));
   const double az = std::atan2(d_radar.y(), d_radar.x());
   return std::abs(el) <= fov_elevation_deg * kDeg && std::abs(az) <= fov_azimuth_deg * kDeg;
+}
+
+// A track's radar positions (xy) and ranges: what the track fits take.
+inline std::vector<Vec2> positions(const std::vector<Detection>& ds) {
+  std::vector<Vec2> out;
+  for (const Detection& d : ds) out.push_back(d.p_world_radar.head<2>());
+  return out;
+}
+
+inline std::vector<double> ranges(const std::vector<Detection>& ds) {
+  std::vector<double> out;
+  for (const Detection& d : ds) out.push_back(d.range_m);
+  return out;
 }
 
 }  // namespace omni::testing_geo
