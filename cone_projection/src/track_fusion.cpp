@@ -116,25 +116,29 @@ std::optional<TrackWallFit> fit_track_wall(const std::vector<Vec2>& radar_xy, co
     }
     return cost;
   };
+  // Gauss-Newton sums at phi: residual e_k = c - n(phi) . y_k - r_k with y_k = x_k - mean, so
+  // de_k/dphi = -t(phi) . y_k (t = dn/dphi), whose sum over the centred y_k is zero: the offset's
+  // column does not couple. Returns J'J; J'e into jte.
+  auto sums = [&](double phi, double offset, double& jte) {
+    const Vec2 nrm(std::cos(phi), std::sin(phi)), t(-std::sin(phi), std::cos(phi));
+    double jtj = 0.0;
+    jte = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec2 y = radar_xy[k] - mean;
+      const double j = -t.dot(y);
+      jtj += j * j;
+      jte += j * (offset - nrm.dot(y) - range_m[k]);
+    }
+    return jtj;
+  };
   double phi = std::atan2(initial_normal_xy.y(), initial_normal_xy.x());
   double offset = 0.0;
   double cost = cost_at(phi, offset);
   double lambda = 1e-3;
   bool converged = false;
   for (int it = 0; it < kMaxIterations && !converged; ++it) {
-    // Residual e_k = c - n(phi) . y_k - r_k with y_k = x_k - mean; de/dphi = -t(phi) . y_k, t = n'.
-    const Vec2 t(-std::sin(phi), std::cos(phi));
-    double jtj = 0.0, jte = 0.0, jsum = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const Vec2 y = radar_xy[k] - mean;
-      const double j = -t.dot(y);
-      const double e = offset - Vec2(std::cos(phi), std::sin(phi)).dot(y) - range_m[k];
-      jtj += j * j;
-      jte += j * e;
-      jsum += j;
-    }
-    // The offset's own column is constant (1); with centred positions its cross term is jsum.
-    jtj -= jsum * jsum / static_cast<double>(n);
+    double jte = 0.0;
+    const double jtj = sums(phi, offset, jte);
     if (!(jtj > 1e-18)) return std::nullopt;  // no travel across the normal: its direction is free
     bool stepped = false;
     for (int tries = 0; tries < 10 && !stepped; ++tries) {
@@ -156,14 +160,10 @@ std::optional<TrackWallFit> fit_track_wall(const std::vector<Vec2>& radar_xy, co
   }
   if (!converged) return std::nullopt;
   const Vec2 nrm(std::cos(phi), std::sin(phi));
-  double jtj = 0.0, jsum = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double j = Vec2(std::sin(phi), -std::cos(phi)).dot(radar_xy[k] - mean);
-    jtj += j * j;
-    jsum += j;
-    if (offset - nrm.dot(radar_xy[k] - mean) <= 0.0) return std::nullopt;  // behind the wall
-  }
-  jtj -= jsum * jsum / static_cast<double>(n);
+  for (const Vec2& x : radar_xy)
+    if (offset - nrm.dot(x - mean) <= 0.0) return std::nullopt;  // a radar position behind the wall
+  double unused = 0.0;
+  const double jtj = sums(phi, offset, unused);
   const double rms = std::sqrt(cost / static_cast<double>(n));
   if (rms > options.track_fusion_max_rms_m || !(jtj > 1e-18)) return std::nullopt;
   TrackWallFit out;
