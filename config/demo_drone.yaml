@@ -44,9 +44,11 @@ geometry:
   ring_elevation_sigma_deg: 1.0  # a detection's evidence along its rim: Gaussian in elevation about the
                            # beam plane (vertical structures echo from the radar's height); measured on
                            # 20 random layouts (docs/quality.md): F1 0.418 (off), 0.502 (3), 0.560 (2), 0.661 (1)
-  free_space: false        # measured: F1 0.530 -> 0.532 with it (unchanged at seeds 2, 3; report F1 0.959 both, also
-                           # with free_space_every_lines 4) for 5.4x the time (20x with every line)
+  free_space: false        # measured (radar_quality seeds 1-20, session 9): F1 0.743 off, 0.727 with it (solid,
+                           # below), 0.724 with the shell samples; this scene's report F1 0.961 in all three
   free_space_every_lines: 4  # free space every 4th line (8 cm of travel) with 4 lines' weight: 1/4 of the work
+  free_space_solid: true   # when on: every voxel of the free region by whole OcTree blocks, not shell samples
+  free_space_weight: 0.0025  # per voxel and line (solid): free space lowers ring3d's recall, so it stays off
 
 map:
   resolution_m: 0.025      # voxel edge (m), just above the 2.14 cm range resolution

@@ -53,6 +53,10 @@ geometry:
   free_space: true         # empty range bins nearer than the first echo clear their shell (miss updates);
                            # map.miss_view_cone_deg keeps the passes at other headings from clearing the panel
   free_space_every_lines: 4  # free space every 4th line (8 cm of travel) with 4 lines' weight: 1/4 of the work
+  free_space_solid: true   # every voxel of the free region, by whole OcTree blocks (not shell samples every
+                           # 4 voxels): 1.2x the time of mapping without free space instead of 6x
+  free_space_weight: 0.005 # per voxel and line; measured on seeds 1-20 (radar_quality): F1 0.695 (0.694
+                           # with the shell samples at 0.2, 0.697 without free space), this scene's F1 the same
 
 map:
   resolution_m: 0.025      # voxel edge (m), just above the 2.14 cm range resolution

@@ -99,7 +99,7 @@ radar_add_test(test_cone_projection
 
 # octo_server
 radar_add_test(test_octo_map SOURCES octo_server/map/test_slice.cpp octo_server/map/test_map_options.cpp
-  octo_server/map/test_miss_batch.cpp LIBS octo_map)
+  octo_server/map/test_miss_batch.cpp octo_server/map/test_free_region.cpp LIBS octo_map)
 radar_add_test(test_octo_export
   SOURCES octo_server/export/test_exports.cpp octo_server/export/test_hit_views.cpp
           octo_server/export/test_map_resume_fuzz.cpp

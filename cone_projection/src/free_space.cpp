@@ -1,6 +1,7 @@
 // Per-scan miss voxels from a free-space stencil (free_space.hpp).
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "cone_projection/free_space.hpp"
 
@@ -125,6 +126,83 @@ std::vector<WeightedVoxel> free_space_misses(const FreeSpaceStencil& stencil, co
   out.reserve(keys.size());
   for (const VoxelKey& key : keys) out.push_back({key, weight});
   return out;
+}
+
+}  // namespace omni
+
+namespace omni {
+
+FreeShellRegion::FreeShellRegion(const FreeSpaceStencil& stencil, const Iso3& T_world_radar,
+                                 const std::vector<bool>& occupied)
+    : p_world_(T_world_radar.translation()),
+      R_radar_world_(T_world_radar.linear().transpose()),
+      window_(stencil.window),
+      sin_el_min_(std::sin(window_.el_min_rad)),
+      sin_el_max_(std::sin(window_.el_max_rad)),
+      cos_az_mid_(std::cos(0.5 * (window_.az_min_rad + window_.az_max_rad))),
+      sin_az_mid_(std::sin(0.5 * (window_.az_min_rad + window_.az_max_rad))),
+      cos_az_half_(std::cos(0.5 * (window_.az_max_rad - window_.az_min_rad))) {
+  if (stencil.shape != FreeSpaceShape::Shell3d) throw std::invalid_argument("FreeShellRegion: needs a Shell3d stencil");
+  const double half_res = 0.5 * stencil.resolution_m;
+  const int last_bin = std::min(stencil.n_bins, static_cast<int>(occupied.size()));
+  for (int k = stencil.first_bin; k < last_bin;) {
+    if (occupied[static_cast<std::size_t>(k)]) {
+      ++k;
+      continue;
+    }
+    int b = k;
+    while (b + 1 < last_bin && !occupied[static_cast<std::size_t>(b + 1)]) ++b;
+    ranges_.emplace_back(stencil.range_m(k) - half_res, stencil.range_m(b) + half_res);
+    k = b + 1;
+  }
+}
+
+FreeShellRegion::Part FreeShellRegion::classify(const Vec3& centre_world, double half_m) const {
+  constexpr double kEps = 1e-9;
+  if (ranges_.empty()) return Part::Outside;
+  const Vec3 d = R_radar_world_ * (centre_world - p_world_);
+  const double n = d.norm();
+  const double rho = half_m * 1.7320508075688772;  // the cube's bounding sphere
+  if (!(rho > 0.0)) {                              // one point: the exact test
+    bool in_range = false;
+    for (const auto& [lo, hi] : ranges_) in_range = in_range || (n >= lo && n <= hi);
+    return in_range && n > 0.0 && in_window(d, window_) ? Part::Inside : Part::Outside;
+  }
+  bool inside = false, touches = false;
+  for (const auto& [lo, hi] : ranges_) {
+    inside = inside || (n - rho >= lo + kEps && n + rho <= hi - kEps);
+    touches = touches || (n + rho >= lo - kEps && n - rho <= hi + kEps);
+  }
+  if (!touches) return Part::Outside;
+  if (n <= rho + kEps) return Part::Partial;  // the radar itself is in or near the cube
+  // Every point of the sphere lies within beta = asin(rho / n) of d's direction: its elevation
+  // within beta of d's elevation e, its azimuth within asin(rho / h) of d's (h: d's horizontal
+  // length, when larger). The tests compare sines and cosines of e -+ beta (both within
+  // [-pi, pi]: a cosine >= 0 places the angle within +-pi / 2, where the sine is monotonic).
+  const double h = std::sqrt(d.x() * d.x() + d.y() * d.y());
+  const double s_e = d.z() / n, c_e = h / n, s_b = rho / n, c_b = std::sqrt(std::max(0.0, 1.0 - s_b * s_b));
+  const double sin_lo = s_e * c_b - c_e * s_b, cos_lo = c_e * c_b + s_e * s_b;  // e - beta
+  const double sin_hi = s_e * c_b + c_e * s_b, cos_hi = c_e * c_b - s_e * s_b;  // e + beta
+  if ((cos_lo >= kEps && sin_lo > sin_el_max_ + kEps) || (cos_hi >= kEps && sin_hi < sin_el_min_ - kEps))
+    return Part::Outside;
+  const bool el_inside =
+      cos_lo >= kEps && sin_lo >= sin_el_min_ + kEps && cos_hi >= kEps && sin_hi <= sin_el_max_ - kEps;
+  bool az_inside = window_.full_azimuth();
+  if (!az_inside) {
+    if (h <= rho + kEps) return Part::Partial;
+    // delta: the angle of d's azimuth from the window's middle (0 .. pi); the cube's azimuths lie
+    // within gamma = asin(rho / h) <= pi / 2 of d's. Inside: delta + gamma <= half width (a
+    // sine >= 0 places delta + gamma within [0, pi], where the cosine is monotonic); outside:
+    // delta - gamma > half width (delta - gamma >= 0 by its sine).
+    const double c_d = (d.x() * cos_az_mid_ + d.y() * sin_az_mid_) / h;
+    const double s_d = std::abs(d.y() * cos_az_mid_ - d.x() * sin_az_mid_) / h;
+    const double s_g = rho / h, c_g = std::sqrt(std::max(0.0, 1.0 - s_g * s_g));
+    const double cos_far = c_d * c_g - s_d * s_g, sin_far = s_d * c_g + c_d * s_g;    // delta + gamma
+    const double cos_near = c_d * c_g + s_d * s_g, sin_near = s_d * c_g - c_d * s_g;  // delta - gamma
+    if (sin_near >= kEps && cos_near < cos_az_half_ - kEps) return Part::Outside;
+    az_inside = sin_far >= kEps && cos_far >= cos_az_half_ + kEps;
+  }
+  return inside && el_inside && az_inside ? Part::Inside : Part::Partial;
 }
 
 }  // namespace omni

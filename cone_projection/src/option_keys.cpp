@@ -1,5 +1,6 @@
 #include "cone_projection/option_keys.hpp"
 
+#include <optional>
 #include <string>
 
 #include "radar_io/core/option_key_builders.hpp"
@@ -97,12 +98,26 @@ const OptionKeys<ProjectionOptions>& projection_option_keys() {
                                       "3D free space: sample spacing on the shell (voxels)"),
       keys::integer<ProjectionOptions>("free_space_every_lines", OMNI_KEY_FIELD(free_space_every_lines), 1, 100,
                                        "free space from every n-th line, weighing n lines (1: every line)"),
+      keys::flag<ProjectionOptions>(
+          "free_space_solid", OMNI_KEY_FIELD(free_space_solid),
+          "3D free space: every voxel of the free region, by whole blocks, not shell samples"),
+      keys::integer<ProjectionOptions>(
+          "free_space_boundary_voxels", OMNI_KEY_FIELD(free_space_boundary_voxels), 1, 8,
+          "3D solid free space: blocks this wide (1, 2, 4 or 8 voxels) only partly free are left out"),
   };
   return table;
 }
 
 const OptionRules<ProjectionOptions>& projection_option_rules() {
-  static const OptionRules<ProjectionOptions> rules = {};
+  static const OptionRules<ProjectionOptions> rules = {
+      {{"free_space_boundary_voxels"},
+       [](const std::string& prefix) { return prefix + "free_space_boundary_voxels is 1, 2, 4 or 8"; },
+       [](const ProjectionOptions& o, const std::string& prefix) -> std::optional<std::string> {
+         const int b = o.free_space_boundary_voxels;
+         if (b == 1 || b == 2 || b == 4 || b == 8) return std::nullopt;
+         return prefix + "free_space_boundary_voxels must be 1, 2, 4 or 8";
+       }},
+  };
   return rules;
 }
 

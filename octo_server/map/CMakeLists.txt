@@ -2,6 +2,7 @@
 add_library(octo_map
   src/option_keys.cpp
   src/miss_batch.cpp
+  src/free_region.cpp
   src/radar_map.cpp
   src/slice.cpp
 )

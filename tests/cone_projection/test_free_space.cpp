@@ -155,6 +155,56 @@ TEST(FreeSpace, Side2dFreesOnlyTheMountedSide) {
   EXPECT_FALSE(side_half_plane_normal(v, 0));
 }
 
+// The solid free region: a point is in it when its range lies within a run of free bins (+- half
+// a voxel) and its direction in the window; a cube is Inside only when all its points are, Outside
+// only when none is.
+TEST(FreeSpace, ShellRegionClassifiesCubesAsTheirPoints) {
+  const double res = 0.025;
+  const FreeSpaceStencil s = build_free_space_stencil(FreeSpaceShape::Shell3d, res, kBin, kBins, 0.30, 80.0, 15.0, 4.0);
+  std::vector<bool> occ(kBins, false);
+  for (int k = 60; k < 70; ++k) occ[static_cast<std::size_t>(k)] = true;  // a peak: runs 15..59 and 70..186
+  const Vec3 p(0.3, -0.2, 1.2);
+  const Iso3 T = pose(p, mount_rotation(90, 8, 0));
+  const FreeShellRegion region(s, T, occ);
+  ASSERT_FALSE(region.empty());
+  const auto in_region = [&](const Vec3& x) {
+    const Vec3 d = T.linear().transpose() * (x - p);
+    const double n = d.norm();
+    const bool near_run = (n >= 15 * kBin - 0.5 * res && n <= 59 * kBin + 0.5 * res) ||
+                          (n >= 70 * kBin - 0.5 * res && n <= 186 * kBin + 0.5 * res);
+    return near_run && sees(d, 80.0, 15.0);
+  };
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int counts[3] = {0, 0, 0};
+  for (int i = 0; i < 4000; ++i) {
+    const double half = (i % 4 == 0) ? 0.0 : 0.5 * res * ((1 << (i % 4 + 1)) - 1);  // 0, 1.5, 3.5, 7.5 voxels
+    const Vec3 c = p + T.linear() * Vec3(0.6 + 2.0 * (u(rng) + 1.0), 4.0 * u(rng), 0.8 * u(rng));
+    const auto part = region.classify(c, half);
+    ++counts[static_cast<int>(part)];
+    if (half == 0.0) {
+      EXPECT_NE(part, FreeShellRegion::Part::Partial);
+      EXPECT_EQ(part == FreeShellRegion::Part::Inside, in_region(c)) << c.transpose();
+      continue;
+    }
+    for (int j = 0; j < 27; ++j) {  // the cube's corners, edge and face centres and centre
+      const Vec3 x = c + half * Vec3(j % 3 - 1, (j / 3) % 3 - 1, j / 9 - 1);
+      if (part == FreeShellRegion::Part::Inside) {
+        EXPECT_TRUE(in_region(x)) << c.transpose() << " half " << half;
+      }
+      if (part == FreeShellRegion::Part::Outside) {
+        EXPECT_FALSE(in_region(x)) << c.transpose() << " half " << half;
+      }
+    }
+  }
+  EXPECT_GT(counts[0], 100);
+  EXPECT_GT(counts[1], 100);
+  EXPECT_GT(counts[2], 100);
+  EXPECT_TRUE(FreeShellRegion(s, T, std::vector<bool>(kBins, true)).empty());
+  const FreeSpaceStencil arc = build_free_space_stencil(FreeSpaceShape::Arc2d, res, kBin, kBins, 0.30, 80.0, 15.0, 0.5);
+  EXPECT_THROW(FreeShellRegion(arc, T, occ), std::invalid_argument);
+}
+
 TEST(FreeSpace, BadStencilArgumentsThrow) {
   EXPECT_THROW(build_free_space_stencil(FreeSpaceShape::Arc2d, 0.0, kBin, kBins, 0.3, 80, 15, 0.5),
                std::invalid_argument);

@@ -70,4 +70,33 @@ void free_space_candidates(const FreeSpaceStencil& stencil, const Iso3& T_world_
                            const std::vector<bool>& occupied, const std::optional<Vec3>& keep_side_normal_world,
                            std::vector<VoxelKey>& keys);
 
+// The free region of one 3D (Shell3d) scan as a solid: the points whose range from the radar lies
+// in [r_a - resolution / 2, r_b + resolution / 2] for a run a..b of free bins (as in
+// free_space_candidates, a bin is free when it lies below occupied.size() and the stencil's bins
+// and is not marked) and whose direction lies in the stencil's window. What a Shell3d stencil
+// samples every step_voxels, every point of it: for updating whole blocks of voxels at once
+// (RadarMap::add_free_region).
+class FreeShellRegion {
+ public:
+  enum class Part { Outside, Inside, Partial };
+  // Throws std::invalid_argument unless the stencil is Shell3d.
+  FreeShellRegion(const FreeSpaceStencil& stencil, const Iso3& T_world_radar, const std::vector<bool>& occupied);
+  // Where the cube of points centre_world +- half_m (per axis; half_m >= 0, 0: one point) lies:
+  // Inside only when every point of it is in the region, Outside only when none is, Partial
+  // otherwise (also when unsure, within 1e-9 m or rad of a limit). For half_m = 0 the point test
+  // itself: Inside or Outside.
+  Part classify(const Vec3& centre_world, double half_m) const;
+  // True when no bin is free (every cube is Outside).
+  bool empty() const { return ranges_.empty(); }
+
+ private:
+  Vec3 p_world_;
+  Eigen::Matrix3d R_radar_world_;
+  SensorWindow window_;
+  std::vector<std::pair<double, double>> ranges_;  // [r_min, r_max] per run of free bins, ascending
+  // The window's limits as sines and cosines (classify compares without inverse trigonometry):
+  // elevation limits, the azimuth range's middle and the cosine of its half width.
+  double sin_el_min_, sin_el_max_, cos_az_mid_, sin_az_mid_, cos_az_half_;
+};
+
 }  // namespace omni

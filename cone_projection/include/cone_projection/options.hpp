@@ -96,6 +96,12 @@ struct ProjectionOptions {
   // Free space from every n-th line that would free space, as the evidence of the n lines since
   // the last: weight n * free_space_weight, a bin occupied in any of them is not free. 1: every line.
   int free_space_every_lines = 1;
+  // 3D free space as a solid (FreeShellRegion, RadarMap::add_free_region): every voxel of the
+  // free region gets the miss, whole blocks at once where that is exact, instead of the shell
+  // samples every free_space_shell_step_voxels. Blocks free_space_boundary_voxels wide (1, 2, 4
+  // or 8) that the region covers only partly are left out: its surface at that granularity.
+  bool free_space_solid = false;
+  int free_space_boundary_voxels = 4;
   // forward2d: unknown side -> both mirror positions with half weight each (Split), or none.
   UnknownSide unknown_side = UnknownSide::Split;
   // forward2d: the DOA bearing must be this much closer (deg) to one mirror candidate.

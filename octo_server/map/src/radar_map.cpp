@@ -147,6 +147,7 @@ void RadarMap::clear() {
   intensity_.clear();
   views_.clear();
   std::fill(view_bits_.begin(), view_bits_.end(), 0);
+  for (auto& bits : block_view_bits_) std::fill(bits.begin(), bits.end(), 0);
   n_updates_ = 0;
   n_rejected_ = 0;
   n_misses_out_of_view_ = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -421,7 +422,9 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
         build_free_space_stencil(shell ? FreeSpaceShape::Shell3d : FreeSpaceShape::Arc2d, resolution_m, line.bin_m,
                                  n_bins, options_.doppler.d_mute_m, g.free_space_fov_scale * g.fov_azimuth_deg,
                                  g.free_space_fov_scale * g.fov_elevation_deg,
-                                 shell ? g.free_space_shell_step_voxels : g.free_space_arc_step_voxels);
+                                 !shell               ? g.free_space_arc_step_voxels
+                                 : g.free_space_solid ? std::numeric_limits<double>::max()  // only its bins and window
+                                                      : g.free_space_shell_step_voxels);
   }
   std::optional<Vec3> keep_normal;
   if (g.mode == GeometryMode::Side2d) {
@@ -456,11 +459,27 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
   Iso3 T_world_radar = Iso3::Identity();
   T_world_radar.linear() = line.q_world_radar.toRotationMatrix();
   T_world_radar.translation() = line.p_world_radar;
+  std::size_t out_of_view = 0;
+  if (g.free_space_solid && chain.stencil->shape == FreeSpaceShape::Shell3d) {
+    // The whole free region, by blocks (RadarMap::add_free_region).
+    struct Region : RadarMap::FreeRegion {
+      explicit Region(FreeShellRegion s) : shell(std::move(s)) {}
+      FreeShellRegion shell;
+      Part classify(const Vec3& centre_world, double half_m) const override {
+        return static_cast<Part>(shell.classify(centre_world, half_m));
+      }
+    };
+    const Region region(FreeShellRegion(*chain.stencil, T_world_radar, occupied));
+    if (region.shell.empty()) return;
+    stats_.free_space_updates += static_cast<long>(
+        map_.add_free_region(region, weight, line.p_world_radar, g.free_space_boundary_voxels, &out_of_view));
+    stats_.free_space_out_of_view += static_cast<long>(out_of_view);
+    return;
+  }
   // The line's misses as one batch: each voxel once, the tree walked once (RadarMap::add_misses).
   free_space_candidates(*chain.stencil, T_world_radar, occupied, keep_normal, miss_keys_);
   misses_.clear();
   for (const VoxelKey& key : miss_keys_) misses_.push_back({voxel_centre(key, resolution_m), weight});
-  std::size_t out_of_view = 0;
   stats_.free_space_updates += static_cast<long>(map_.add_misses(misses_, line.p_world_radar, &out_of_view));
   stats_.free_space_out_of_view += static_cast<long>(out_of_view);
 }

@@ -223,8 +223,11 @@ TEST(GeometryScenes, FreeSpaceEveryNthLineStandsForTheLinesBetween) {
 // map.miss_view_cone_deg of a hit direction keeps it (0.848).
 TEST(GeometryScenes, MissViewConeKeepsSurfacesSeenFromOneSide) {
   const auto f1 = [&](const char* cone) {
+    // The shell samples at their weight (0.2): the shipped solid free space at its weight 0.005
+    // lowers this scene's F1 less without the cones (0.955 -> 0.947).
     const RunResult r = map_config(kRoot + "/config/demo_two_sensor.yaml",
-                                   {"geometry.free_space=true", std::string("map.miss_view_cone_deg=") + cone});
+                                   {"geometry.free_space=true", "geometry.free_space_solid=false",
+                                    "geometry.free_space_weight=0.2", std::string("map.miss_view_cone_deg=") + cone});
     EXPECT_TRUE(r.quality);
     if (std::string(cone) != "180") {
       EXPECT_GT(r.report["counts"]["free_space_out_of_view"].get<long>(), 0);

@@ -80,6 +80,29 @@ class RadarMap {
   std::size_t add_misses(const std::vector<MissUpdate>& misses, const Vec3& sensor_world,
                          std::size_t* out_of_view = nullptr);
 
+  // A region of space for add_free_region: where a cube of voxel centres lies in it.
+  class FreeRegion {
+   public:
+    enum class Part { Outside, Inside, Partial };
+    virtual ~FreeRegion() = default;
+    // Inside only when every point of the cube centre_world +- half_m (per axis; 0: one point)
+    // is in the region, Outside only when none is; for half_m = 0 Inside or Outside.
+    virtual Part classify(const Vec3& centre_world, double half_m) const = 0;
+  };
+  // One observation's misses over a whole region: weight * logodds(prob_miss) for every voxel
+  // whose centre is in `region`, except the voxels of blocks of boundary_voxels^3 voxels (a power
+  // of two <= 256; 1: none) that the region covers only partly, which are left alone. Applied to
+  // whole blocks where it can be: a block of unknown voxels becomes one leaf, a free leaf (log-odds
+  // <= 0) without hit directions takes the update as a whole, a leaf at the free clamp is skipped;
+  // occupied leaves, leaves that may hold hit directions and the voxels of inner nodes are
+  // updated voxel by voxel, each as add_miss(centre, weight, centre - sensor_world) updates it
+  // (the view cones included). Returns the number of voxels updated (voxels already at the free
+  // clamp are neither updated nor counted); *out_of_view (optional) gets the number not updated
+  // because of the view cones. Throws std::invalid_argument for a
+  // weight that is not positive and finite or a boundary_voxels that is not a power of two <= 256.
+  std::size_t add_free_region(const FreeRegion& region, double weight, const Vec3& sensor_world, int boundary_voxels,
+                              std::size_t* out_of_view = nullptr);
+
   // The tree. Updates merge only the nodes they touch (OctoMap's lossless pruning inside updateNode);
   // prune() merges the rest.
   const octomap::OcTree& tree() const { return tree_; }
@@ -135,8 +158,22 @@ class RadarMap {
   // The hit's log-odds and its share of the voxel's intensity mean.
   void apply_hit(const octomap::OcTreeKey& key, double weight, float intensity);
 
+  // OctoMap's OcTree with a root made on demand (add_free_region starts from the root).
+  class Tree : public octomap::OcTree {
+   public:
+    explicit Tree(double resolution_m) : octomap::OcTree(resolution_m) {}
+    explicit Tree(const octomap::OcTree& tree) : octomap::OcTree(tree) {}
+    octomap::OcTreeNode* ensure_root() {
+      if (!root) {
+        root = new octomap::OcTreeNode();
+        ++tree_size;
+        size_changed = true;
+      }
+      return root;
+    }
+  };
   MapOptions options_;
-  octomap::OcTree tree_;
+  Tree tree_;
   std::unordered_map<octomap::OcTreeKey, IntensityAcc, octomap::OcTreeKey::KeyHash> intensity_;
   void remember_view(const octomap::OcTreeKey& key, const Vec3& view_world);
   // add_miss's view-cone test: true when a miss along view_world may lower the voxel.
@@ -153,6 +190,18 @@ class RadarMap {
   void descend(octomap::OcTreeNode* node, unsigned depth, const KeyedUpdate* begin, const KeyedUpdate* end,
                bool created);
   std::vector<KeyedUpdate> batch_;  // reused
+  // add_free_region's walk: a node (null: not there yet, made when something is applied in it).
+  struct RegionWalk;
+  struct PendingNode {
+    PendingNode* parent;
+    unsigned child;
+    octomap::OcTreeNode* node;
+  };
+  octomap::OcTreeNode* materialise(PendingNode& p);
+  bool walk_region(RegionWalk& w, PendingNode& p, unsigned depth, const std::array<unsigned, 3>& k0,
+                   FreeRegion::Part part);
+  // True when a block (depth, corner key k0) may hold voxels with hit directions.
+  bool block_maybe_viewed(const std::array<unsigned, 3>& k0, unsigned depth) const;
 
   HitViewMap views_;
   // A superset of views_'s keys: one bit per hash of a key, set when a key gets views and only
@@ -164,7 +213,23 @@ class RadarMap {
   }
   void mark_view(const octomap::OcTreeKey& k) {
     view_bits_[view_bit(k) / 64] |= std::uint64_t{1} << (view_bit(k) % 64);
+    for (unsigned level = 1; level <= kViewBlockLevels; ++level) {
+      const std::size_t b = block_view_bit(k[0] >> level, k[1] >> level, k[2] >> level);
+      block_view_bits_[level - 1][b / 64] |= std::uint64_t{1} << (b % 64);
+    }
   }
+  // The same one level of blocks at a time: blocks 2^level voxels wide, level 1 .. kViewBlockLevels
+  // (coarser blocks always count as possibly viewed).
+  static constexpr unsigned kViewBlockLevels = 6;
+  static constexpr std::size_t kViewBlockBits = std::size_t{1} << 16;
+  static std::size_t block_view_bit(unsigned x, unsigned y, unsigned z) {
+    return (x * 73856093u ^ y * 19349663u ^ z * 83492791u) & (kViewBlockBits - 1);
+  }
+  std::array<std::vector<std::uint64_t>, kViewBlockLevels> block_view_bits_ = [] {
+    std::array<std::vector<std::uint64_t>, kViewBlockLevels> a;
+    for (auto& v : a) v.assign(kViewBlockBits / 64, 0);
+    return a;
+  }();
   bool maybe_viewed(const octomap::OcTreeKey& k) const {
     return (view_bits_[view_bit(k) / 64] >> (view_bit(k) % 64)) & 1u;
   }
