@@ -35,6 +35,12 @@ bool told_from_a_point(const std::vector<Vec2>& radar_xy, const TrackWallFit& wa
   return departure >= kWallApertureFactor * std::max(wall.rms_m, kWallRangeSigma_m);
 }
 
+// A track is split where kSplitRun consecutive ranges miss its fit's prediction by more than
+// kSplitSigmas times the fit's RMS (at least kSplitMin_m).
+constexpr std::size_t kSplitRun = 3;
+constexpr double kSplitSigmas = 5.0;
+constexpr double kSplitMin_m = 0.005;
+
 // Within this angle of the track's direction of travel (seen from the track's middle), a
 // reflector's range curve cannot tell its radius (see fit_round_reflector's point fallback).
 constexpr double kNearAxisDeg = 30.0;
@@ -285,17 +291,11 @@ std::vector<FusedDetection> TrackFusion::release(Track& track, bool all) {
   return out;
 }
 
-std::vector<FusedDetection> TrackFusion::push(const Detection& d, int side) {
-  Track& track = tracks_[d.track_id];
-  if (track.side != side) {
-    // A side change (a forward2d track that decided after some of it was mapped) starts afresh.
-    track = Track{};
-    track.side = side;
-  }
+void TrackFusion::add(Track& track, const Detection& d) {
   track.waiting.push_back({d, track.pushed++});
   track.radar_xy.push_back(d.p_world_radar.head<2>());
   track.range_m.push_back(d.range_m);
-  if (const std::optional<Vec3> p = own_planar_point(d, side)) {
+  if (const std::optional<Vec3> p = own_planar_point(d, track.side)) {
     const double s = std::max(cross_range_sigma_m(d.range_m, d.ratio, d.ratio_sigma), 1e-3);
     track.own_xy.push_back(p->head<2>());
     track.own_w.push_back(std::isfinite(s) ? 1.0 / (s * s) : 0.0);
@@ -307,7 +307,49 @@ std::vector<FusedDetection> TrackFusion::push(const Detection& d, int side) {
     drop_oldest(track.own_xy, drop);
     drop_oldest(track.own_w, drop);
   }
-  if (track.pushed < static_cast<std::size_t>(options_.track_fusion_min_detections)) return {};
+}
+
+bool TrackFusion::misfit(const Track& track, const Detection& d) const {
+  const Vec2 x = d.p_world_radar.head<2>();
+  double predicted = 0.0, rms = 0.0;
+  if (track.fit) {
+    predicted = (track.fit->centre_xy - x).norm() - track.fit->radius_m;
+    rms = track.fit->rms_m;
+  } else if (track.wall) {
+    predicted = track.wall->offset_m - track.wall->normal_xy.dot(x);
+    rms = track.wall->rms_m;
+  } else {
+    return false;
+  }
+  return std::abs(d.range_m - predicted) > std::max(kSplitSigmas * rms, kSplitMin_m);
+}
+
+std::vector<FusedDetection> TrackFusion::push(const Detection& d, int side) {
+  Track& track = tracks_[d.track_id];
+  if (track.side != side) {
+    // A side change (a forward2d track that decided after some of it was mapped) starts afresh.
+    track = Track{};
+    track.side = side;
+  }
+  if (misfit(track, d)) {
+    // Held out of the fit: an outlier, or the first of a run where the peaks the track followed
+    // now belong to another reflector (two peaks crossed). A run of kSplitRun starts a segment
+    // of its own; what came before is placed by its own fit.
+    track.held.push_back(d);
+    if (track.held.size() < kSplitRun) return {};
+    std::vector<FusedDetection> out = release(track, true);
+    Track next;
+    next.side = side;
+    next.pushed = track.pushed;
+    for (const Detection& h : track.held) add(next, h);
+    track = std::move(next);
+    return out;
+  }
+  // The held ones were outliers: mapped by the fit's bearing, kept out of its sightings.
+  for (const Detection& h : track.held) track.waiting.push_back({h, track.pushed++});
+  track.held.clear();
+  add(track, d);
+  if (track.radar_xy.size() < static_cast<std::size_t>(options_.track_fusion_min_detections)) return {};
   refit(track);
   return release(track, false);
 }
@@ -316,6 +358,8 @@ std::vector<FusedDetection> TrackFusion::end_track(long track_id) {
   auto it = tracks_.find(track_id);
   if (it == tracks_.end()) return {};
   Track& track = it->second;
+  for (const Detection& h : track.held) track.waiting.push_back({h, track.pushed++});
+  track.held.clear();
   if (!track.waiting.empty() && track.range_m.size() >= 4) refit(track);
   std::vector<FusedDetection> out = release(track, true);
   tracks_.erase(it);

@@ -106,15 +106,14 @@ TEST_P(QualityFloors, HoldOnFixedSeeds) {
 // Set a little below the figures of the current method on kSeeds (docs/quality.md).
 INSTANTIATE_TEST_SUITE_P(
     Geometries, QualityFloors,
-    // measured on kSeeds: side2d 0.843 [0.778] P 0.825 objects 1.000 side 1.000 pos 0.012;
+    // measured on kSeeds: side2d 0.849 [0.778] P 0.837 objects 1.000 side 1.000 pos 0.009;
     // forward2d 0.885 [0.827] P 0.899 objects 0.852 side 0.999 pos 0.006 (before walls and
     // near-axis points in track fusion: side2d 0.824 [0.755] P 0.811; forward2d 0.888 [0.826]
-    // P 0.934 objects 0.785); ring3d 0.618 [0.364]
-    // P 0.579 objects 0.833 pos 0.008 (before its track fusion: 0.542 [0.356] P 0.439 objects
-    // 0.917); two_sensor3d 0.645 [0.541] P 0.525 objects 1.000 pos 0.016 (before the pair fits
-    // stopped needing their own intersections' agreement: 0.522 [0.455] P 0.379)
-    // (before geometry.track_fusion: side2d 0.789 P 0.747, forward2d 0.777 P 0.733, two_sensor3d
-    // 0.477 P 0.334)
+    // P 0.934 objects 0.785); ring3d 0.632 [0.364] P 0.599 objects 0.833 pos 0.009 (0.618 P
+    // 0.579 before tracks were split where they change reflector; before its track fusion: 0.542 [0.356] P 0.439
+    // objects 0.917); two_sensor3d 0.645 [0.541] P 0.525 objects 1.000 pos 0.016 (before the pair fits stopped needing
+    // their own intersections' agreement: 0.522 [0.455] P 0.379) (before geometry.track_fusion: side2d 0.789 P 0.747,
+    // forward2d 0.777 P 0.733, two_sensor3d 0.477 P 0.334)
     ::testing::Values(
         Floors{LayoutGeometry::Side, 0.82, 0.75, 0.99, 0.80, 0.99, 0.025},
         Floors{LayoutGeometry::Forward, 0.86, 0.80, 0.82, 0.87, 0.98, 0.015},

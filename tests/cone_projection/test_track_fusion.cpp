@@ -148,6 +148,36 @@ TEST(TrackFusion, PlacesNoisyAnglesOnTheReflector) {
   EXPECT_TRUE(fusion.flush().empty());
 }
 
+TEST(TrackFusion, ATrackThatMovesOnToAnotherReflectorIsSplit) {
+  // Where two reflectors' peaks cross, a track can follow the other one: its first metre is can
+  // A's, its second can B's. The part that no longer fits A's fit starts a segment of its own,
+  // and both parts are placed on their own cans (noisy own angles: 0.02 in the ratio).
+  const Vec2 a(0.1, 0.9), b(1.3, 1.1);
+  std::vector<Detection> t = can_track(a, 0.033, -0.8, 0.2, 0.02, 3);
+  const std::vector<Detection> second = can_track(b, 0.033, 0.22, 1.2, 0.02, 4);
+  t.insert(t.end(), second.begin(), second.end());
+  ProjectionOptions opt;
+  opt.max_cross_range_sigma_m = 0.0;
+  TrackFusion fusion(opt);
+  std::vector<FusedDetection> out;
+  for (const Detection& d : t) {
+    auto part = fusion.push(d, 1);
+    out.insert(out.end(), part.begin(), part.end());
+  }
+  auto rest = fusion.end_track(7);
+  out.insert(out.end(), rest.begin(), rest.end());
+  ASSERT_EQ(out.size(), t.size());
+  long on_a = 0, on_b = 0;
+  for (const FusedDetection& f : out) {
+    if (!f.p_world) continue;
+    const bool first = f.detection.p_world_radar.x() <= 0.2 + 1e-9;
+    const Vec3 truth = first ? facing_point(f.detection, a, 0.033) : facing_point(f.detection, b, 0.033);
+    if ((*f.p_world - truth).norm() < 5e-3) ++(first ? on_a : on_b);
+  }
+  EXPECT_GE(on_a, static_cast<long>(0.9 * 51));  // 51 detections of A
+  EXPECT_GE(on_b, static_cast<long>(0.9 * 50));  // 50 of B
+}
+
 TEST(TrackFusion, ADetectionWaitsAtMostMaxWaitDetections) {
   // A reflector far ahead on the path: the ranges barely curve and no fit places it within
   // release_sigma; still, detection k is out by the time detection k + max_wait arrives.

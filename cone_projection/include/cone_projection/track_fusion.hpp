@@ -104,7 +104,13 @@ class TrackFusion {
     std::optional<TrackPointFit> fit;
     std::optional<TrackWallFit> wall;  // only when no round reflector fits (fit unset)
     std::size_t pushed = 0;            // detections of the track so far (the sightings keep the newest)
+    std::vector<Detection> held;       // the latest detections whose ranges the fit does not predict
   };
+  // Appends a detection's sighting (and own point) to the track and queues it.
+  void add(Track& track, const Detection& detection);
+  // True when the track's fit does not predict the detection's range (a track that moved on to
+  // another reflector where two peaks crossed).
+  bool misfit(const Track& track, const Detection& detection) const;
   void refit(Track& track);
   FusedDetection place(const Track& track, const Detection& detection) const;
   // The waiting detections that are ready (all of them when `all`).
