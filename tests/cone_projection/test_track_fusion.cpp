@@ -46,6 +46,7 @@ Vec3 facing_point(const Detection& d, const Vec2& centre, double radius_m) {
   return Vec3(p.x(), p.y(), d.p_world_radar.z());
 }
 
+using testing_geo::fuse_track;
 using testing_geo::positions;
 using testing_geo::ranges;
 
@@ -127,13 +128,7 @@ TEST(TrackFusion, PlacesNoisyAnglesOnTheReflector) {
   ProjectionOptions opt;
   opt.max_cross_range_sigma_m = 0.0;  // no gate: the comparison is with every own point
   TrackFusion fusion(opt);
-  std::vector<FusedDetection> out;
-  for (const Detection& d : t) {
-    auto part = fusion.push(d, 1);
-    out.insert(out.end(), part.begin(), part.end());
-  }
-  auto rest = fusion.end_track(7);
-  out.insert(out.end(), rest.begin(), rest.end());
+  const std::vector<FusedDetection> out = fuse_track(fusion, t, 1, 7);
   ASSERT_EQ(out.size(), t.size());
   double own_error = 0.0;
   for (const FusedDetection& f : out) {
@@ -159,13 +154,7 @@ TEST(TrackFusion, ATrackThatMovesOnToAnotherReflectorIsSplit) {
   ProjectionOptions opt;
   opt.max_cross_range_sigma_m = 0.0;
   TrackFusion fusion(opt);
-  std::vector<FusedDetection> out;
-  for (const Detection& d : t) {
-    auto part = fusion.push(d, 1);
-    out.insert(out.end(), part.begin(), part.end());
-  }
-  auto rest = fusion.end_track(7);
-  out.insert(out.end(), rest.begin(), rest.end());
+  const std::vector<FusedDetection> out = fuse_track(fusion, t, 1, 7);
   ASSERT_EQ(out.size(), t.size());
   long on_a = 0, on_b = 0;
   for (const FusedDetection& f : out) {
@@ -246,13 +235,7 @@ TEST(TrackFusion, TheTracksSideIsKept) {
   for (Detection& d : t) d.q_world_radar = Eigen::Quaterniond(Eigen::AngleAxisd(-90.0 * kDeg, Vec3::UnitZ()));
   ProjectionOptions opt;
   TrackFusion fusion(opt);
-  std::vector<FusedDetection> out;
-  for (const Detection& d : t) {
-    auto part = fusion.push(d, -1);
-    out.insert(out.end(), part.begin(), part.end());
-  }
-  auto rest = fusion.end_track(7);
-  out.insert(out.end(), rest.begin(), rest.end());
+  const std::vector<FusedDetection> out = fuse_track(fusion, t, -1, 7);
   ASSERT_EQ(out.size(), t.size());
   for (const FusedDetection& f : out) {
     ASSERT_TRUE(f.p_world);

@@ -37,6 +37,7 @@ std::vector<Detection> wall_track(const Vec2& n, double offset_m, double x0, dou
   return out;
 }
 
+using testing_geo::fuse_track;
 using testing_geo::positions;
 using testing_geo::ranges;
 
@@ -92,14 +93,7 @@ std::vector<FusedDetection> fuse(const std::vector<Detection>& t, bool walls) {
   opt.max_cross_range_sigma_m = 0.0;
   opt.track_fusion_walls = walls;
   TrackFusion fusion(opt);
-  std::vector<FusedDetection> out;
-  for (const Detection& d : t) {
-    auto part = fusion.push(d, 1);
-    out.insert(out.end(), part.begin(), part.end());
-  }
-  auto rest = fusion.end_track(3);
-  out.insert(out.end(), rest.begin(), rest.end());
-  return out;
+  return fuse_track(fusion, t, 1, 3);
 }
 
 TEST(TrackFusion, AWallsDetectionsArePlacedAlongItsNormal) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "cone_projection/track_fusion.hpp"
 #include "doppler/range_line.hpp"
 #include "radar_io/core/mount.hpp"
 
@@ -64,6 +65,20 @@ inline std::vector<Vec2> positions(const std::vector<Detection>& ds) {
 inline std::vector<double> ranges(const std::vector<Detection>& ds) {
   std::vector<double> out;
   for (const Detection& d : ds) out.push_back(d.range_m);
+  return out;
+}
+
+// Every detection of one track (all of `track_id`) pushed through `fusion` on `side`, then
+// the track ended: what the fusion released, in order.
+inline std::vector<FusedDetection> fuse_track(TrackFusion& fusion, const std::vector<Detection>& track, int side,
+                                              long track_id) {
+  std::vector<FusedDetection> out;
+  for (const Detection& d : track) {
+    std::vector<FusedDetection> part = fusion.push(d, side);
+    out.insert(out.end(), part.begin(), part.end());
+  }
+  std::vector<FusedDetection> rest = fusion.end_track(track_id);
+  out.insert(out.end(), rest.begin(), rest.end());
   return out;
 }
 
