@@ -197,14 +197,13 @@ void TrackFusion::refit(Track& track) {
     if (!(total > 0.0)) return;
     initial /= total;
   }
-  const std::optional<TrackPointFit> before = track.fit;
   track.fit = fit_track_point(track.radar_xy, track.range_m, initial, options_);
   if (!options_.track_fusion_walls) {
     track.wall.reset();
     return;
   }
-  // A wall, its normal started from the last wall fit or the direction towards the start point
-  // (the round fit, the detections' own points, or the last round fit).
+  // A wall, its normal started from the last wall fit or the direction towards the round fit or
+  // the round fit's start (the last round fit, or the detections' own points).
   Vec2 normal = Vec2::Zero();
   if (track.wall) {
     normal = track.wall->normal_xy;
@@ -212,7 +211,7 @@ void TrackFusion::refit(Track& track) {
     Vec2 from = Vec2::Zero();
     for (const Vec2& x : track.radar_xy) from += x;
     from /= static_cast<double>(track.radar_xy.size());
-    normal = (track.fit ? track.fit->centre_xy : before ? before->centre_xy : initial) - from;
+    normal = (track.fit ? track.fit->centre_xy : initial) - from;
   }
   track.wall = fit_track_wall(track.radar_xy, track.range_m, normal, options_);
   // A point standing in for a failed radius fit is what a reflector near the line of travel

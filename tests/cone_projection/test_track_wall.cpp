@@ -24,15 +24,9 @@ std::vector<Detection> wall_track(const Vec2& n, double offset_m, double x0, dou
   std::normal_distribution<double> unit(0.0, 1.0);
   std::vector<Detection> out;
   for (double x = x0; x <= x1 + 1e-9; x += 0.02) {
-    Detection d;
-    d.p_world_radar = Vec3(x, 0.0, 0.2);
-    d.v_dir_world = Vec3::UnitX();
-    d.q_world_radar = Eigen::Quaterniond(Eigen::AngleAxisd(90.0 * kDeg, Vec3::UnitZ()));
-    d.range_m = offset_m - n.dot(Vec2(x, 0.0)) + range_noise_m * unit(rng);
-    d.ratio = std::clamp(n.x() + ratio_noise * unit(rng), -1.0, 1.0);
-    d.ratio_sigma = std::max(ratio_noise, 1e-4);
-    d.track_id = 3;
-    out.push_back(d);
+    const double range_m = offset_m - n.dot(Vec2(x, 0.0)) + range_noise_m * unit(rng);
+    const double ratio = n.x() + ratio_noise * unit(rng);
+    out.push_back(testing_geo::left_looking_detection(x, range_m, ratio, std::max(ratio_noise, 1e-4), 3));
   }
   return out;
 }

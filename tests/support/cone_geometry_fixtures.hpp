@@ -55,6 +55,19 @@ inline bool sees(const Vec3& d_radar, double fov_azimuth_deg, double fov_elevati
   return std::abs(el) <= fov_elevation_deg * kDeg && std::abs(az) <= fov_azimuth_deg * kDeg;
 }
 
+// A detection of a radar at (x, 0, 0.2) driving along +x and looking left (boresight +y).
+inline Detection left_looking_detection(double x, double range_m, double ratio, double ratio_sigma, long track_id) {
+  Detection d;
+  d.p_world_radar = Vec3(x, 0.0, 0.2);
+  d.v_dir_world = Vec3::UnitX();
+  d.q_world_radar = Eigen::Quaterniond(Eigen::AngleAxisd(90.0 * kDeg, Vec3::UnitZ()));
+  d.range_m = range_m;
+  d.ratio = std::clamp(ratio, -1.0, 1.0);
+  d.ratio_sigma = ratio_sigma;
+  d.track_id = track_id;
+  return d;
+}
+
 // A track's radar positions (xy) and ranges: what the track fits take.
 inline std::vector<Vec2> positions(const std::vector<Detection>& ds) {
   std::vector<Vec2> out;
