@@ -44,6 +44,7 @@ set(USB_KIT support/usb_kit/kit_model.cpp support/usb_kit/synth_sweep.cpp suppor
             support/usb_kit/umockdev_usbdevfs.cpp)
 
 # radar_io
+radar_add_test(test_radar_core SOURCES radar_io/core/test_mileage.cpp LIBS radar_core)
 radar_add_test(test_radar_config SOURCES radar_io/config/test_config_engine.cpp LIBS radar_config)
 radar_add_test(test_radar_signal SOURCES radar_io/signal/test_echo_decoder.cpp LIBS radar_signal)
 radar_add_test(test_radar_signal_simd  # every SIMD path of the fast transform against the portable one

@@ -63,18 +63,18 @@ double mean_of(MeanKind kind, const std::vector<float>& values, std::vector<floa
   return 0.0;
 }
 
-SweepBinner::SweepBinner(const DopplerOptions& options) : options_(options) {}
+SweepBinner::SweepBinner(const DopplerOptions& options) : options_(options), mileage_(options.mileage_chord_m) {}
 
 std::optional<RangeLine> SweepBinner::push(double stamp_s, const Iso3& T_world_radar, const RangeProfile& profile) {
   const Vec3 p = T_world_radar.translation();
-  if (last_p_) mileage_m_ += (p - *last_p_).norm();
-  last_p_ = p;
+  mileage_.add(T_world_radar);
+  const double mileage_m = mileage_.mileage_m();
 
   // Bins are fixed stretches of mileage [i d, (i+1) d): the first sweep of a new stretch (or a
   // profile of another length, or a full bin) closes the open bin.
   constexpr double kTravelEpsilon_m = 1e-9;  // float round-off of summed steps
   const auto bin_index =
-      static_cast<long>(std::floor((mileage_m_ + kTravelEpsilon_m) / options_.accumulation_distance_m));
+      static_cast<long>(std::floor((mileage_m + kTravelEpsilon_m) / options_.accumulation_distance_m));
   const int n_bins = profile.size();
   std::optional<RangeLine> finished;
   if (n_ > 0 && (bin_index != bin_index_ || static_cast<int>(cross_sum_.size()) != n_bins || n_ >= kMaxSweepsPerBin)) {
@@ -101,7 +101,7 @@ std::optional<RangeLine> SweepBinner::push(double stamp_s, const Iso3& T_world_r
                              profile.rx1_down[k] * std::conj(profile.rx2_down[k]));
   }
   stamp_sum_ += stamp_s;
-  mileage_sum_ += mileage_m_;
+  mileage_sum_ += mileage_m;
   p_sum_ += p;
   Eigen::Quaterniond q(T_world_radar.rotation());
   if (!q_ref_) q_ref_ = q;

@@ -11,6 +11,8 @@ const OptionKeys<DopplerOptions>& doppler_option_keys() {
   static const OptionKeys<DopplerOptions> table = {
       keys::number<DopplerOptions>("accumulation_distance_m", OMNI_KEY_FIELD(accumulation_distance_m),
                                    key_range::left_open(0, 1), "radar travel binned into one range line (m)"),
+      keys::number<DopplerOptions>("mileage_chord_m", OMNI_KEY_FIELD(mileage_chord_m), key_range::at_least(0),
+                                   "radar mileage is summed over chords at least this long (m)"),
       keys::choice<DopplerOptions, MeanKind>("mean", OMNI_KEY_FIELD(mean),
                                              {{"harmonic", MeanKind::Harmonic},
                                               {"geometric", MeanKind::Geometric},
@@ -84,6 +86,9 @@ const OptionKeys<DopplerOptions>& doppler_option_keys() {
       keys::number<DopplerOptions>("dynamic_ratio_margin", OMNI_KEY_FIELD(dynamic_ratio_margin),
                                    key_range::closed(0, 1),
                                    "|v_D/v_R| - 1 must also exceed this to count as motion (odometry scale error)"),
+      keys::number<DopplerOptions>("odometry_noise_per_sqrt_m", OMNI_KEY_FIELD(odometry_noise_per_sqrt_m),
+                                   key_range::closed(0, 1),
+                                   "odometry's random-walk translation error (m per sqrt(m) travelled, 1 sigma)"),
   };
   return table;
 }

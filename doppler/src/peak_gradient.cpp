@@ -20,9 +20,14 @@ TrackPoint point_of(const RangeLine& line, const Peak& peak) {
 
 }  // namespace
 
-bool ratio_beyond_static(const Detection& d, const DopplerOptions& options) {
+bool ratio_beyond_static(const Detection& d, const DopplerOptions& options, double window_travel_m) {
   const double excess = std::abs(d.ratio) - 1.0;
-  return excess > options.dynamic_ratio_margin && excess > options.dynamic_sigma * d.ratio_sigma;
+  // The odometry's random walk over the window's travel L: sigma sqrt(L), relative sigma / sqrt(L).
+  // The fit's residuals see it only in part (the walk is smooth over one window).
+  const double odometry_sigma =
+      window_travel_m > 0.0 ? options.odometry_noise_per_sqrt_m / std::sqrt(window_travel_m) : 0.0;
+  return excess > options.dynamic_ratio_margin &&
+         excess > options.dynamic_sigma * std::hypot(d.ratio_sigma, odometry_sigma);
 }
 
 PeakGradientEstimator::PeakGradientEstimator(const DopplerOptions& options, const RadarParams& radar)
@@ -51,7 +56,7 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
   ++track.fits;
   d.ratio_sigma = std::max(d.ratio_sigma, std::sqrt(track.ratio_var_sum / static_cast<double>(track.fits)));
   if (std::abs(d.ratio) > 1.0) {
-    if (ratio_beyond_static(d, options_)) {
+    if (ratio_beyond_static(d, options_, track.window.back().mileage_m - track.window.front().mileage_m)) {
       ++stats_.rejected_ratio;
       if (++track.over_speed_fits >= options_.dynamic_min_fits && !track.dynamic) {
         track.dynamic = true;

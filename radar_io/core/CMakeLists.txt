@@ -2,6 +2,7 @@
 # source and sink interfaces, the ground-truth type. Eigen only.
 add_library(radar_core
   src/ground_truth.cpp
+  src/mileage.cpp
   src/option_keys.cpp
   src/radar_option_keys.cpp
   src/range_axis.cpp

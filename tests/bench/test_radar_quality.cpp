@@ -106,8 +106,12 @@ TEST_P(QualityFloors, HoldOnFixedSeeds) {
 // Set a little below the figures of the current method on kSeeds (docs/quality.md).
 INSTANTIATE_TEST_SUITE_P(
     Geometries, QualityFloors,
-    // measured on kSeeds: side2d 0.849 [0.778] P 0.837 objects 1.000 side 1.000 pos 0.009;
-    // forward2d 0.885 [0.827] P 0.899 objects 0.852 side 0.999 pos 0.006 (before walls and
+    // measured on kSeeds: side2d 0.843 [0.773] P 0.845 objects 1.000 side 1.000 pos 0.006;
+    // forward2d 0.873 [0.742] P 0.855 objects 0.852 side 0.998 pos 0.006 (before the mileage over
+    // chords and the odometry's walk in the dynamic test: side2d 0.849 [0.778] P 0.837, forward2d
+    // 0.885 [0.827] P 0.899; seed 3's pole dead ahead was called moving, now it is mapped 7-9 cm
+    // off its place by the odometry's drift); ring3d 0.615 [0.351] P 0.594 objects 0.833 (0.632
+    // [0.364] before); two_sensor3d 0.655 [0.576] P 0.534 (0.645 before) (before walls and
     // near-axis points in track fusion: side2d 0.824 [0.755] P 0.811; forward2d 0.888 [0.826]
     // P 0.934 objects 0.785); ring3d 0.632 [0.364] P 0.599 objects 0.833 pos 0.009 (0.618 P
     // 0.579 before tracks were split where they change reflector; before its track fusion: 0.542 [0.356] P 0.439
@@ -116,14 +120,15 @@ INSTANTIATE_TEST_SUITE_P(
     // forward2d 0.777 P 0.733, two_sensor3d 0.477 P 0.334)
     ::testing::Values(
         Floors{LayoutGeometry::Side, 0.82, 0.75, 0.99, 0.80, 0.99, 0.025},
-        Floors{LayoutGeometry::Forward, 0.86, 0.80, 0.82, 0.87, 0.98, 0.015},
+        Floors{LayoutGeometry::Forward, 0.86, 0.72, 0.82, 0.83, 0.98, 0.015},
         Floors{LayoutGeometry::Ring, 0.59, 0.34, 0.8, 0.55, 0.0, 0.015},
         Floors{LayoutGeometry::TwoSensor, 0.62, 0.52, 0.99, 0.50, 0.0, 0.025, {"geometry.free_space=false"}}),
     [](const auto& info) { return std::string(layout_geometry_name(info.param.geometry)); });
 
 // Track fusion (geometry.track_fusion) against the detections' own angles, same seeds: the
-// precision it gains per geometry (measured: side2d +0.064, forward2d +0.203, ring3d +0.140,
-// two_sensor3d +0.045).
+// precision it gains per geometry (measured: side2d +0.065, forward2d +0.084, ring3d +0.162,
+// two_sensor3d +0.200; forward2d gained +0.203 while the dynamic test, blind to the odometry's
+// walk, kept the reflectors ahead out of both runs).
 TEST(QualityScore, TrackFusionRaisesPrecision) {
   struct Case {
     LayoutGeometry geometry;
@@ -131,7 +136,7 @@ TEST(QualityScore, TrackFusionRaisesPrecision) {
     std::vector<std::string> overrides;
   };
   for (const Case& c :
-       {Case{LayoutGeometry::Side, 0.04, {}}, Case{LayoutGeometry::Forward, 0.15, {}},
+       {Case{LayoutGeometry::Side, 0.04, {}}, Case{LayoutGeometry::Forward, 0.06, {}},
         Case{LayoutGeometry::Ring, 0.10, {}}, Case{LayoutGeometry::TwoSensor, 0.03, {"geometry.free_space=false"}}}) {
     std::vector<LayoutScore> on, off;
     std::vector<std::string> without = c.overrides;

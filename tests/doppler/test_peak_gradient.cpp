@@ -165,6 +165,50 @@ TEST(PeakGradient, RatioBeyondTheFitsNoiseMarksTheTrackDynamic) {
   EXPECT_TRUE(ratio_beyond_static(d, opt));
   d.ratio_sigma = 0.02;
   EXPECT_FALSE(ratio_beyond_static(d, opt));  // within 3 standard errors
+  d.ratio = 1.04;
+  d.ratio_sigma = 0.005;
+  EXPECT_TRUE(ratio_beyond_static(d, opt));
+  // ... but not beyond 3 standard errors of the fit and the odometry's walk over a 0.1 m window
+  // (5 mm / sqrt(0.1 m) = 1.6 %).
+  EXPECT_FALSE(ratio_beyond_static(d, opt, 0.1));
+  opt.odometry_noise_per_sqrt_m = 0.0;
+  EXPECT_TRUE(ratio_beyond_static(d, opt, 0.1));
+}
+
+// A pole 3.5 m ahead, 5 cm off the line of travel (v_D / v_R = cos(alpha) within 0.1 % of 1),
+// passed with a wheel odometry whose mileage walks by 5 mm per sqrt(m) (the random layouts'
+// drift): over one 0.1 m window that is 1.6 % of v_R, which takes fits of a static reflector
+// beyond 1 by more than the fit's own residuals tell. With the odometry's noise in the dynamic
+// test (the default, doppler.odometry_noise_per_sqrt_m) the pole is never called moving over 20
+// seeds; with that noise left out (0) the same passes call it moving.
+TEST(PeakGradient, AStaticReflectorAheadIsNotCalledMovingByTheOdometrysWalk) {
+  const Vec2 pole(3.5, 0.05);
+  auto dynamic_tracks = [&](double odometry_noise_per_sqrt_m) {
+    long dynamic = 0, detections = 0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      DopplerOptions opt;
+      opt.subbin_correction = false;
+      opt.odometry_noise_per_sqrt_m = odometry_noise_per_sqrt_m;
+      PeakGradientEstimator est(opt, RadarParams{});
+      std::mt19937_64 rng(seed);
+      std::normal_distribution<double> step(0.0, 0.005 * std::sqrt(0.02));
+      double walk_m = 0.0;
+      for (int i = 0; i < 120; ++i) {
+        const double s = 0.02 * i;  // true travel
+        if (i > 0) walk_m += step(rng);
+        RangeLine line = line_at(s + walk_m, {range_to(pole, s)}, {1.0});
+        detections += static_cast<long>(est.push(line).size());
+      }
+      dynamic += est.stats().dynamic_tracks;
+    }
+    return std::make_pair(dynamic, detections);
+  };
+  const auto [with_noise, mapped_with] = dynamic_tracks(0.005);
+  const auto [without_noise, mapped_without] = dynamic_tracks(0.0);
+  EXPECT_EQ(with_noise, 0);
+  EXPECT_GT(mapped_with, 20 * 110);  // nearly every window of every pass (measured 2275 of 2300)
+  EXPECT_GE(without_noise, 15);      // measured: 19 of 20
+  EXPECT_LT(mapped_without, mapped_with);
 }
 
 TEST(PeakGradient, RoughFitAlongATrackIsNotMapped) {

@@ -6,6 +6,7 @@
 
 #include "doppler/options.hpp"
 #include "doppler/range_line.hpp"
+#include "radar_io/core/mileage.hpp"
 
 namespace omni {
 
@@ -25,7 +26,7 @@ class SweepBinner {
   // Emits the partially filled last bin, if it holds any sweep.
   std::optional<RangeLine> flush();
 
-  double mileage_m() const { return mileage_m_; }
+  double mileage_m() const { return mileage_.mileage_m(); }
 
   static constexpr int kMaxSweepsPerBin = 2000;
 
@@ -33,8 +34,7 @@ class SweepBinner {
   RangeLine finish_bin();
 
   DopplerOptions options_;
-  double mileage_m_ = 0.0;
-  std::optional<Vec3> last_p_;
+  RadarMileage mileage_;  // over chords of options.mileage_chord_m
   long bin_index_ = 0;
   // Accumulators of the open bin.
   std::vector<float> magnitudes_;  // sweep-major: [sweep * n_bins + bin], reused across bins

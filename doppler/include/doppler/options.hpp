@@ -14,10 +14,13 @@ enum class MeanKind { Harmonic, Geometric, Arithmetic, Trimmed50, Median };
 
 struct DopplerOptions {
   double accumulation_distance_m = 0.02;  // radar travel binned into one range line
-  MeanKind mean = MeanKind::Harmonic;     // how sweeps of a bin are averaged (magnitudes)
-  double d_mute_m = 0.30;                 // ranges below this are muted (crosstalk, body echo)
-  double min_peak_height = 0.0;           // absolute floor on peak height (volts), 0 = off
-  double min_peak_snr_db = 12.0;          // peak height above the line's median, in dB
+  // Radar mileage is summed over chords at least this long (radar_io/core/mileage.hpp): summed
+  // 5 ms steps of a jittery odometry overstate the path by 1-3 %, and v_D / v_R with it.
+  double mileage_chord_m = 0.02;
+  MeanKind mean = MeanKind::Harmonic;  // how sweeps of a bin are averaged (magnitudes)
+  double d_mute_m = 0.30;              // ranges below this are muted (crosstalk, body echo)
+  double min_peak_height = 0.0;        // absolute floor on peak height (volts), 0 = off
+  double min_peak_snr_db = 12.0;       // peak height above the line's median, in dB
   ThresholdKind threshold = ThresholdKind::MedianSnr;
   CfarOptions cfar;                        // used when threshold == Cfar
   double value_search_area_per_m = 500.0;  // ValueSearchArea: |ln(I_k/I_k-1)| per metre travelled (5 /cm)
@@ -48,6 +51,10 @@ struct DopplerOptions {
   // motion. It is clamped to +-1, mapped like any other fit, and counted (edge_ratio).
   double dynamic_sigma = 3.0;
   double dynamic_ratio_margin = 0.02;
+  // The odometry's random-walk translation error, m per sqrt(m) travelled (1 sigma). Over a fit
+  // window of L metres it makes v_D / v_R uncertain by this / sqrt(L) (1.6 % at 5 mm/sqrt(m) and
+  // L = 0.1 m), which the fit's residuals see only in part (the walk is smooth over a window).
+  double odometry_noise_per_sqrt_m = 0.005;
   InterferenceOptions interference;      // sweeps with a jumping noise floor are skipped
   bool skip_first_peak = false;          // SkipFirstPeak: ignore each line's first peak
   RangeCompensation range_compensation;  // f_r applied to each line before peak detection

@@ -28,7 +28,9 @@ struct PeakGradientStats {
 
 // True when a fit's |v_D / v_R| exceeds 1 by more than its noise allows for a static reflector
 // (DopplerOptions::dynamic_sigma standard errors and dynamic_ratio_margin): evidence of motion.
-bool ratio_beyond_static(const Detection& detection, const DopplerOptions& options);
+// The standard error is the fit's together with the odometry's over the fit's `window_travel_m`
+// (DopplerOptions::odometry_noise_per_sqrt_m); 0 leaves the odometry's out.
+bool ratio_beyond_static(const Detection& detection, const DopplerOptions& options, double window_travel_m = 0.0);
 
 class PeakGradientEstimator {
  public:

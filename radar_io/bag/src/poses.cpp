@@ -19,10 +19,4 @@ void BagPoses::forget_before(double t_s) {
   map_odom_.forget_before(t_s);
 }
 
-void RadarMileage::add(const Iso3& T_map_radar) {
-  const Vec3 p = T_map_radar.translation();
-  if (last_p_) mileage_m_ += (p - *last_p_).norm();
-  last_p_ = p;
-}
-
 }  // namespace omni

@@ -237,8 +237,10 @@ TEST(GeometryScenes, MissViewConeKeepsSurfacesSeenFromOneSide) {
   const double every_miss = f1("180"), within_cone = f1("60");
   std::printf("two-sensor F1 with free space: every miss %.3f, misses within 60 deg %.3f\n", every_miss, within_cone);
   // Measured with track fusion: 0.853 -> 0.902 (the fused hits are tighter, so every-miss
-  // free space costs less than it did, 0.05 and more, without fusion).
-  EXPECT_GE(within_cone, every_miss + 0.04);
+  // free space costs less than it did, 0.05 and more, without fusion); with the mileage over
+  // chords 0.915 -> 0.947 (summed steps: 0.881 -> 0.954; chords of 1-5 cm give 0.944-0.957 with
+  // the cones, the lines falling elsewhere on the turns).
+  EXPECT_GE(within_cone, every_miss + 0.02);
 }
 
 TEST(GeometryScenes, FrameOfAnUnconfiguredRadarIsRejected) {

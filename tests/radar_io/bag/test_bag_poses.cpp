@@ -7,6 +7,7 @@
 
 #include "doppler/binning.hpp"
 #include "radar_io/bag/poses.hpp"
+#include "radar_io/core/mileage.hpp"
 #include "radar_io/core/mount.hpp"
 #include "radar_io/core/pose2.hpp"
 #include "radar_io/pose/filter.hpp"
@@ -120,7 +121,8 @@ TEST(BagPoses, ComposesMapOdomWithOdometryAndMount) {
 // The robot turns 90 deg on the spot in 1 s (two odometry messages); the radar sits on a 0.15 m
 // lever arm. Interpolated at N sweep stamps, the radar's positions lie on the 0.15 m circle, so
 // its mileage is N chords of 2 r sin(pi / (4 N)), close to the arc r pi / 2, not the chord
-// r sqrt(2) between the end points, and the base's own path length is 0.
+// r sqrt(2) between the end points, and the base's own path length is 0. The pipeline's binner
+// sums chords of doppler.mileage_chord_m (2 cm): c^2 / (24 r^2) = 0.07 % short of the arc.
 TEST(RadarMileage, TurnOnTheSpotMovesTheRadarOnItsLeverArm) {
   RadarMount mount;
   mount.y = 0.15;
@@ -131,17 +133,22 @@ TEST(RadarMileage, TurnOnTheSpotMovesTheRadarOnItsLeverArm) {
   constexpr int kSteps = 100;
   RadarMileage mileage;
   SweepBinner binner(DopplerOptions{});
+  DopplerOptions by_steps;
+  by_steps.mileage_chord_m = 0.0;
+  SweepBinner binner_by_steps(by_steps);
   RangeProfile empty;
   for (int i = 0; i <= kSteps; ++i) {
     const Iso3 T = *poses.T_map_radar(static_cast<double>(i) / kSteps);
     EXPECT_NEAR(T.translation().head<2>().norm(), 0.15, 1e-12);
     mileage.add(T);
     binner.push(static_cast<double>(i) / kSteps, T, empty);
+    binner_by_steps.push(static_cast<double>(i) / kSteps, T, empty);
   }
   const double r = 0.15;
   EXPECT_NEAR(mileage.mileage_m(), kSteps * 2.0 * r * std::sin(M_PI / (4.0 * kSteps)), 1e-12);
   EXPECT_NEAR(mileage.mileage_m(), r * M_PI / 2.0, 1e-5);
-  EXPECT_NEAR(binner.mileage_m(), mileage.mileage_m(), 1e-12);  // the pipeline's mileage is the same path
+  EXPECT_NEAR(binner_by_steps.mileage_m(), mileage.mileage_m(), 1e-12);  // the pipeline's mileage is the same path
+  EXPECT_NEAR(binner.mileage_m(), r * M_PI / 2.0, 1e-3 * r * M_PI / 2.0);
 
   // The velocity direction from the same positions: halfway (45 deg) the radar at
   // r (-sin 45, cos 45) moves along (-cos 45, -sin 45), perpendicular to its lever arm.

@@ -36,17 +36,4 @@ class BagPoses {
   PoseTrack map_odom_;
 };
 
-// Cumulative path length of the radar itself (not of the base: with a lever arm, turning on the
-// spot moves the radar), summed over the straight steps between the radar positions it is fed in
-// time order. Finer sampling follows curves more closely.
-class RadarMileage {
- public:
-  void add(const Iso3& T_map_radar);
-  double mileage_m() const { return mileage_m_; }
-
- private:
-  std::optional<Vec3> last_p_;
-  double mileage_m_ = 0.0;
-};
-
 }  // namespace omni

@@ -18,6 +18,7 @@
 #include "radar_io/bag/options.hpp"
 #include "radar_io/bag/poses.hpp"
 #include "radar_io/bag/reader.hpp"
+#include "radar_io/core/mileage.hpp"
 #include "radar_io/core/mount.hpp"
 #include "radar_io/core/source.hpp"
 #include "radar_io/pose/filter.hpp"
