@@ -8,6 +8,7 @@ add_library(cone_projection
   src/track_fusion.cpp
   src/track_side.cpp
   src/pair_fusion.cpp
+  src/pass_alignment.cpp
   src/sensor_window.cpp
   src/trig_roots.cpp
   src/circle3.cpp

@@ -96,6 +96,7 @@ radar_add_test(test_cone_projection
   SOURCES cone_projection/test_side2d.cpp cone_projection/test_sample_split.cpp cone_projection/test_side_choice.cpp
           cone_projection/test_ring3d.cpp cone_projection/test_two_sensor.cpp cone_projection/test_circle_meeting.cpp
           cone_projection/test_free_space.cpp cone_projection/test_forward2d.cpp cone_projection/test_track_fusion.cpp cone_projection/test_track_wall.cpp cone_projection/test_track_side.cpp
+          cone_projection/test_pass_alignment.cpp
   LIBS cone_projection)
 
 # octo_server

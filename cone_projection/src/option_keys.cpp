@@ -64,6 +64,22 @@ const OptionKeys<ProjectionOptions>& projection_option_keys() {
       keys::flag<ProjectionOptions>("track_fusion_walls", OMNI_KEY_FIELD(track_fusion_walls),
                                     "track fusion (side2d, forward2d): a track no round reflector explains is "
                                     "fitted as a wall seen at its foot points; its detections share its normal"),
+      keys::flag<ProjectionOptions>("pass_alignment", OMNI_KEY_FIELD(pass_alignment),
+                                    "two_sensor3d: passes aligned on the reflectors they share (the odometry's "
+                                    "drift corrected by re-observed landmarks)"),
+      keys::number<ProjectionOptions>("pass_alignment_gate_m", OMNI_KEY_FIELD(pass_alignment_gate_m),
+                                      key_range::left_open(0, 1),
+                                      "pass alignment: a fit matches a landmark only this close (m)"),
+      keys::number<ProjectionOptions>("pass_alignment_max_fit_sigma_m", OMNI_KEY_FIELD(pass_alignment_max_fit_sigma_m),
+                                      key_range::left_open(0, 1),
+                                      "pass alignment: fits less certain than this (largest axis) are not used (m)"),
+      keys::number<ProjectionOptions>(
+          "pass_alignment_fit_sigma_floor_m", OMNI_KEY_FIELD(pass_alignment_fit_sigma_floor_m), key_range::closed(0, 1),
+          "pass alignment: a fit's place is never taken as better known than this (m): its covariance is blind to "
+          "the odometry's drift along the pass"),
+      keys::number<ProjectionOptions>("pass_alignment_yaw_noise_deg_per_sqrt_m",
+                                      OMNI_KEY_FIELD(pass_alignment_yaw_noise_deg_per_sqrt_m), key_range::closed(0, 10),
+                                      "pass alignment: the odometry's heading random walk (deg per sqrt(m), 1 sigma)"),
       keys::number<ProjectionOptions>(
           "max_cross_range_sigma_m", OMNI_KEY_FIELD(max_cross_range_sigma_m), key_range::closed(0, 10),
           "largest cross-range standard error R sigma(v_D/v_R) / sin(alpha) still mapped (m; 0 = off)"),

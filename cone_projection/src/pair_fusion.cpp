@@ -56,6 +56,11 @@ void PairFusion::refit(Track& track) {
   }
 }
 
+void PairFusion::report_fit(const Key& key, const Track& track, bool final) {
+  if (!track.centre) return;
+  fits_.push_back({key.first, key.second, *track.centre, track.cov, track.vertical, final});
+}
+
 FusedPair PairFusion::place(const Track& track, const FusedPair& pair) const {
   FusedPair out = pair;
   out.p_world.reset();
@@ -106,7 +111,8 @@ std::vector<FusedPair> PairFusion::release(Track& track, bool all) {
 }
 
 std::vector<FusedPair> PairFusion::push(const Detection& a, const Detection& b, std::vector<WeightedPoint> own) {
-  Track& track = tracks_[Key(a.track_id, b.track_id)];
+  const Key key(a.track_id, b.track_id);
+  Track& track = tracks_[key];
   const std::size_t index = track.pushed++;
   if (track.radar.size() + 2 > kMaxSightings) {
     const auto drop = static_cast<std::ptrdiff_t>(kMaxSightings / 4);
@@ -124,6 +130,7 @@ std::vector<FusedPair> PairFusion::push(const Detection& a, const Detection& b, 
   track.waiting.push_back({FusedPair{a, b, std::move(own), std::nullopt, 0.0}, index});
   if (static_cast<int>(index + 1) < options_.track_fusion_min_detections) return {};
   refit(track);
+  report_fit(key, track, false);
   return release(track, false);
 }
 
@@ -137,6 +144,7 @@ std::vector<FusedPair> PairFusion::end_track(int sensor, long track_id) {
     }
     Track& track = it->second;
     if (!track.waiting.empty() && track.range_m.size() >= 10) refit(track);
+    report_fit(it->first, track, true);
     std::vector<FusedPair> part = release(track, true);
     out.insert(out.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
     it = tracks_.erase(it);
@@ -148,6 +156,7 @@ std::vector<FusedPair> PairFusion::flush() {
   std::vector<FusedPair> out;
   for (auto& [key, track] : tracks_) {
     if (!track.waiting.empty() && track.range_m.size() >= 10) refit(track);
+    report_fit(key, track, true);
     std::vector<FusedPair> part = release(track, true);
     out.insert(out.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
   }

@@ -64,6 +64,15 @@ struct ProjectionOptions {
   // side2d, forward2d: a track no round reflector explains is fitted as a wall (a plane seen at
   // its foot points, track_fusion.hpp, fit_track_wall): its detections share the wall's normal.
   bool track_fusion_walls = true;
+  // two_sensor3d: passes aligned on the reflectors they share (pass_alignment.hpp): the track
+  // pairs' fits re-observing an earlier pass's landmark correct the odometry's drift since, and
+  // everything mapped after (hits, free space) is placed in the corrected frame. The odometry's
+  // translation walk is doppler.odometry_noise_per_sqrt_m (the pipeline passes it on).
+  bool pass_alignment = true;
+  double pass_alignment_gate_m = 0.10;                   // a fit matches a landmark only this close (m)
+  double pass_alignment_max_fit_sigma_m = 0.01;          // fits less certain than this are not used (m)
+  double pass_alignment_fit_sigma_floor_m = 0.02;        // a fit's place is never taken as better known (m)
+  double pass_alignment_yaw_noise_deg_per_sqrt_m = 0.2;  // the odometry's heading walk (deg per sqrt(m))
 
   // ring3d: a detection's unit of evidence is shared along its visible arc by arc length times a
   // Gaussian in the elevation about the sensor's beam plane with this standard deviation (deg;

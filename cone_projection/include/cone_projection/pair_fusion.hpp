@@ -28,6 +28,17 @@ struct FusedPair {
   double cross_range_sigma_m = 0.0;  // of p_world
 };
 
+// A track pair's reflector fit as it stands (for PassAlignment): its centre (world, m; z unused
+// for a pole) and covariance (m^2), `final` for the fit of all the pair had, when one of its tracks
+// ended.
+struct PairFit {
+  long track_a = 0, track_b = 0;
+  Vec3 centre = Vec3::Zero();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  bool vertical = false;
+  bool final = false;
+};
+
 // The per-pair bookkeeping, keyed by (a's track, b's track); the same release rules as
 // TrackFusion (track_fusion_release_sigma_m, track_fusion_max_wait, the end of either track).
 // Pure values, no I/O.
@@ -41,6 +52,9 @@ class PairFusion {
   // Everything waiting (end of run).
   std::vector<FusedPair> flush();
   long fused() const { return fused_; }
+  // The fits made since the last call, in order (a live pair's after each of its refits, an
+  // ending pair's final one).
+  std::vector<PairFit> take_fits() { return std::exchange(fits_, {}); }
 
  private:
   struct Waiting {
@@ -63,8 +77,11 @@ class PairFusion {
   FusedPair place(const Track& track, const FusedPair& pair) const;
   std::vector<FusedPair> release(Track& track, bool all);
 
+  void report_fit(const Key& key, const Track& track, bool final);
+
   ProjectionOptions options_;
   std::map<Key, Track> tracks_;
+  std::vector<PairFit> fits_;
   long fused_ = 0;
 };
 

@@ -98,6 +98,15 @@ MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
     if (options.geometry.mode == GeometryMode::Ring3d) fusion_options.track_fusion_walls = false;
     chains_.back().fusion = TrackFusion(fusion_options);
   }
+  if (options.geometry.pass_alignment && options.geometry.mode == GeometryMode::TwoSensor3d) {
+    PassAlignmentOptions a;
+    a.translation_noise_per_sqrt_m = options.doppler.odometry_noise_per_sqrt_m;
+    a.yaw_noise_deg_per_sqrt_m = options.geometry.pass_alignment_yaw_noise_deg_per_sqrt_m;
+    a.gate_m = options.geometry.pass_alignment_gate_m;
+    a.max_fit_sigma_m = options.geometry.pass_alignment_max_fit_sigma_m;
+    a.fit_sigma_floor_m = options.geometry.pass_alignment_fit_sigma_floor_m;
+    alignment_.emplace(a);
+  }
 }
 
 void MappingPipeline::process(const Frame& frame) {
@@ -105,6 +114,7 @@ void MappingPipeline::process(const Frame& frame) {
     throw std::invalid_argument("frame of radar " + std::to_string(frame.sensor_index) + " but geometry.mode " +
                                 "configures " + std::to_string(chains_.size()) + " radar(s)");
   ++stats_.frames;
+  if (alignment_) alignment_->advance(frame.T_world_base.translation().head<2>());
   const std::size_t sensor = static_cast<std::size_t>(frame.sensor_index);
   SensorChain& chain = chains_[sensor];
   const int first_bin =
@@ -131,6 +141,24 @@ void MappingPipeline::finish() {
     pending.reset();
   }
   map_fused_pairs(pair_fusion_.flush());
+  if (alignment_) observe_pair_fits();
+}
+
+void MappingPipeline::observe_pair_fits() {
+  for (const PairFit& f : pair_fusion_.take_fits()) {
+    const Eigen::Matrix2d cov = f.cov.topLeftCorner<2, 2>();
+    if (alignment_->observe({f.track_a, f.track_b}, f.centre.head<2>(), cov, f.final)) ++stats_.pass_alignment_matches;
+  }
+}
+
+Detection MappingPipeline::in_map_frame(const Detection& d) const {
+  if (!alignment_) return d;
+  Detection out = d;
+  const Eigen::AngleAxisd yaw(alignment_->yaw_rad(), Vec3::UnitZ());
+  out.p_world_radar = alignment_->to_map(d.p_world_radar);
+  out.q_world_radar = Eigen::Quaterniond(yaw) * d.q_world_radar;
+  out.v_dir_world = yaw * d.v_dir_world;
+  return out;
 }
 
 double MappingPipeline::angle_factor(const Detection& d, const Vec3& p_world) const {
@@ -184,8 +212,13 @@ std::vector<WeightedPoint> MappingPipeline::project_planar_mode(const Detection&
   return std::move(r.points);
 }
 
-void MappingPipeline::add_points(const Detection& d, const std::vector<WeightedPoint>& points,
-                                 const std::optional<Vec3>& also_seen_from) {
+void MappingPipeline::add_points(const Detection& d_odom, const std::vector<WeightedPoint>& points_odom,
+                                 const std::optional<Vec3>& also_seen_from_odom) {
+  const Detection d = in_map_frame(d_odom);
+  std::vector<WeightedPoint> points = points_odom;
+  for (WeightedPoint& p : points) p.p_world = in_map_frame(p.p_world);
+  std::optional<Vec3> also_seen_from = also_seen_from_odom;
+  if (also_seen_from) also_seen_from = in_map_frame(*also_seen_from);
   if (observer_)
     observer_->on_detection(d, points.empty() ? std::nullopt : std::optional<Vec3>(points.front().p_world));
   if (points.empty()) return;
@@ -202,7 +235,8 @@ void MappingPipeline::add_points(const Detection& d, const std::vector<WeightedP
   }
 }
 
-void MappingPipeline::map_ring(const Detection& d) {
+void MappingPipeline::map_ring(const Detection& d_odom) {
+  const Detection d = in_map_frame(d_odom);
   const double resolution_m = options_.map.resolution_m;
   const DoaObservation doa = doa_of(d);
   const Ring3dResult r = project_ring3d(d, options_.geometry, resolution_m, doa.azimuth_rad, doa.elevation_rad);
@@ -411,8 +445,13 @@ void MappingPipeline::map_fused_pairs(const std::vector<FusedPair>& pairs) {
 
 void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) {
   const ProjectionOptions& g = options_.geometry;
+  // The line's pose in the map frame (the pass alignment's correction).
+  const Vec3 p_radar = in_map_frame(line.p_world_radar);
+  const Eigen::Quaterniond q_radar =
+      alignment_ ? Eigen::Quaterniond(Eigen::AngleAxisd(alignment_->yaw_rad(), Vec3::UnitZ())) * line.q_world_radar
+                 : line.q_world_radar;
   const std::optional<Vec3> previous = chain.last_line_p_world;
-  chain.last_line_p_world = line.p_world_radar;
+  chain.last_line_p_world = p_radar;
   if (!g.free_space || !chain.estimator.last_line_moved() || line.bin_m <= 0.0) return;
   const int n_bins = static_cast<int>(line.magnitude.size());
   const double resolution_m = options_.map.resolution_m;
@@ -429,9 +468,9 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
   std::optional<Vec3> keep_normal;
   if (g.mode == GeometryMode::Side2d) {
     // side2d maps one side of the path only; the other half of the arc stays unknown.
-    if (!previous || (line.p_world_radar - *previous).norm() < 1e-9) return;
-    const Vec3 v_dir = (line.p_world_radar - *previous).normalized();
-    const int side = looking_side(v_dir, line.q_world_radar, kMinSideAngleDeg);
+    if (!previous || (p_radar - *previous).norm() < 1e-9) return;
+    const Vec3 v_dir = (p_radar - *previous).normalized();
+    const int side = looking_side(v_dir, q_radar, kMinSideAngleDeg);
     keep_normal = side_half_plane_normal(v_dir, side);
     if (!keep_normal) return;
   }
@@ -457,8 +496,8 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
     chain.free_space_lines = 0;
   }
   Iso3 T_world_radar = Iso3::Identity();
-  T_world_radar.linear() = line.q_world_radar.toRotationMatrix();
-  T_world_radar.translation() = line.p_world_radar;
+  T_world_radar.linear() = q_radar.toRotationMatrix();
+  T_world_radar.translation() = p_radar;
   std::size_t out_of_view = 0;
   if (g.free_space_solid && chain.stencil->shape == FreeSpaceShape::Shell3d) {
     // The whole free region, by blocks (RadarMap::add_free_region).
@@ -471,8 +510,8 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
     };
     const Region region(FreeShellRegion(*chain.stencil, T_world_radar, occupied));
     if (region.shell.empty()) return;
-    stats_.free_space_updates += static_cast<long>(
-        map_.add_free_region(region, weight, line.p_world_radar, g.free_space_boundary_voxels, &out_of_view));
+    stats_.free_space_updates +=
+        static_cast<long>(map_.add_free_region(region, weight, p_radar, g.free_space_boundary_voxels, &out_of_view));
     stats_.free_space_out_of_view += static_cast<long>(out_of_view);
     return;
   }
@@ -480,7 +519,7 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
   free_space_candidates(*chain.stencil, T_world_radar, occupied, keep_normal, miss_keys_);
   misses_.clear();
   for (const VoxelKey& key : miss_keys_) misses_.push_back({voxel_centre(key, resolution_m), weight});
-  stats_.free_space_updates += static_cast<long>(map_.add_misses(misses_, line.p_world_radar, &out_of_view));
+  stats_.free_space_updates += static_cast<long>(map_.add_misses(misses_, p_radar, &out_of_view));
   stats_.free_space_out_of_view += static_cast<long>(out_of_view);
 }
 
@@ -495,6 +534,7 @@ void MappingPipeline::map_line(std::size_t sensor, RangeLine line) {
     map_two_sensor(sensor, std::move(detections), line.stamp_s);
     for (long id : chain.estimator.ended_tracks())
       map_fused_pairs(pair_fusion_.end_track(static_cast<int>(sensor), id));
+    if (alignment_) observe_pair_fits();
     return;
   }
   if (options_.geometry.mode == GeometryMode::Forward2d && options_.geometry.side_decision == SideDecision::Track) {
@@ -513,6 +553,11 @@ PipelineStats MappingPipeline::stats() const {
   PipelineStats s = stats_;
   s.doppler = PeakGradientStats{};
   for (const SensorChain& c : chains_) add_stats(s.doppler, c.estimator.stats());
+  if (alignment_) {
+    s.pass_alignment_landmarks = alignment_->landmarks();
+    s.pass_alignment_yaw_deg = alignment_->yaw_rad() * 180.0 / M_PI;
+    s.pass_alignment_shift_m = alignment_->shift_m();
+  }
   return s;
 }
 

@@ -45,6 +45,8 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"spread_uncertain", stats.spread_uncertain},
                       {"track_fused", stats.track_fused},
                       {"track_fused_walls", stats.track_fused_walls},
+                      {"pass_alignment_matches", stats.pass_alignment_matches},
+                      {"pass_alignment_landmarks", stats.pass_alignment_landmarks},
                       {"rejected_doa_mismatch", stats.rejected_doa},
                       {"voxel_updates", stats.voxel_updates},
                       {"tracks", stats.doppler.tracks},
@@ -61,6 +63,13 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"two_sensor_pairs", stats.two_sensor_pairs},
                       {"two_sensor_unpaired", stats.two_sensor_unpaired},
                       {"two_sensor_rejected", stats.two_sensor_rejected}};
+  if (config.geometry.pass_alignment && config.geometry.mode == GeometryMode::TwoSensor3d) {
+    // The odometry's drift that the passes' shared reflectors told, at the end of the run.
+    report["pass_alignment"] = {{"yaw_deg", stats.pass_alignment_yaw_deg},
+                                {"shift_m", stats.pass_alignment_shift_m},
+                                {"matches", stats.pass_alignment_matches},
+                                {"landmarks", stats.pass_alignment_landmarks}};
+  }
   const double factor = timing.processing_s > 0.0 ? timing.data_s / timing.processing_s : 0.0;
   report["timing"] = {{"data_s", timing.data_s}, {"processing_s", timing.processing_s}, {"realtime_factor", factor}};
   report["memory"] = {{"peak_rss_mib", peak_rss_mib()}};

@@ -11,6 +11,7 @@
 #include "cone_projection/free_space.hpp"
 #include "cone_projection/options.hpp"
 #include "cone_projection/pair_fusion.hpp"
+#include "cone_projection/pass_alignment.hpp"
 #include "cone_projection/sample_split.hpp"
 #include "cone_projection/side2d.hpp"
 #include "cone_projection/track_fusion.hpp"
@@ -48,8 +49,12 @@ struct PipelineStats {
   long rejected_uncertain = 0;  // cross-range error too large (geometry.max_cross_range_sigma_m)
   long spread_uncertain = 0;    // forward2d: ... spread over their arc instead (geometry.spread_max_arc_m)
   long track_fused = 0;  // placed by their track's (two_sensor3d: track pair's) reflector fit (geometry.track_fusion)
-  long track_fused_walls = 0;  // ... of those, by their track's wall fit (geometry.track_fusion_walls)
-  long voxel_updates = 0;      // hit updates
+  long track_fused_walls = 0;           // ... of those, by their track's wall fit (geometry.track_fusion_walls)
+  long pass_alignment_matches = 0;      // geometry.pass_alignment: fits that re-observed a landmark
+  long pass_alignment_landmarks = 0;    // ... landmarks made (fits of reflectors not seen before)
+  double pass_alignment_yaw_deg = 0.0;  // ... the correction's yaw at the end (deg)
+  double pass_alignment_shift_m = 0.0;  // ... and its shift at the body's last position (m)
+  long voxel_updates = 0;               // hit updates
   long side_left = 0, side_right = 0, side_unknown = 0;  // forward2d: sides of the projected detections
   long side_tracks_decided = 0;     // forward2d, side_decision track: tracks whose DOA decided their side
   long side_tracks_undecided = 0;   // ... tracks that ended undecided (their detections split or skipped)
@@ -148,6 +153,11 @@ class MappingPipeline {
   std::vector<WeightedPoint> project_planar_mode(const Detection& detection);
   void map_ring(const Detection& detection);
   void count_reject(ProjectionReject reject);
+  // geometry.pass_alignment: the fits PairFusion made since the last call, to the alignment.
+  void observe_pair_fits();
+  // A detection's radar pose in the map frame (the pass alignment's correction; as is without).
+  Detection in_map_frame(const Detection& detection) const;
+  Vec3 in_map_frame(const Vec3& p_odom) const { return alignment_ ? alignment_->to_map(p_odom) : p_odom; }
   // Angle-sensitivity factor f_a for a detection mapped at p_world (1 without a table).
   double angle_factor(const Detection& detection, const Vec3& p_world) const;
 
@@ -157,6 +167,8 @@ class MappingPipeline {
   std::array<std::optional<PendingBatch>, 2> pending_;
   // two_sensor3d, geometry.track_fusion: the live pairs of tracks.
   PairFusion pair_fusion_{ProjectionOptions{}};
+  // geometry.pass_alignment: the odometry's drift between passes (two_sensor3d).
+  std::optional<PassAlignment> alignment_;
   PipelineStats stats_;
   PipelineObserver* observer_ = nullptr;
   std::vector<VoxelKey> miss_keys_;  // one line's free space (reused)
