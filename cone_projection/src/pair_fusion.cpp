@@ -49,16 +49,19 @@ void PairFusion::refit(Track& track) {
     track.cov.setZero();
     track.cov.topLeftCorner<2, 2>() = pole->cov;
     track.vertical = true;
+    track.radius_m = pole->radius_m;
   } else if (point) {
     track.centre = point->centre;
     track.cov = point->cov;
     track.vertical = false;
+    track.radius_m = point->radius_m;
   }
 }
 
 void PairFusion::report_fit(const Key& key, const Track& track, bool final) {
   if (!track.centre) return;
-  fits_.push_back({key.first, key.second, *track.centre, track.cov, track.vertical, final});
+  const bool same_from_anywhere = !track.vertical || track.radius_m > 0.0;
+  fits_.push_back({key.first, key.second, *track.centre, track.cov, track.vertical, same_from_anywhere, final});
 }
 
 FusedPair PairFusion::place(const Track& track, const FusedPair& pair) const {

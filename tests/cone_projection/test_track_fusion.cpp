@@ -310,6 +310,39 @@ TEST(PairFusion, APoleEchoesAtEachRadarsOwnHeight) {
   }
 }
 
+// The fits PairFusion reports for the pass alignment: one per refit, the ending pair's last as
+// final. A point's centre and a pole's whose radius the fit told are the same from any side; a
+// wire (a pole of no radius) is fitted at the surface the radars faced and is not.
+TEST(PairFusion, ReportsItsFitsAndWhetherTheyAreTheSameFromAnywhere) {
+  struct Case {
+    Vec3 p;
+    bool pole;
+    double radius_m;
+    bool same_from_anywhere;
+  };
+  for (const Case& c : {Case{Vec3(0.2, 1.0, 1.25), false, 0.0, true}, Case{Vec3(0.1, 0.9, 0.0), true, 0.03, true},
+                        Case{Vec3(0.1, 0.9, 0.0), true, 0.0, false}}) {
+    PairFusion fusion{ProjectionOptions{}};
+    const std::vector<PairSighting> track = pair_track(c.p, c.pole, c.radius_m);
+    for (const PairSighting& s : track) fusion.push(s.a, s.b, s.own);
+    std::vector<PairFit> fits = fusion.take_fits();
+    EXPECT_EQ(fits.size(),
+              track.size() - static_cast<std::size_t>(ProjectionOptions{}.track_fusion_min_detections) + 1);
+    EXPECT_TRUE(fusion.take_fits().empty());  // taken
+    for (const PairFit& f : fits) EXPECT_FALSE(f.final);
+    fusion.end_track(0, 3);
+    fits = fusion.take_fits();
+    ASSERT_EQ(fits.size(), 1u);
+    EXPECT_TRUE(fits[0].final);
+    EXPECT_EQ(fits[0].track_a, 3);
+    EXPECT_EQ(fits[0].track_b, 4);
+    EXPECT_EQ(fits[0].vertical, c.pole);
+    EXPECT_EQ(fits[0].same_from_anywhere, c.same_from_anywhere) << c.radius_m;
+    EXPECT_LT((fits[0].centre.head<2>() - c.p.head<2>()).norm(),
+              2e-3 + c.radius_m * (c.same_from_anywhere ? 0.0 : 1.0));
+  }
+}
+
 TEST(PairFusion, AFitOutOfTheRadarsViewIsNotUsed) {
   // The ranges of a straight pass are the same from a point and from its mirror image across
   // the path: with the radars looking right, a fit on the left is that mirror image, not the

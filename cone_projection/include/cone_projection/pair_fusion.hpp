@@ -30,12 +30,16 @@ struct FusedPair {
 
 // A track pair's reflector fit as it stands (for PassAlignment): its centre (world, m; z unused
 // for a pole) and covariance (m^2), `final` for the fit of all the pair had, when one of its tracks
-// ended.
+// ended. `same_from_anywhere`: the centre does not depend on where the radars saw it from (a point,
+// or a pole whose radius the fit told); a pole fitted without its radius lies on the surface the
+// radars faced, a pole's radius off its centre (fits of one 4 cm pole from three passes: 2-4 cm
+// apart).
 struct PairFit {
   long track_a = 0, track_b = 0;
   Vec3 centre = Vec3::Zero();
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   bool vertical = false;
+  bool same_from_anywhere = false;
   bool final = false;
 };
 
@@ -71,6 +75,7 @@ class PairFusion {
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
     std::size_t pushed = 0;  // pairs so far (the sightings keep the newest)
     bool vertical = false;   // the fit is a vertical cylinder (a pole): centre.z unused
+    double radius_m = 0.0;   // the fit's radius
   };
   using Key = std::pair<long, long>;
   void refit(Track& track);

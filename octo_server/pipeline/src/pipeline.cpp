@@ -146,6 +146,7 @@ void MappingPipeline::finish() {
 
 void MappingPipeline::observe_pair_fits() {
   for (const PairFit& f : pair_fusion_.take_fits()) {
+    if (!f.same_from_anywhere) continue;  // no landmark: its place depends on the side it is seen from
     const Eigen::Matrix2d cov = f.cov.topLeftCorner<2, 2>();
     if (alignment_->observe({f.track_a, f.track_b}, f.centre.head<2>(), cov, f.final)) ++stats_.pass_alignment_matches;
   }

@@ -224,12 +224,10 @@ TEST(GeometryScenes, FreeSpaceEveryNthLineStandsForTheLinesBetween) {
 TEST(GeometryScenes, MissViewConeKeepsSurfacesSeenFromOneSide) {
   const auto f1 = [&](const char* cone) {
     // The shell samples at their weight (0.2): the shipped solid free space at its weight 0.005
-    // lowers this scene's F1 less without the cones (0.955 -> 0.947). The scene's odometry is
-    // exact: the pass alignment, which only follows its fits' millimetres there, stays out of it.
+    // lowers this scene's F1 less without the cones (0.955 -> 0.947).
     const RunResult r = map_config(kRoot + "/config/demo_two_sensor.yaml",
                                    {"geometry.free_space=true", "geometry.free_space_solid=false",
-                                    "geometry.free_space_weight=0.2", "geometry.pass_alignment=false",
-                                    std::string("map.miss_view_cone_deg=") + cone});
+                                    "geometry.free_space_weight=0.2", std::string("map.miss_view_cone_deg=") + cone});
     EXPECT_TRUE(r.quality);
     if (std::string(cone) != "180") {
       EXPECT_GT(r.report["counts"]["free_space_out_of_view"].get<long>(), 0);
@@ -241,7 +239,7 @@ TEST(GeometryScenes, MissViewConeKeepsSurfacesSeenFromOneSide) {
   // Measured with track fusion: 0.853 -> 0.902 (the fused hits are tighter, so every-miss
   // free space costs less than it did, 0.05 and more, without fusion); with the mileage over
   // chords 0.915 -> 0.947 (summed steps: 0.881 -> 0.954; chords of 1-5 cm give 0.944-0.957 with
-  // the cones, the lines falling elsewhere on the turns).
+  // the cones, the lines falling elsewhere on the turns); with the pass alignment 0.916 -> 0.947.
   EXPECT_GE(within_cone, every_miss + 0.02);
 }
 
