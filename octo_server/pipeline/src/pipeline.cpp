@@ -215,11 +215,18 @@ std::vector<WeightedPoint> MappingPipeline::project_planar_mode(const Detection&
 
 void MappingPipeline::add_points(const Detection& d_odom, const std::vector<WeightedPoint>& points_odom,
                                  const std::optional<Vec3>& also_seen_from_odom) {
-  const Detection d = in_map_frame(d_odom);
-  std::vector<WeightedPoint> points = points_odom;
-  for (WeightedPoint& p : points) p.p_world = in_map_frame(p.p_world);
+  // Into the map frame (geometry.pass_alignment); without the alignment the frames are one.
+  std::optional<Detection> d_moved;
+  std::vector<WeightedPoint> points_moved;
   std::optional<Vec3> also_seen_from = also_seen_from_odom;
-  if (also_seen_from) also_seen_from = in_map_frame(*also_seen_from);
+  if (alignment_) {
+    d_moved = in_map_frame(d_odom);
+    points_moved = points_odom;
+    for (WeightedPoint& p : points_moved) p.p_world = in_map_frame(p.p_world);
+    if (also_seen_from) also_seen_from = in_map_frame(*also_seen_from);
+  }
+  const Detection& d = d_moved ? *d_moved : d_odom;
+  const std::vector<WeightedPoint>& points = alignment_ ? points_moved : points_odom;
   if (observer_)
     observer_->on_detection(d, points.empty() ? std::nullopt : std::optional<Vec3>(points.front().p_world));
   if (points.empty()) return;
@@ -237,7 +244,9 @@ void MappingPipeline::add_points(const Detection& d_odom, const std::vector<Weig
 }
 
 void MappingPipeline::map_ring(const Detection& d_odom) {
-  const Detection d = in_map_frame(d_odom);
+  std::optional<Detection> d_moved;
+  if (alignment_) d_moved = in_map_frame(d_odom);
+  const Detection& d = d_moved ? *d_moved : d_odom;
   const double resolution_m = options_.map.resolution_m;
   const DoaObservation doa = doa_of(d);
   const Ring3dResult r = project_ring3d(d, options_.geometry, resolution_m, doa.azimuth_rad, doa.elevation_rad);
