@@ -57,6 +57,9 @@ geometry:
                            # 4 voxels): 1.2x the time of mapping without free space instead of 6x
   free_space_weight: 0.005 # per voxel and line; measured on seeds 1-20 (radar_quality): F1 0.695 (0.694
                            # with the shell samples at 0.2, 0.697 without free space), this scene's F1 the same
+  pass_alignment: true     # the passes aligned on the reflectors they share (the odometry's drift between
+                           # them, README "two_sensor3d aligns its passes"); this scene's odometry is exact,
+                           # and the correction stays under 2 mm; off for poses a SLAM already corrected
 
 map:
   resolution_m: 0.025      # voxel edge (m), just above the 2.14 cm range resolution
