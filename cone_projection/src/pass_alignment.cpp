@@ -23,6 +23,14 @@ Vec2 rotation_derivative(double yaw, const Vec2& v) {
 // Chi-square of 2 degrees of freedom at 3 standard deviations (98.9 %).
 constexpr double kGateChi2 = 9.0;
 
+// Removes rows and columns [i, i + n) of a square matrix.
+void remove_block(Eigen::MatrixXd& P, Eigen::Index i, Eigen::Index n) {
+  const Eigen::Index N = P.rows(), tail = N - i - n;
+  P.block(i, 0, tail, N) = P.block(i + n, 0, tail, N).eval();
+  P.block(0, i, N, tail) = P.block(0, i + n, N, tail).eval();
+  P.conservativeResize(N - n, N - n);
+}
+
 }  // namespace
 
 PassAlignment::PassAlignment(const PassAlignmentOptions& options)
@@ -74,7 +82,6 @@ bool PassAlignment::observe(const SourceKey& key, const Vec2& centre_odom, const
   const auto seen = seen_.find(key);
   if (seen != seen_.end() && seen->second) return false;  // matched once already
   const long n = landmarks();
-  const Eigen::Index N = x_.size();
   // The fit's error in the map frame, floored.
   const Eigen::Matrix2d R = rotation(x_(2));
   const double floor2 = options_.fit_sigma_floor_m * options_.fit_sigma_floor_m;
@@ -96,6 +103,7 @@ bool PassAlignment::observe(const SourceKey& key, const Vec2& centre_odom, const
   }
   if (best >= 0 && best_d <= options_.gate_m && second_d > 2.0 * options_.gate_m) {
     // h(x) = map(c) - L_best, observed as 0 with the fit's error: H = [J, 0.., -I, 0..].
+    const Eigen::Index N = x_.size();
     const Eigen::Index l = 3 + 2 * best;
     Eigen::MatrixXd H = Eigen::MatrixXd::Zero(2, N);
     H.leftCols<3>() = J;
@@ -116,6 +124,8 @@ bool PassAlignment::observe(const SourceKey& key, const Vec2& centre_odom, const
   }
   seen_.emplace(key, false);
   if (final && best_d > 2.0 * options_.gate_m) {  // not beside a landmark it failed to match
+    if (n >= kMaxLandmarks) forget_oldest_landmark();
+    const Eigen::Index N = x_.size();
     // A new landmark at map(c): correlated with the correction it was placed by.
     const Eigen::MatrixXd G_P = J * P_.topRows<3>();  // 2 x N
     x_.conservativeResize(N + 2);
@@ -126,6 +136,13 @@ bool PassAlignment::observe(const SourceKey& key, const Vec2& centre_odom, const
     P_.bottomRightCorner<2, 2>() = J * P_.topLeftCorner<3, 3>() * J.transpose() + fit_cov;
   }
   return false;
+}
+
+void PassAlignment::forget_oldest_landmark() {
+  const Eigen::Index N = x_.size();
+  x_.segment(3, N - 5) = x_.tail(N - 5).eval();
+  x_.conservativeResize(N - 2);
+  remove_block(P_, 3, 2);  // marginalised: its rows and columns go
 }
 
 Vec3 PassAlignment::to_map(const Vec3& p_odom) const {

@@ -92,5 +92,19 @@ TEST(PassAlignment, FarAmbiguousAndUncertainFitsDoNotMatch) {
   EXPECT_NEAR(b.to_map(Vec3(3.0, 0.0, 0.0)).x(), 3.0, 1e-12);  // no correction
 }
 
+// A long patrol: landmarks beyond the bound forget the oldest first; the rest keep their places
+// and still match.
+TEST(PassAlignment, KeepsAtMostItsBoundOfLandmarks) {
+  PassAlignment a{exact_fits()};
+  drive(a, 0.0, 1.0);
+  const long n = PassAlignment::kMaxLandmarks + 44;
+  for (long i = 0; i < n; ++i) a.observe({i, i}, Vec2(0.5 * static_cast<double>(i), 2.0), kFitCov, true);
+  EXPECT_EQ(a.landmarks(), PassAlignment::kMaxLandmarks);
+  EXPECT_NEAR(a.landmark(0).x(), 0.5 * 44, 1e-9);  // the first 44 forgotten
+  EXPECT_NEAR(a.landmark(PassAlignment::kMaxLandmarks - 1).x(), 0.5 * static_cast<double>(n - 1), 1e-9);
+  EXPECT_FALSE(a.observe({n, n}, Vec2(0.5 * 10, 2.0), kFitCov, false));  // forgotten: no match
+  EXPECT_TRUE(a.observe({n + 1, n + 1}, Vec2(0.5 * 100 + 0.002, 2.0), kFitCov, false));
+}
+
 }  // namespace
 }  // namespace omni

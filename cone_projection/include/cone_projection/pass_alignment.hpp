@@ -53,6 +53,10 @@ class PassAlignment {
   // How far the correction moves the body's latest position (m).
   double shift_m() const { return x_.head<2>().norm(); }
 
+  // The landmarks kept at most (the oldest is forgotten first): the covariance is their square,
+  // 1 MiB at this bound, and a landmark is used only where the robot comes back to it.
+  static constexpr long kMaxLandmarks = 256;
+
   long matches() const { return matches_; }
   const Eigen::MatrixXd& covariance() const { return P_; }
   long landmarks() const { return static_cast<long>((x_.size() - 3) / 2); }
@@ -63,6 +67,7 @@ class PassAlignment {
   // The corrected place of an odometry point and its Jacobian by the correction's three states.
   Vec2 apply(const Vec2& p_odom) const;
   Eigen::Matrix<double, 2, 3> jacobian(const Vec2& p_odom) const;
+  void forget_oldest_landmark();
 
   PassAlignmentOptions options_;
   std::optional<Vec2> body_;  // the body's latest position (odometry frame)
