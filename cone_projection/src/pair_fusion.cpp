@@ -59,7 +59,7 @@ void PairFusion::refit(Track& track) {
 }
 
 void PairFusion::report_fit(const Key& key, const Track& track, bool final) {
-  if (!track.centre) return;
+  if (!report_fits_ || !track.centre) return;
   const bool same_from_anywhere = !track.vertical || track.radius_m > 0.0;
   fits_.push_back({key.first, key.second, *track.centre, track.cov, track.vertical, same_from_anywhere, final});
 }

@@ -323,6 +323,7 @@ TEST(PairFusion, ReportsItsFitsAndWhetherTheyAreTheSameFromAnywhere) {
   for (const Case& c : {Case{Vec3(0.2, 1.0, 1.25), false, 0.0, true}, Case{Vec3(0.1, 0.9, 0.0), true, 0.03, true},
                         Case{Vec3(0.1, 0.9, 0.0), true, 0.0, false}}) {
     PairFusion fusion{ProjectionOptions{}};
+    fusion.report_fits(true);
     const std::vector<PairSighting> track = pair_track(c.p, c.pole, c.radius_m);
     for (const PairSighting& s : track) fusion.push(s.a, s.b, s.own);
     std::vector<PairFit> fits = fusion.take_fits();

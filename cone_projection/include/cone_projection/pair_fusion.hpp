@@ -56,8 +56,10 @@ class PairFusion {
   // Everything waiting (end of run).
   std::vector<FusedPair> flush();
   long fused() const { return fused_; }
+  // Keeps the fits for take_fits (off: none are kept, for a caller that never takes them).
+  void report_fits(bool on) { report_fits_ = on; }
   // The fits made since the last call, in order (a live pair's after each of its refits, an
-  // ending pair's final one).
+  // ending pair's final one); with report_fits on.
   std::vector<PairFit> take_fits() { return std::exchange(fits_, {}); }
 
  private:
@@ -86,6 +88,7 @@ class PairFusion {
 
   ProjectionOptions options_;
   std::map<Key, Track> tracks_;
+  bool report_fits_ = false;
   std::vector<PairFit> fits_;
   long fused_ = 0;
 };

@@ -50,6 +50,8 @@ class PassAlignment {
   // Maps an odometry-frame point: a rotation by yaw_rad() about the z axis and a shift in x, y.
   Vec3 to_map(const Vec3& p_odom) const;
   double yaw_rad() const { return x_(2); }
+  // The correction's rotation (about the z axis), for directions and orientations.
+  Eigen::Quaterniond rotation_q() const { return Eigen::Quaterniond(Eigen::AngleAxisd(x_(2), Vec3::UnitZ())); }
   // How far the correction moves the body's latest position (m).
   double shift_m() const { return x_.head<2>().norm(); }
 

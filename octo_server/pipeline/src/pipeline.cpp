@@ -98,7 +98,7 @@ MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
     if (options.geometry.mode == GeometryMode::Ring3d) fusion_options.track_fusion_walls = false;
     chains_.back().fusion = TrackFusion(fusion_options);
   }
-  if (options.geometry.pass_alignment && options.geometry.mode == GeometryMode::TwoSensor3d) {
+  if (pass_alignment_applies(options.geometry)) {
     PassAlignmentOptions a;
     a.translation_noise_per_sqrt_m = options.doppler.odometry_noise_per_sqrt_m;
     a.yaw_noise_deg_per_sqrt_m = options.geometry.pass_alignment_yaw_noise_deg_per_sqrt_m;
@@ -106,6 +106,7 @@ MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
     a.max_fit_sigma_m = options.geometry.pass_alignment_max_fit_sigma_m;
     a.fit_sigma_floor_m = options.geometry.pass_alignment_fit_sigma_floor_m;
     alignment_.emplace(a);
+    pair_fusion_.report_fits(true);
   }
 }
 
@@ -155,10 +156,9 @@ void MappingPipeline::observe_pair_fits() {
 Detection MappingPipeline::in_map_frame(const Detection& d) const {
   if (!alignment_) return d;
   Detection out = d;
-  const Eigen::AngleAxisd yaw(alignment_->yaw_rad(), Vec3::UnitZ());
   out.p_world_radar = alignment_->to_map(d.p_world_radar);
-  out.q_world_radar = Eigen::Quaterniond(yaw) * d.q_world_radar;
-  out.v_dir_world = yaw * d.v_dir_world;
+  out.q_world_radar = in_map_frame(d.q_world_radar);
+  out.v_dir_world = alignment_->rotation_q() * d.v_dir_world;
   return out;
 }
 
@@ -457,9 +457,7 @@ void MappingPipeline::map_free_space(SensorChain& chain, const RangeLine& line) 
   const ProjectionOptions& g = options_.geometry;
   // The line's pose in the map frame (the pass alignment's correction).
   const Vec3 p_radar = in_map_frame(line.p_world_radar);
-  const Eigen::Quaterniond q_radar =
-      alignment_ ? Eigen::Quaterniond(Eigen::AngleAxisd(alignment_->yaw_rad(), Vec3::UnitZ())) * line.q_world_radar
-                 : line.q_world_radar;
+  const Eigen::Quaterniond q_radar = in_map_frame(line.q_world_radar);
   const std::optional<Vec3> previous = chain.last_line_p_world;
   chain.last_line_p_world = p_radar;
   if (!g.free_space || !chain.estimator.last_line_moved() || line.bin_m <= 0.0) return;

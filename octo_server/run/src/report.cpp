@@ -63,7 +63,7 @@ nlohmann::json make_report(const std::string& source, const std::string& config_
                       {"two_sensor_pairs", stats.two_sensor_pairs},
                       {"two_sensor_unpaired", stats.two_sensor_unpaired},
                       {"two_sensor_rejected", stats.two_sensor_rejected}};
-  if (config.geometry.pass_alignment && config.geometry.mode == GeometryMode::TwoSensor3d) {
+  if (pass_alignment_applies(config.geometry)) {
     // The odometry's drift that the passes' shared reflectors told, at the end of the run.
     report["pass_alignment"] = {{"yaw_deg", stats.pass_alignment_yaw_deg},
                                 {"shift_m", stats.pass_alignment_shift_m},

@@ -78,6 +78,12 @@ class PipelineObserver {
   virtual void on_detection(const Detection& detection, const std::optional<Vec3>& p_world) = 0;
 };
 
+// Whether geometry.pass_alignment acts with these options (two_sensor3d only: its track pairs'
+// fits are the landmarks).
+inline bool pass_alignment_applies(const ProjectionOptions& geometry) {
+  return geometry.pass_alignment && geometry.mode == GeometryMode::TwoSensor3d;
+}
+
 class MappingPipeline {
  public:
   // One chain per radar of options.mounts. Throws std::invalid_argument naming the key for an
@@ -158,6 +164,9 @@ class MappingPipeline {
   // A detection's radar pose in the map frame (the pass alignment's correction; as is without).
   Detection in_map_frame(const Detection& detection) const;
   Vec3 in_map_frame(const Vec3& p_odom) const { return alignment_ ? alignment_->to_map(p_odom) : p_odom; }
+  Eigen::Quaterniond in_map_frame(const Eigen::Quaterniond& q_odom) const {
+    return alignment_ ? alignment_->rotation_q() * q_odom : q_odom;
+  }
   // Angle-sensitivity factor f_a for a detection mapped at p_world (1 without a table).
   double angle_factor(const Detection& detection, const Vec3& p_world) const;
 
