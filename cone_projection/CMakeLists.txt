@@ -6,6 +6,7 @@ add_library(cone_projection
   src/side_choice.cpp
   src/forward2d.cpp
   src/track_fusion.cpp
+  src/bearing_spread.cpp
   src/track_side.cpp
   src/pair_fusion.cpp
   src/pass_alignment.cpp

@@ -34,12 +34,15 @@ doppler:
   d_mute_m: 0.30                 # mute crosstalk and body echo below this range (m)
   value_search_area_per_m: 500.0 # ValueSearchArea 5 /cm: allowed |ln(I_k / I_k-1)| per metre
   loc_search_area: 2.0           # LocSearchArea 2 v_R: allowed range change per metre travelled
+  travel_direction_m: 0.3        # direction of travel over 0.3 m in the radar's frame (a wheeled base: steady there)
 
 geometry:
   mode: forward2d          # planar reprojection on both sides; the side comes from the DOA
   fov_azimuth_deg: 80.0    # half-angle of the azimuth field of view about the boresight (deg)
   free_space: true         # empty range bins nearer than the first echo clear their arc (miss updates)
   free_space_every_lines: 4  # free space every 4th line (8 cm of travel) with 4 lines' weight: 1/4 of the work
+  spread_max_arc_m: 0.6    # a reflector near the line of travel placed too roughly is spread over its
+                           # cross-range uncertainty (arcs up to 0.6 m), not dropped
 
 map:
   resolution_m: 0.025      # voxel edge (m), just above the 2.14 cm range resolution

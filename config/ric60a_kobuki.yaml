@@ -31,6 +31,7 @@ doppler:
   d_mute_m: 0.30                 # mute crosstalk and body echo below this range (m)
   value_search_area_per_m: 500.0 # ValueSearchArea 5 /cm: allowed |ln(I_k / I_k-1)| per metre
   loc_search_area: 2.0           # LocSearchArea 2 v_R: allowed range change per metre travelled
+  travel_direction_m: 0.3        # direction of travel over 0.3 m in the radar's frame (a wheeled base: steady there)
 
 geometry:
   mode: side2d             # side-facing planar reprojection

@@ -12,6 +12,7 @@ add_library(doppler
   src/compensation.cpp
   src/fmcw_doppler.cpp
   src/reflector_fit.cpp
+  src/travel_direction.cpp
 )
 target_include_directories(doppler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(doppler PUBLIC radar_core)

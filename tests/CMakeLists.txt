@@ -87,7 +87,7 @@ radar_add_test(test_radar_sim_with_sources  # the raw-level simulator read back 
 # the algorithm stages
 radar_add_test(test_doppler
   SOURCES doppler/test_binning.cpp doppler/test_peak_gradient.cpp doppler/test_doa.cpp doppler/test_cfar.cpp
-          doppler/test_compensation.cpp doppler/test_reflector_fit.cpp
+          doppler/test_compensation.cpp doppler/test_reflector_fit.cpp doppler/test_travel_direction.cpp
   LIBS doppler)
 radar_add_test(test_doppler_with_sources  # peaks and direct FMCW Doppler on simulated echoes
   SOURCES doppler/test_peaks.cpp doppler/test_fmcw_doppler.cpp
@@ -96,7 +96,7 @@ radar_add_test(test_cone_projection
   SOURCES cone_projection/test_side2d.cpp cone_projection/test_sample_split.cpp cone_projection/test_side_choice.cpp
           cone_projection/test_ring3d.cpp cone_projection/test_two_sensor.cpp cone_projection/test_circle_meeting.cpp
           cone_projection/test_free_space.cpp cone_projection/test_forward2d.cpp cone_projection/test_track_fusion.cpp cone_projection/test_track_wall.cpp cone_projection/test_track_side.cpp
-          cone_projection/test_pass_alignment.cpp
+          cone_projection/test_pass_alignment.cpp cone_projection/test_odometry_walk.cpp
   LIBS cone_projection)
 
 # octo_server

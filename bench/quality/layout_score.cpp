@@ -99,6 +99,17 @@ LayoutScore score_layout(LayoutGeometry geometry, std::uint64_t seed, const std:
   if (odometry == Odometry::Exact) layout.scene.odometry_noise.reset();
   if (odometry == Odometry::HeadingDrift && layout.scene.odometry_noise)
     layout.scene.odometry_noise->translation_per_m = 0.0;
+  // The pipeline is told the odometry it gets (doppler.odometry_noise_per_sqrt_m, the pass
+  // alignment's heading walk), as a robot's configuration states its own; --set wins.
+  auto overridden = [&](const std::string& key) {
+    return std::any_of(overrides.begin(), overrides.end(),
+                       [&](const std::string& o) { return o.rfind(key + "=", 0) == 0; });
+  };
+  const OdometryNoise noise = layout.scene.odometry_noise.value_or(OdometryNoise{0.0, 0.0});
+  if (!overridden("doppler.odometry_noise_per_sqrt_m"))
+    config.doppler.odometry_noise_per_sqrt_m = noise.translation_per_m;
+  if (!overridden("geometry.pass_alignment_yaw_noise_deg_per_sqrt_m"))
+    config.geometry.pass_alignment_yaw_noise_deg_per_sqrt_m = noise.yaw_deg_per_m;
   config.mount = layout.scene.radar_mounts.at(0);
   if (layout.scene.radar_mounts.size() > 1) config.mount2 = layout.scene.radar_mounts[1];
   config.sim.seed = seed;

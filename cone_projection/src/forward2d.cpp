@@ -10,14 +10,13 @@ constexpr double kSpreadStepM = 0.01;
 constexpr int kMaxSpreadSamples = 2000;
 
 bool uncertain(const Detection& d, const ProjectionOptions& options) {
-  return options.max_cross_range_sigma_m > 0.0 &&
-         cross_range_sigma_m(d.range_m, d.ratio, d.ratio_sigma) > options.max_cross_range_sigma_m;
+  return options.max_cross_range_sigma_m > 0.0 && own_cross_range_sigma_m(d) > options.max_cross_range_sigma_m;
 }
 
 // The spread of an uncertain detection (see project_forward2d); nullopt when it cannot be
 // spread (no motion, no sigma, arc too long), leaving the ordinary rejection.
 std::optional<Forward2dResult> spread_forward2d(const Detection& d, PathSide side, const ProjectionOptions& options) {
-  const double sigma = d.ratio_sigma;
+  const double sigma = std::hypot(d.ratio_sigma, d.odometry_ratio_sigma);
   if (!(sigma > 0.0) || !(d.range_m > 0.0)) return std::nullopt;
   const Vec3 vh(d.v_dir_world.x(), d.v_dir_world.y(), 0.0);
   const Vec3 bh3 = d.q_world_radar * Vec3::UnitX();

@@ -37,6 +37,32 @@ struct RoundFit {
   bool radius_failed = false;  // a point stands in for a radius fit that failed (point_fallback)
 };
 
+// The centre's covariance from a random walk of the sightings' positions (the odometry's
+// translation walk, `walk_per_sqrt_m` per sqrt(m) in the horizontal, isotropic), relative to the
+// newest sighting: position errors that the residuals barely see (smooth along the track) but
+// that bend the fit. theta_rows: the Jacobian rows of the ranges at the solution (unit vectors
+// from the sightings to the centre, and -1 for a radius); normal_inverse: the fit's (J'J)^-1.
+// Position k's error relative to the newest is a sum of the steps after it, so
+// Cov = w^2 sum over steps k of |step k| P_k P_k' with P_k the sum over sightings before step k
+// of (J'J)^-1 J_i' u_i[d], for each horizontal axis d.
+template <int D>
+Eigen::MatrixXd walk_covariance(const std::vector<Eigen::Matrix<double, D, 1>>& x, const Eigen::MatrixXd& range_rows,
+                                const Eigen::MatrixXd& normal_inverse, double walk_per_sqrt_m) {
+  const Eigen::Index p = normal_inverse.rows();
+  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(p, p);
+  if (!(walk_per_sqrt_m > 0.0) || x.size() < 2) return cov;
+  for (int d = 0; d < 2; ++d) {
+    Eigen::VectorXd prefix = Eigen::VectorXd::Zero(p);
+    for (std::size_t k = 0; k + 1 < x.size(); ++k) {
+      const Eigen::Index i = static_cast<Eigen::Index>(k);
+      prefix += normal_inverse * range_rows.row(i).transpose() * range_rows(i, d);
+      const double step_m = (x[k + 1] - x[k]).norm();
+      cov += step_m * prefix * prefix.transpose();
+    }
+  }
+  return walk_per_sqrt_m * walk_per_sqrt_m * cov;
+}
+
 // nullopt when the sightings are fewer than D + 2, the fit does not converge or needs a radius
 // above max_radius_m, its RMS residual exceeds max_rms_m, or its normal matrix is singular.
 // A negative radius is refitted with a = 0 (a point reflector); so is a failed radius fit when
@@ -47,7 +73,7 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
                                                const std::vector<double>& r, const Eigen::Matrix<double, D, 1>& initial,
                                                double max_radius_m, double max_rms_m,
                                                const std::vector<BearingSighting>& bearings = {},
-                                               bool point_fallback = false) {
+                                               bool point_fallback = false, double walk_per_sqrt_m = 0.0) {
   static_assert(D == 2 || D == 3, "planar or spatial fits");
   using VecD = Eigen::Matrix<double, D, 1>;
   constexpr int kMaxIterations = 40;
@@ -176,7 +202,17 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
         std::max(std::sqrt(s.cost / static_cast<double>(static_cast<int>(n + m) - p)), kMinRangeSigma_m);
     Eigen::FullPivLU<Eigen::MatrixXd> lu(s.normal);
     if (!lu.isInvertible()) return std::nullopt;
-    fit.cov = sigma * sigma * lu.inverse().topLeftCorner(D, D);
+    const Eigen::MatrixXd normal_inverse = lu.inverse();
+    fit.cov = sigma * sigma * normal_inverse.topLeftCorner(D, D);
+    if (walk_per_sqrt_m > 0.0) {
+      Eigen::MatrixXd rows(static_cast<Eigen::Index>(n), p);
+      for (std::size_t k = 0; k < n; ++k) {
+        const VecD d = s.theta.template head<D>() - x[k];
+        rows.row(static_cast<Eigen::Index>(k)).template head<D>() = (d / std::max(d.norm(), 1e-9)).transpose();
+        if (fit_radius) rows(static_cast<Eigen::Index>(k), D) = -1.0;
+      }
+      fit.cov += walk_covariance<D>(x, rows, normal_inverse, walk_per_sqrt_m).topLeftCorner(D, D);
+    }
     if (!fit.cov.allFinite()) return std::nullopt;
     return fit;
   };

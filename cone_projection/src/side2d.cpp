@@ -35,11 +35,14 @@ double cross_range_sigma_m(double range_m, double ratio, double ratio_sigma) {
   return range_m * ratio_sigma / sin_alpha;
 }
 
+double own_cross_range_sigma_m(const Detection& d) {
+  const double along = cross_range_sigma_m(d.range_m, d.ratio, std::hypot(d.ratio_sigma, d.odometry_ratio_sigma));
+  return std::hypot(along, d.range_m * d.direction_sigma_rad);
+}
+
 Side2dResult project_planar(const Detection& detection, int side, const ProjectionOptions& options) {
   Side2dResult result;
-  if (options.max_cross_range_sigma_m > 0.0 &&
-      cross_range_sigma_m(detection.range_m, detection.ratio, detection.ratio_sigma) >
-          options.max_cross_range_sigma_m) {
+  if (options.max_cross_range_sigma_m > 0.0 && own_cross_range_sigma_m(detection) > options.max_cross_range_sigma_m) {
     result.reject = ProjectionReject::Uncertain;
     return result;
   }

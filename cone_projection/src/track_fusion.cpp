@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cone_projection/bearing_spread.hpp"
 #include "cone_projection/side2d.hpp"
 #include "round_reflector_fit.hpp"
 
@@ -77,14 +78,16 @@ std::optional<TrackPointFit> fit_track_point(const std::vector<Vec2>& radar_xy, 
   // competes with it (TrackFusion::refit) or the bearings tell it from a wall.
   const bool point_fallback = options.track_fusion_walls;
   auto fit = detail::fit_round_reflector<2>(radar_xy, range_m, initial_xy, options.track_fusion_max_radius_m,
-                                            options.track_fusion_max_rms_m, rows, point_fallback);
+                                            options.track_fusion_max_rms_m, rows, point_fallback,
+                                            options.track_fusion_walk_per_sqrt_m);
   if (!rows.empty() && radar_xy.size() >= 2 && (radar_xy.back() - radar_xy.front()).norm() > 1e-6) {
     // The ranges of a straight track are the same from a reflector and from its mirror image
     // across the path: two minima, which the bearings tell apart. Both are tried.
     const Vec2 a = radar_xy.front(), u = (radar_xy.back() - a).normalized(), left(-u.y(), u.x());
     const Vec2 mirrored = initial_xy - 2.0 * (initial_xy - a).dot(left) * left;
     auto other = detail::fit_round_reflector<2>(radar_xy, range_m, mirrored, options.track_fusion_max_radius_m,
-                                                options.track_fusion_max_rms_m, rows, point_fallback);
+                                                options.track_fusion_max_rms_m, rows, point_fallback,
+                                                options.track_fusion_walk_per_sqrt_m);
     if (other && (!fit || other->cost < fit->cost)) fit = std::move(other);
   }
   if (!fit) return std::nullopt;
@@ -178,6 +181,18 @@ std::optional<TrackWallFit> fit_track_wall(const std::vector<Vec2>& radar_xy, co
   const double dof = static_cast<double>(n) - 2.0;  // n >= 4
   const double sigma = std::max(rms * std::sqrt(static_cast<double>(n) / dof), kMinRangeSigma_m);
   out.normal_sigma_rad = sigma / std::sqrt(jtj);
+  if (options.track_fusion_walk_per_sqrt_m > 0.0) {
+    // The odometry's walk of the radar positions, relative to the newest (round_reflector_fit.hpp,
+    // walk_covariance): d(phi) = sum_k j_k / J'J n . dx_k with j_k = -t . (x_k - mean).
+    const Vec2 t(-std::sin(phi), std::cos(phi));
+    double prefix = 0.0, var = 0.0;
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+      prefix += -t.dot(radar_xy[k] - mean) / jtj;
+      var += (radar_xy[k + 1] - radar_xy[k]).norm() * prefix * prefix;
+    }
+    const double walk_rad = options.track_fusion_walk_per_sqrt_m * std::sqrt(var);
+    out.normal_sigma_rad = std::hypot(out.normal_sigma_rad, walk_rad);
+  }
   out.rms_m = rms;
   out.n = static_cast<int>(n);
   return out;
@@ -197,7 +212,7 @@ void TrackFusion::refit(Track& track) {
     if (!(total > 0.0)) return;
     initial /= total;
   }
-  track.fit = fit_track_point(track.radar_xy, track.range_m, initial, options_);
+  track.fit = fit_track_point(track.radar_xy, track.range_m, initial, options_, track.bearings);
   if (!options_.track_fusion_walls) {
     track.wall.reset();
     return;
@@ -239,7 +254,7 @@ FusedDetection TrackFusion::place(const Track& track, const Detection& d) const 
   FusedDetection out;
   out.detection = d;
   out.side = track.side;
-  out.cross_range_sigma_m = cross_range_sigma_m(d.range_m, d.ratio, d.ratio_sigma);
+  out.cross_range_sigma_m = own_cross_range_sigma_m(d);
   const Vec3 vh(d.v_dir_world.x(), d.v_dir_world.y(), 0.0);
   if ((!track.fit && !track.wall) || vh.norm() < 1e-9) return out;
   // The bearing u the fit gives from this detection's radar position and its cross-range error.
@@ -264,7 +279,11 @@ FusedDetection TrackFusion::place(const Track& track, const Detection& d) const 
   const Vec2 b = Vec2(b3.x(), b3.y()).normalized();
   const bool in_fov = std::acos(std::clamp(u.dot(b), -1.0, 1.0)) <= options_.fov_azimuth_deg * M_PI / 180.0;
   const double gate = options_.max_cross_range_sigma_m > 0.0 ? options_.max_cross_range_sigma_m : 1e300;
-  if (!same_side || !in_fov || !(sigma < out.cross_range_sigma_m) || sigma > gate) return out;
+  if (!same_side || !in_fov || !(sigma < out.cross_range_sigma_m)) return out;
+  if (sigma > gate) {
+    out.spread = spread_about_bearing(d, u, sigma, track.side, options_);
+    return out;
+  }
   out.p_world = Vec3(d.p_world_radar + d.range_m * Vec3(u.x(), u.y(), 0.0));
   out.cross_range_sigma_m = sigma;
   out.by_wall = !track.fit;
@@ -281,6 +300,13 @@ std::vector<FusedDetection> TrackFusion::release(Track& track, bool all) {
     const bool waited = n - w.index >= static_cast<std::size_t>(options_.track_fusion_max_wait);
     if (all || sharp || waited) {
       ++(f.p_world ? fused_ : unfused_);
+      if (!f.p_world && !f.spread.empty()) {
+        // The track's spread detections all carry its fit's cross-range error: they confirm the
+        // reflector again and again but tell its place once. The k-th weighs 1 / k, so a track's
+        // spread adds up to ln(N) + 0.58 hits over N detections, not N.
+        const double w = 1.0 / static_cast<double>(++track.spread);
+        for (WeightedPoint& p : f.spread) p.weight *= w;
+      }
       out.push_back(std::move(f));
     } else {
       still.push_back(w);
@@ -292,10 +318,12 @@ std::vector<FusedDetection> TrackFusion::release(Track& track, bool all) {
 
 void TrackFusion::add(Track& track, const Detection& d) {
   track.waiting.push_back({d, track.pushed++});
+  if (bearing_model_)
+    if (const std::optional<DoaBearing> b = doa_bearing(d, *bearing_model_)) track.bearings.push_back(*b);
   track.radar_xy.push_back(d.p_world_radar.head<2>());
   track.range_m.push_back(d.range_m);
   if (const std::optional<Vec3> p = own_planar_point(d, track.side)) {
-    const double s = std::max(cross_range_sigma_m(d.range_m, d.ratio, d.ratio_sigma), 1e-3);
+    const double s = std::max(own_cross_range_sigma_m(d), 1e-3);
     track.own_xy.push_back(p->head<2>());
     track.own_w.push_back(std::isfinite(s) ? 1.0 / (s * s) : 0.0);
   }
@@ -305,6 +333,7 @@ void TrackFusion::add(Track& track, const Detection& d) {
     drop_oldest(track.range_m, drop);
     drop_oldest(track.own_xy, drop);
     drop_oldest(track.own_w, drop);
+    if (track.bearings.size() > kMaxSightings) drop_oldest(track.bearings, drop);
   }
 }
 

@@ -85,7 +85,7 @@ void TrackSideVote::refit() {
     range_m.push_back(d.range_m);
     if (const std::optional<DoaBearing> b = doa_bearing(d, model_)) bearings.push_back(*b);
     if (const std::optional<Vec3> p = own_planar_point(d, 1)) {
-      const double s = std::max(cross_range_sigma_m(d.range_m, d.ratio, d.ratio_sigma), 1e-3);
+      const double s = std::max(own_cross_range_sigma_m(d), 1e-3);
       const double w = std::isfinite(s) ? 1.0 / (s * s) : 0.0;
       initial += w * p->head<2>();
       total += w;

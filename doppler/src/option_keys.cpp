@@ -70,6 +70,8 @@ const OptionKeys<DopplerOptions>& doppler_option_keys() {
                                  "correct the S-shaped bias of the Gaussian sub-bin fit"),
       keys::number<DopplerOptions>("track_window_m", OMNI_KEY_FIELD(track_window_m), key_range::left_open(0, 2),
                                    "radar travel over which v_D/v_R is fitted along a track (m)"),
+      keys::number<DopplerOptions>("travel_direction_m", OMNI_KEY_FIELD(travel_direction_m), key_range::closed(0, 10),
+                                   "radar travel over which each detection's direction of travel is averaged (m)"),
       keys::integer<DopplerOptions>("max_track_gap_lines", OMNI_KEY_FIELD(max_track_gap_lines), 0, 100,
                                     "lines a track may miss before it ends"),
       keys::number<DopplerOptions>("max_fit_rms_m", OMNI_KEY_FIELD(max_fit_rms_m), key_range::closed(0, 1),

@@ -31,7 +31,10 @@ bool ratio_beyond_static(const Detection& d, const DopplerOptions& options, doub
 }
 
 PeakGradientEstimator::PeakGradientEstimator(const DopplerOptions& options, const RadarParams& radar)
-    : options_(options), radar_(radar), window_points_(window_points(options)) {}
+    : options_(options),
+      radar_(radar),
+      window_points_(window_points(options)),
+      travel_(std::max({options.travel_direction_m, (window_points_ - 1) * options.accumulation_distance_m, 1e-6})) {}
 
 void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::vector<Detection>& out) {
   track.window.push_back(point);
@@ -43,6 +46,14 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
   DoaSums doa;
   Detection d = fit_window(track.window, &doa);
   d.track_id = track.id;
+  const double window_travel_m = track.window.back().mileage_m - track.window.front().mileage_m;
+  if (auto v = travel_.direction(track.window.front().mileage_m, d.q_world_radar)) d.v_dir_world = *v;
+  if (options_.odometry_noise_per_sqrt_m > 0.0 && window_travel_m > 0.0) {
+    // What the fit's residuals do not see: the mileage's walk over the window scales v_D / v_R,
+    // the positions' sideways walk over the direction's span turns the direction of travel.
+    d.odometry_ratio_sigma = std::abs(d.ratio) * options_.odometry_noise_per_sqrt_m / std::sqrt(window_travel_m);
+    d.direction_sigma_rad = options_.odometry_noise_per_sqrt_m / std::sqrt(std::max(travel_.span_m(), window_travel_m));
+  }
   // A rough fit took peaks of two reflectors (a track that jumped between them): its slope is
   // evidence of neither motion nor rest, and it is not mapped.
   if (options_.max_fit_rms_m > 0.0 && d.fit_rms_m > options_.max_fit_rms_m) {
@@ -56,7 +67,7 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
   ++track.fits;
   d.ratio_sigma = std::max(d.ratio_sigma, std::sqrt(track.ratio_var_sum / static_cast<double>(track.fits)));
   if (std::abs(d.ratio) > 1.0) {
-    if (ratio_beyond_static(d, options_, track.window.back().mileage_m - track.window.front().mileage_m)) {
+    if (ratio_beyond_static(d, options_, window_travel_m)) {
       ++stats_.rejected_ratio;
       if (++track.over_speed_fits >= options_.dynamic_min_fits && !track.dynamic) {
         track.dynamic = true;
@@ -96,6 +107,7 @@ std::vector<Detection> PeakGradientEstimator::push(const RangeLine& line) {
     return out;
   }
   last_mileage_m_ = line.mileage_m;
+  travel_.push(line.mileage_m, line.p_world_radar, line.q_world_radar);
   std::vector<Peak> peaks = find_peaks(line, options_);
   attach_doa(line, peaks);
   stats_.peaks += static_cast<long>(peaks.size());

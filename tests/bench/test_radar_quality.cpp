@@ -106,7 +106,10 @@ TEST_P(QualityFloors, HoldOnFixedSeeds) {
 // Set a little below the figures of the current method on kSeeds (docs/quality.md).
 INSTANTIATE_TEST_SUITE_P(
     Geometries, QualityFloors,
-    // measured on kSeeds: side2d 0.843 [0.773] P 0.845 objects 1.000 side 1.000 pos 0.006;
+    // measured on kSeeds: side2d 0.857 [0.772] P 0.876; forward2d 0.882 [0.748] P 0.833 objects
+    // 0.926 side 1.000; ring3d 0.615 [0.350] P 0.598; two_sensor3d 0.720 [0.551] P 0.621 (session
+    // 11: the odometry's walk in the fits' and own angles' errors, fit spreads, DOA bearings in the
+    // planar fits; before: side2d 0.843 [0.773] P 0.845 objects 1.000 side 1.000 pos 0.006;
     // forward2d 0.873 [0.742] P 0.855 objects 0.852 side 0.998 pos 0.006 (before the mileage over
     // chords and the odometry's walk in the dynamic test: side2d 0.849 [0.778] P 0.837, forward2d
     // 0.885 [0.827] P 0.899; seed 3's pole dead ahead was called moving, now it is mapped 7-9 cm
@@ -120,10 +123,10 @@ INSTANTIATE_TEST_SUITE_P(
     // their own intersections' agreement: 0.522 [0.455] P 0.379) (before geometry.track_fusion: side2d 0.789 P 0.747,
     // forward2d 0.777 P 0.733, two_sensor3d 0.477 P 0.334)
     ::testing::Values(
-        Floors{LayoutGeometry::Side, 0.82, 0.75, 0.99, 0.80, 0.99, 0.025},
-        Floors{LayoutGeometry::Forward, 0.86, 0.72, 0.82, 0.83, 0.98, 0.015},
+        Floors{LayoutGeometry::Side, 0.84, 0.75, 0.99, 0.85, 0.99, 0.025},
+        Floors{LayoutGeometry::Forward, 0.86, 0.72, 0.90, 0.81, 0.98, 0.015},
         Floors{LayoutGeometry::Ring, 0.59, 0.34, 0.8, 0.55, 0.0, 0.015},
-        Floors{LayoutGeometry::TwoSensor, 0.68, 0.53, 0.99, 0.56, 0.0, 0.025, {"geometry.free_space=false"}}),
+        Floors{LayoutGeometry::TwoSensor, 0.70, 0.53, 0.99, 0.60, 0.0, 0.025, {"geometry.free_space=false"}}),
     [](const auto& info) { return std::string(layout_geometry_name(info.param.geometry)); });
 
 // Track fusion (geometry.track_fusion) against the detections' own angles, same seeds: the
@@ -182,6 +185,45 @@ TEST(QualityScore, PassAlignmentRaisesTwoSensorF1) {
   const Summary a = quality::summarize(on), b = quality::summarize(off);
   EXPECT_GE(a.f1_mean, b.f1_mean + 0.04);
   EXPECT_GE(a.precision_mean, b.precision_mean + 0.04);
+}
+
+// The odometry's walk in the planar placements' errors (the track fits' covariances and the own
+// angles' cross-range errors): told the odometry's noise, side2d and forward2d map fewer cells off
+// the surfaces than when told it is exact (measured on kSeeds: side2d precision 0.840 -> 0.876,
+// forward2d F1 0.823 -> 0.882, precision 0.791 -> 0.833). The exact-odometry setting also drops
+// the walk from the dynamic test.
+TEST(QualityScore, TheOdometrysWalkInThePlanarErrorsRaisesPrecision) {
+  for (const LayoutGeometry g : {LayoutGeometry::Side, LayoutGeometry::Forward}) {
+    std::vector<LayoutScore> told, untold;
+    for (std::uint64_t seed : kSeeds) {
+      told.push_back(quality::score_layout(g, seed, std::string(OMNI_SOURCE_DIR) + "/config"));
+      untold.push_back(quality::score_layout(g, seed, std::string(OMNI_SOURCE_DIR) + "/config",
+                                             {"doppler.odometry_noise_per_sqrt_m=0"}));
+    }
+    const Summary a = quality::summarize(told), b = quality::summarize(untold);
+    EXPECT_GE(a.precision_mean, b.precision_mean + 0.02) << layout_geometry_name(g);
+    EXPECT_GE(a.f1_mean, b.f1_mean + 0.01) << layout_geometry_name(g);
+  }
+}
+
+// forward2d: a detection whose place its track's fit knows only beyond the cross-range gate is
+// spread about the fit's bearing (config/forward.yaml, geometry.spread_max_arc_m) instead of
+// dropped: the reflectors near the line of travel are found (measured on kSeeds: object recall
+// 0.748 -> 0.926, precision 0.966 -> 0.833).
+TEST(QualityScore, SpreadingFindsTheReflectorsNearTheLineOfTravel) {
+  std::vector<LayoutScore> spread, dropped;
+  long spread_count = 0;
+  for (std::uint64_t seed : kSeeds) {
+    spread.push_back(quality::score_layout(LayoutGeometry::Forward, seed, std::string(OMNI_SOURCE_DIR) + "/config"));
+    dropped.push_back(quality::score_layout(LayoutGeometry::Forward, seed, std::string(OMNI_SOURCE_DIR) + "/config",
+                                            {"geometry.spread_max_arc_m=0"}));
+    spread_count += spread.back().report["counts"]["spread_uncertain"].get<long>();
+    EXPECT_EQ(dropped.back().report["counts"]["spread_uncertain"].get<long>(), 0) << seed;
+  }
+  EXPECT_GT(spread_count, 20);
+  const Summary a = quality::summarize(spread), b = quality::summarize(dropped);
+  EXPECT_GE(a.object_recall_mean, b.object_recall_mean + 0.1);
+  EXPECT_GE(a.precision_mean, 0.8);
 }
 
 }  // namespace

@@ -211,6 +211,29 @@ TEST(PeakGradient, AStaticReflectorAheadIsNotCalledMovingByTheOdometrysWalk) {
   EXPECT_LT(mapped_without, mapped_with);
 }
 
+TEST(PeakGradient, DetectionsCarryTheOdometrysPartOfTheirErrors) {
+  // With the odometry's walk configured, each detection states what its fit cannot see: the
+  // mileage's walk over the window (|ratio| sigma / sqrt(L)) and the direction's over its span.
+  const Vec2 target(1.5, 0.8);
+  for (const double noise : {0.0, 0.005}) {
+    DopplerOptions opt;
+    opt.subbin_correction = false;
+    opt.odometry_noise_per_sqrt_m = noise;
+    opt.travel_direction_m = 0.3;
+    PeakGradientEstimator est(opt, RadarParams{});
+    const double window_m = (window_points(opt) - 1) * opt.accumulation_distance_m;
+    int checked = 0;
+    for (double s = 0.0; s <= 1.0 + 1e-9; s += 0.02) {
+      for (const Detection& d : est.push(line_at(s, {range_to(target, s)}, {1.0}))) {
+        EXPECT_NEAR(d.odometry_ratio_sigma, std::abs(d.ratio) * noise / std::sqrt(window_m), 1e-9);
+        EXPECT_NEAR(d.direction_sigma_rad, noise / std::sqrt(0.3), 1e-9);
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 40);
+  }
+}
+
 TEST(PeakGradient, RoughFitAlongATrackIsNotMapped) {
   // A track that jumps between two reflectors 1 cm apart (a crossing) is not a straight line
   // of range over mileage; the same ranges without the jump are.

@@ -25,6 +25,11 @@ enum class ProjectionReject {
 // moves the point by R s / sin(alpha) across the line of sight. Infinite at alpha = 0 or 180 deg.
 double cross_range_sigma_m(double range_m, double ratio, double ratio_sigma);
 
+// The cross-range standard error of a detection placed at its own Doppler angle, the odometry's
+// part included: R sqrt((sigma_fit^2 + sigma_odometry^2) / sin^2(alpha) + sigma_direction^2)
+// (Detection::ratio_sigma, odometry_ratio_sigma, direction_sigma_rad). Infinite at alpha = 0.
+double own_cross_range_sigma_m(const Detection& detection);
+
 struct Side2dResult {
   std::optional<Vec3> p_world;  // mapped point (at the radar's height)
   ProjectionReject reject = ProjectionReject::None;

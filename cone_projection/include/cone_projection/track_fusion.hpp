@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "cone_projection/options.hpp"
+#include "cone_projection/sample_split.hpp"
 #include "cone_projection/side_choice.hpp"
 #include "doppler/range_line.hpp"
 #include "radar_io/core/types.hpp"
@@ -70,6 +71,9 @@ struct FusedDetection {
   std::optional<Vec3> p_world;
   double cross_range_sigma_m = 0.0;  // of p_world (fused) or of the detection's own angle
   bool by_wall = false;              // p_world from the track's wall fit (else its round reflector's)
+  // Without p_world: the fit's bearing was better than the own angle but beyond the cross-range
+  // gate; spread about it (bearing_spread.hpp) when ProjectionOptions::spread_max_arc_m allows.
+  std::vector<WeightedPoint> spread;
 };
 
 // The per-track bookkeeping. A detection waits until its track's fit places it within
@@ -78,7 +82,10 @@ struct FusedDetection {
 // (the fit of all it had). Fits start at track_fusion_min_detections. Pure values, no I/O.
 class TrackFusion {
  public:
-  explicit TrackFusion(const ProjectionOptions& options) : options_(options) {}
+  // With `bearings`, the detections' DOA bearings (side_choice.hpp, doa_bearing) enter the
+  // tracks' round fits too.
+  explicit TrackFusion(const ProjectionOptions& options, std::optional<SideEvidenceModel> bearings = std::nullopt)
+      : options_(options), bearing_model_(bearings) {}
   // One detection of `detection.track_id` on `side`; returns those ready to map (possibly none,
   // possibly several that waited).
   std::vector<FusedDetection> push(const Detection& detection, int side);
@@ -105,6 +112,8 @@ class TrackFusion {
     std::optional<TrackWallFit> wall;  // only when no round reflector fits (fit unset)
     std::size_t pushed = 0;            // detections of the track so far (the sightings keep the newest)
     std::vector<Detection> held;       // the latest detections whose ranges the fit does not predict
+    long spread = 0;                   // detections spread about the fit's bearing so far
+    std::vector<DoaBearing> bearings;  // with a bearing model: the sightings' DOA bearings
   };
   // Appends a detection's sighting (and own point) to the track and queues it.
   void add(Track& track, const Detection& detection);
@@ -117,6 +126,7 @@ class TrackFusion {
   std::vector<FusedDetection> release(Track& track, bool all);
 
   ProjectionOptions options_;
+  std::optional<SideEvidenceModel> bearing_model_;
   std::map<long, Track> tracks_;
   long fused_ = 0, unfused_ = 0;
 };

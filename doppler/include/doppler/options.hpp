@@ -32,6 +32,13 @@ struct DopplerOptions {
   // shorter than the window yields nothing (noise rarely forms one). The window holds an odd
   // number of lines, at least 3 (a centred difference over two line spacings).
   double track_window_m = 0.10;
+  // Each detection's direction of travel is the radar's path over this much travel before the
+  // window's newest line, summed in the radar's own frame (travel_direction.hpp): a 0.1 m window's
+  // chord alone carries the odometry's sideways jitter (0.9 deg at 5 mm/sqrt(m)); 0.3 m has 0.5 deg.
+  // Right where the radar keeps its direction of travel in its own frame over that span (a wheeled
+  // base, straight or on a steady turn), not for a platform that moves sideways at will (a drone).
+  // At most the window (the default): the window's chord.
+  double travel_direction_m = 0.0;
   int max_track_gap_lines = 2;  // lines a track may miss before it ends
   // A static reflector's range is a smooth curve of mileage: over one fit window it is a
   // straight line to well under a millimetre. A fit whose RMS residual exceeds this took peaks

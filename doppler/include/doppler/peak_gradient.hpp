@@ -9,6 +9,7 @@
 #include "doppler/options.hpp"
 #include "doppler/range_line.hpp"
 #include "doppler/tracks.hpp"
+#include "doppler/travel_direction.hpp"
 
 namespace omni {
 
@@ -57,6 +58,7 @@ class PeakGradientEstimator {
   DopplerOptions options_;
   RadarParams radar_;
   int window_points_;
+  TravelDirection travel_;
   std::optional<double> last_mileage_m_;
   std::vector<Track> tracks_;
   std::vector<Peak> last_peaks_;

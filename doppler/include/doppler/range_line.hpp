@@ -46,6 +46,12 @@ struct Detection {
   double ratio = 0.0;        // v_D / v_R = -d(range)/d(mileage), in [-1, 1]
   double fit_rms_m = 0.0;    // RMS residual of the straight-line range fit along the track
   double ratio_sigma = 0.0;  // standard error of ratio: the fit's, or the track's pooled RMS if larger
+  // The odometry's part, which the fit's residuals do not see (its walk is smooth over a window):
+  // of ratio, from the mileage's walk over the window (|ratio| sigma / sqrt(L)), and of the
+  // direction of travel, from the positions' sideways walk over its span (rad). 0 with exact
+  // odometry (doppler.odometry_noise_per_sqrt_m = 0).
+  double odometry_ratio_sigma = 0.0;
+  double direction_sigma_rad = 0.0;
   double height = 0.0;
   double fwhm_m = 0.0;
   double snr_db = 0.0;

@@ -95,8 +95,14 @@ MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
                                   InterferenceGuard(options.doppler.interference), std::nullopt, std::nullopt});
     // ring3d fits no walls: its wall tracks keep their own cone angles (docs/quality.md, session 9).
     ProjectionOptions fusion_options = options.geometry;
-    if (options.geometry.mode == GeometryMode::Ring3d) fusion_options.track_fusion_walls = false;
-    chains_.back().fusion = TrackFusion(fusion_options);
+    // The planar geometries' fits know the odometry's walk and the DOA bearings; ring3d's planar
+    // fits are its rings' (a place at the ring's radius in the plane of the pass), which neither
+    // the walk's covariance nor a bearing describes.
+    const bool ring = options.geometry.mode == GeometryMode::Ring3d;
+    if (ring) fusion_options.track_fusion_walls = false;
+    if (!ring) fusion_options.track_fusion_walk_per_sqrt_m = options.doppler.odometry_noise_per_sqrt_m;
+    chains_.back().fusion =
+        ring ? TrackFusion(fusion_options) : TrackFusion(fusion_options, side_evidence_model(options));
   }
   if (pass_alignment_applies(options.geometry)) {
     PassAlignmentOptions a;
@@ -323,6 +329,11 @@ void MappingPipeline::map_own(const Detection& d) {
 
 void MappingPipeline::map_fused(const std::vector<FusedDetection>& fused) {
   for (const FusedDetection& f : fused) {
+    if (!f.p_world && !f.spread.empty()) {
+      ++stats_.spread_uncertain;
+      add_points(f.detection, f.spread);
+      continue;
+    }
     if (!f.p_world) {
       if (options_.geometry.mode == GeometryMode::Forward2d)
         map_forward_own(f.detection, f.side);
@@ -380,7 +391,11 @@ void MappingPipeline::map_forward_tracks(SensorChain& chain, const std::vector<D
   for (const Detection& d : detections) {
     TrackSide& track = chain.track_sides[d.track_id];
     if (track.side == 0) {
-      if (!track.vote) track.vote.emplace(g, model);
+      if (!track.vote) {
+        ProjectionOptions vote_options = g;  // its fit knows the odometry's walk, as the fusion's
+        vote_options.track_fusion_walk_per_sqrt_m = options_.doppler.odometry_noise_per_sqrt_m;
+        track.vote.emplace(vote_options, model);
+      }
       const double llr = track.vote->add(d);
       if (llr >= g.side_decision_llr) track.side = static_cast<int>(PathSide::Left);
       if (llr <= -g.side_decision_llr) track.side = static_cast<int>(PathSide::Right);

@@ -110,11 +110,11 @@ PipelineStats map_straight_ahead(Edit edit, std::set<std::tuple<int, int, int>>*
 
 TEST(ForwardTracks, UncertainSmallAngleDetectionsAreSpreadOrRejectedAndCounted) {
   // Head on, most of the can's detections are too uncertain across the line of sight for the
-  // 5 cm gate on their own angles. With spreading on, those with an arc up to 0.6 m are spread
-  // instead; the rest stay rejected, and the report counts both (track fusion off: it places
-  // these detections itself, see below).
+  // 5 cm gate on their own angles. With spreading on (config/forward.yaml), those with an arc up to
+  // 0.6 m are spread instead; the rest stay rejected, and the report counts both (track fusion
+  // off: it places these detections itself, see below).
   const std::string scene = kScenes + "forward_straight_ahead.yaml";
-  const RunResult gated = map_forward(scene, {"geometry.track_fusion=false"});
+  const RunResult gated = map_forward(scene, {"geometry.track_fusion=false", "geometry.spread_max_arc_m=0"});
   const RunResult spread = map_forward(scene, {"geometry.track_fusion=false", "geometry.spread_max_arc_m=0.6"});
   EXPECT_EQ(count(gated, "spread_uncertain"), 0);
   EXPECT_GT(count(gated, "rejected_uncertain"), 30);
@@ -145,9 +145,10 @@ TEST(ForwardTracks, TrackFusionPlacesTheNearAxisDetectionsOfTheCanAhead) {
 
 TEST(ForwardTracks, ACanOnThePathLineIsMappedAsTheObstacleAhead) {
   // Straight ahead, no DOA decides the can's side: its track ends undecided. Its fit (ranges and
-  // bearings) places it on the path line; on their own angles its detections are all rejected.
+  // bearings) places it on the path line; on their own angles (without spreading) its detections
+  // are all rejected.
   const std::string scene = kScenes + "forward_on_path.yaml";
-  const RunResult own = map_forward(scene, {"geometry.track_fusion=false"});
+  const RunResult own = map_forward(scene, {"geometry.track_fusion=false", "geometry.spread_max_arc_m=0"});
   const RunResult fused = map_forward(scene);
   std::printf("own angles: mapped %ld, undecided tracks %ld; fit: mapped %ld fused %ld P %.3f R %.3f\n",
               count(own, "mapped"), count(own, "side_tracks_undecided"), count(fused, "mapped"),
