@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cone_projection/bearing_spread.hpp"
 #include "cone_projection/side2d.hpp"
 
 namespace omni {
@@ -42,7 +43,21 @@ UndecidedPlacement place_undecided(const Detection& d, const TrackPointFit& fit,
   const Vec2 u = to_centre / dist, u_perp(-u.y(), u.x());
   const double sigma = d.range_m / dist * std::sqrt(std::max(0.0, u_perp.dot(fit.cov_xy * u_perp)));
   if (options.max_cross_range_sigma_m > 0.0 && sigma > options.max_cross_range_sigma_m) {
-    out.reject = ProjectionReject::Uncertain;
+    // Too rough to place: spread about the bearings to the reflector and to its mirror image,
+    // half a hit each (bearing_spread.hpp), when options.spread_max_arc_m allows.
+    for (const Vec2& c : {fit.centre_xy, *mirror}) {
+      std::vector<WeightedPoint> arc = spread_about_bearing(d, (c - x).normalized(), sigma, 0, options);
+      if (arc.empty()) {
+        out.points.clear();
+        break;
+      }
+      for (WeightedPoint& p : arc) p.weight *= 0.5;
+      out.points.insert(out.points.end(), arc.begin(), arc.end());
+    }
+    if (out.points.empty())
+      out.reject = ProjectionReject::Uncertain;
+    else
+      out.spread = true;
     return out;
   }
   for (const Vec2& c : {fit.centre_xy, *mirror}) {

@@ -10,6 +10,7 @@
 #include "cone_projection/bearing_spread.hpp"
 #include "cone_projection/side2d.hpp"
 #include "cone_projection/track_fusion.hpp"
+#include "cone_projection/track_side.hpp"
 #include "support/cone_geometry_fixtures.hpp"
 
 namespace omni {
@@ -190,6 +191,30 @@ TEST(TrackFusion, ATracksSpreadsTellItsPlaceOnceNotOncePerDetection) {
     EXPECT_NEAR(total, 1.0 / k, 1e-9) << k;
   }
   EXPECT_GT(k, 40);
+}
+
+TEST(PlaceUndecided, ARoughFitIsSpreadOnBothSidesOrRejected) {
+  // A reflector 5 cm beside the path 2 m ahead, its track undecided: a fit too rough for the gate
+  // is spread about the bearings to it and to its mirror image, half a hit each.
+  Detection d = ahead_detection(2.0);
+  TrackPointFit fit;
+  fit.centre_xy = Vec2(2.0, 0.05);
+  fit.cov_xy = Eigen::Matrix2d::Identity() * 0.04 * 0.04;  // 4 cm
+  ProjectionOptions options;                               // gate 5 cm: placed
+  const UndecidedPlacement placed = place_undecided(d, fit, options);
+  EXPECT_FALSE(placed.spread);
+  EXPECT_EQ(placed.points.size(), 2u);
+  options.max_cross_range_sigma_m = 0.02;  // beyond the gate, spreading off: rejected
+  const UndecidedPlacement rejected = place_undecided(d, fit, options);
+  EXPECT_TRUE(rejected.points.empty());
+  EXPECT_EQ(rejected.reject, ProjectionReject::Uncertain);
+  options.spread_max_arc_m = 0.6;
+  const UndecidedPlacement spread = place_undecided(d, fit, options);
+  EXPECT_TRUE(spread.spread);
+  double left = 0.0, right = 0.0;
+  for (const WeightedPoint& p : spread.points) (p.p_world.y() > 0.0 ? left : right) += p.weight;
+  EXPECT_NEAR(left + right, 1.0, 1e-9);
+  EXPECT_NEAR(left, right, 0.05);
 }
 
 }  // namespace

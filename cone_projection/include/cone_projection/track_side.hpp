@@ -49,10 +49,13 @@ class TrackSideVote {
 // bearings to the fitted reflector and to its mirror image, half a hit each (one point when they
 // coincide), when the reflector lies within options.undecided_split_max_offset_m of the radar's
 // path line (both then mark the same obstacle on the path) and the fit's cross-range error is
-// within options.max_cross_range_sigma_m. Empty with `reject` set otherwise.
+// within options.max_cross_range_sigma_m; beyond it, spread about both bearings (half a hit each,
+// bearing_spread.hpp, `spread` set) when options.spread_max_arc_m allows. Empty with `reject` set
+// otherwise.
 struct UndecidedPlacement {
   std::vector<WeightedPoint> points;
   ProjectionReject reject = ProjectionReject::None;
+  bool spread = false;
 };
 UndecidedPlacement place_undecided(const Detection& detection, const TrackPointFit& fit,
                                    const ProjectionOptions& options);

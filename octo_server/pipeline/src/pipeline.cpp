@@ -373,9 +373,16 @@ void MappingPipeline::flush_undecided(SensorChain& chain, TrackSide& track) {
     if (split && options_.geometry.track_fusion && track.vote && track.vote->fit()) {
       // The track's fit knows where its reflector is but not on which side: on the path line.
       ++stats_.side_unknown;
-      const UndecidedPlacement placed = place_undecided(d, *track.vote->fit(), options_.geometry);
+      UndecidedPlacement placed = place_undecided(d, *track.vote->fit(), options_.geometry);
       count_reject(placed.reject);
-      if (!placed.points.empty()) ++stats_.track_fused;
+      if (placed.spread) {
+        // As a decided track's spreads (TrackFusion): they share the fit's error, the k-th weighs 1 / k.
+        ++stats_.spread_uncertain;
+        const double w = 1.0 / static_cast<double>(++track.spread);
+        for (WeightedPoint& p : placed.points) p.weight *= w;
+      } else if (!placed.points.empty()) {
+        ++stats_.track_fused;
+      }
       add_points(d, placed.points);
       continue;
     }

@@ -106,6 +106,7 @@ class MappingPipeline {
     std::optional<TrackSideVote> vote;  // the side evidence so far (cone_projection/track_side.hpp)
     int side = 0;                       // PathSide once decided (0 = undecided)
     std::vector<Detection> pending;     // detections mapped when the track decides or ends
+    long spread = 0;                    // undecided detections spread so far (the k-th weighs 1 / k)
   };
   struct SensorChain {
     Iso3 T_base_radar;
