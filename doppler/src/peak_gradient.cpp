@@ -47,7 +47,10 @@ void PeakGradientEstimator::extend(Track& track, const TrackPoint& point, std::v
   Detection d = fit_window(track.window, &doa);
   d.track_id = track.id;
   const double window_travel_m = track.window.back().mileage_m - track.window.front().mileage_m;
-  if (auto v = travel_.direction(track.window.front().mileage_m, d.q_world_radar)) d.v_dir_world = *v;
+  // Longer than the window: over doppler.travel_direction_m in the radar's frame; else the
+  // window's own chord (fit_window).
+  if (options_.travel_direction_m > window_travel_m)
+    if (auto v = travel_.direction(track.window.front().mileage_m, d.q_world_radar)) d.v_dir_world = *v;
   if (options_.odometry_noise_per_sqrt_m > 0.0 && window_travel_m > 0.0) {
     // What the fit's residuals do not see: the mileage's walk over the window scales v_D / v_R,
     // the positions' sideways walk over the direction's span turns the direction of travel.

@@ -107,7 +107,7 @@ TEST_P(QualityFloors, HoldOnFixedSeeds) {
 INSTANTIATE_TEST_SUITE_P(
     Geometries, QualityFloors,
     // measured on kSeeds: side2d 0.857 [0.772] P 0.876; forward2d 0.882 [0.748] P 0.833 objects
-    // 0.926 side 1.000; ring3d 0.615 [0.350] P 0.598; two_sensor3d 0.720 [0.551] P 0.621 (session
+    // 0.926 side 1.000; ring3d 0.615 [0.351] P 0.594; two_sensor3d 0.720 [0.551] P 0.621 (session
     // 11: the odometry's walk in the fits' and own angles' errors, fit spreads, DOA bearings in the
     // planar fits; before: side2d 0.843 [0.773] P 0.845 objects 1.000 side 1.000 pos 0.006;
     // forward2d 0.873 [0.742] P 0.855 objects 0.852 side 0.998 pos 0.006 (before the mileage over
