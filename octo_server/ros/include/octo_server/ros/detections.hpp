@@ -1,8 +1,11 @@
 #pragma once
 // ~detections (README "ROS node"): the points the pipeline maps, one sensor_msgs/PointCloud2 per
-// range line (x y z intensity in the map frame, stamped with the newest detection's data time), for
-// tuning. A PipelineObserver on the live mapper's pipeline: a line's batch is published when the
-// next line starts, or by flush() (the map publisher's tick), so no batch waits for the next line.
+// range line (x y z intensity in the map frame), for tuning. A PipelineObserver on the live mapper's
+// pipeline: a line's batch is published when the next line starts, or by flush() (the map
+// publisher's tick), so no batch waits for the next line. A message is stamped with the data time
+// it was mapped at: the newest of its line's and its detections' stamps, never earlier than the
+// message before (a track's fusion releases detections that waited for its fit, and their own
+// stamps are older).
 
 #include <atomic>
 #include <mutex>
@@ -36,7 +39,9 @@ class DetectionTap : public PipelineObserver {
   ros_io::RosNode& node_;
   std::mutex mutex_;  // guards the batch
   std::vector<ros_io::CloudPoint> batch_;
-  double stamp_s_ = 0.0;
+  double stamp_s_ = 0.0;       // of the pending batch
+  double line_stamp_s_ = 0.0;  // the newest line's data time
+  double published_s_ = 0.0;   // the last message's stamp
   std::atomic<long> points_{0}, messages_{0};
 };
 
