@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "doppler/travel_direction.hpp"
@@ -38,6 +39,7 @@ double direction_rms_deg(double span_m) {
 TEST(TravelDirection, AveragesTheOdometrysSidewaysWalk) {
   // sigma / sqrt(L): 0.91 deg over 0.1 m, 0.52 deg over 0.3 m.
   const double window = direction_rms_deg(0.1), span = direction_rms_deg(0.3);
+  std::printf("direction of travel RMS error: %.3f deg over 0.1 m, %.3f deg over 0.3 m\n", window, span);
   EXPECT_NEAR(window, 0.91, 0.15);
   EXPECT_NEAR(span, 0.52, 0.1);
   EXPECT_LT(span, 0.7 * window);
