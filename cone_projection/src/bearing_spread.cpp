@@ -41,4 +41,9 @@ std::vector<WeightedPoint> spread_about_bearing(const Detection& d, const Vec2& 
   return out;
 }
 
+void weigh_track_spread(std::vector<WeightedPoint>& points, long& count) {
+  const double w = 1.0 / static_cast<double>(++count);
+  for (WeightedPoint& p : points) p.weight *= w;
+}
+
 }  // namespace omni

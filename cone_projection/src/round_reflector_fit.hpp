@@ -37,17 +37,19 @@ struct RoundFit {
   bool radius_failed = false;  // a point stands in for a radius fit that failed (point_fallback)
 };
 
-// The centre's covariance from a random walk of the sightings' positions (the odometry's
+// The parameters' covariance from a random walk of the sightings' positions (the odometry's
 // translation walk, `walk_per_sqrt_m` per sqrt(m) in the horizontal, isotropic), relative to the
 // newest sighting: position errors that the residuals barely see (smooth along the track) but
-// that bend the fit. theta_rows: the Jacobian rows of the ranges at the solution (unit vectors
-// from the sightings to the centre, and -1 for a radius); normal_inverse: the fit's (J'J)^-1.
-// Position k's error relative to the newest is a sum of the steps after it, so
+// that bend the fit. jacobian_rows: the fit's Jacobian at the solution (one row per sighting);
+// sensitivity_rows: how each residual moves with its sighting's horizontal position, negated
+// (n x 2; a round fit: the unit vector to the centre, a wall: its normal); normal_inverse: the
+// fit's (J'J)^-1. Position k's error relative to the newest is a sum of the steps after it, so
 // Cov = w^2 sum over steps k of |step k| P_k P_k' with P_k the sum over sightings before step k
-// of (J'J)^-1 J_i' u_i[d], for each horizontal axis d.
+// of (J'J)^-1 J_i' s_i[d], for each horizontal axis d.
 template <int D>
-Eigen::MatrixXd walk_covariance(const std::vector<Eigen::Matrix<double, D, 1>>& x, const Eigen::MatrixXd& range_rows,
-                                const Eigen::MatrixXd& normal_inverse, double walk_per_sqrt_m) {
+Eigen::MatrixXd walk_covariance(const std::vector<Eigen::Matrix<double, D, 1>>& x, const Eigen::MatrixXd& jacobian_rows,
+                                const Eigen::MatrixXd& sensitivity_rows, const Eigen::MatrixXd& normal_inverse,
+                                double walk_per_sqrt_m) {
   const Eigen::Index p = normal_inverse.rows();
   Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(p, p);
   if (!(walk_per_sqrt_m > 0.0) || x.size() < 2) return cov;
@@ -55,7 +57,7 @@ Eigen::MatrixXd walk_covariance(const std::vector<Eigen::Matrix<double, D, 1>>& 
     Eigen::VectorXd prefix = Eigen::VectorXd::Zero(p);
     for (std::size_t k = 0; k + 1 < x.size(); ++k) {
       const Eigen::Index i = static_cast<Eigen::Index>(k);
-      prefix += normal_inverse * range_rows.row(i).transpose() * range_rows(i, d);
+      prefix += normal_inverse * jacobian_rows.row(i).transpose() * sensitivity_rows(i, d);
       const double step_m = (x[k + 1] - x[k]).norm();
       cov += step_m * prefix * prefix.transpose();
     }
@@ -211,7 +213,7 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
         rows.row(static_cast<Eigen::Index>(k)).template head<D>() = (d / std::max(d.norm(), 1e-9)).transpose();
         if (fit_radius) rows(static_cast<Eigen::Index>(k), D) = -1.0;
       }
-      fit.cov += walk_covariance<D>(x, rows, normal_inverse, walk_per_sqrt_m).topLeftCorner(D, D);
+      fit.cov += walk_covariance<D>(x, rows, rows.leftCols(2), normal_inverse, walk_per_sqrt_m).topLeftCorner(D, D);
     }
     if (!fit.cov.allFinite()) return std::nullopt;
     return fit;

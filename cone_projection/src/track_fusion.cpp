@@ -182,16 +182,18 @@ std::optional<TrackWallFit> fit_track_wall(const std::vector<Vec2>& radar_xy, co
   const double sigma = std::max(rms * std::sqrt(static_cast<double>(n) / dof), kMinRangeSigma_m);
   out.normal_sigma_rad = sigma / std::sqrt(jtj);
   if (options.track_fusion_walk_per_sqrt_m > 0.0) {
-    // The odometry's walk of the radar positions, relative to the newest (round_reflector_fit.hpp,
-    // walk_covariance): d(phi) = sum_k j_k / J'J n . dx_k with j_k = -t . (x_k - mean).
+    // The odometry's walk of the radar positions (round_reflector_fit.hpp, walk_covariance): the
+    // normal's Jacobian j_k = -t . (x_k - mean), each residual moving with n . dx_k.
     const Vec2 t(-std::sin(phi), std::cos(phi));
-    double prefix = 0.0, var = 0.0;
-    for (std::size_t k = 0; k + 1 < n; ++k) {
-      prefix += -t.dot(radar_xy[k] - mean) / jtj;
-      var += (radar_xy[k + 1] - radar_xy[k]).norm() * prefix * prefix;
+    Eigen::MatrixXd jacobian(static_cast<Eigen::Index>(n), 1), sensitivity(static_cast<Eigen::Index>(n), 2);
+    for (std::size_t k = 0; k < n; ++k) {
+      jacobian(static_cast<Eigen::Index>(k), 0) = -t.dot(radar_xy[k] - mean);
+      sensitivity.row(static_cast<Eigen::Index>(k)) = nrm.transpose();
     }
-    const double walk_rad = options.track_fusion_walk_per_sqrt_m * std::sqrt(var);
-    out.normal_sigma_rad = std::hypot(out.normal_sigma_rad, walk_rad);
+    const Eigen::MatrixXd normal_inverse = Eigen::MatrixXd::Constant(1, 1, 1.0 / jtj);
+    const double var = detail::walk_covariance<2>(radar_xy, jacobian, sensitivity, normal_inverse,
+                                                  options.track_fusion_walk_per_sqrt_m)(0, 0);
+    out.normal_sigma_rad = std::hypot(out.normal_sigma_rad, std::sqrt(var));
   }
   out.rms_m = rms;
   out.n = static_cast<int>(n);
@@ -300,13 +302,7 @@ std::vector<FusedDetection> TrackFusion::release(Track& track, bool all) {
     const bool waited = n - w.index >= static_cast<std::size_t>(options_.track_fusion_max_wait);
     if (all || sharp || waited) {
       ++(f.p_world ? fused_ : unfused_);
-      if (!f.p_world && !f.spread.empty()) {
-        // The track's spread detections all carry its fit's cross-range error: they confirm the
-        // reflector again and again but tell its place once. The k-th weighs 1 / k, so a track's
-        // spread adds up to ln(N) + 0.58 hits over N detections, not N.
-        const double w = 1.0 / static_cast<double>(++track.spread);
-        for (WeightedPoint& p : f.spread) p.weight *= w;
-      }
+      if (!f.p_world && !f.spread.empty()) weigh_track_spread(f.spread, track.spread);
       out.push_back(std::move(f));
     } else {
       still.push_back(w);

@@ -110,7 +110,7 @@ std::vector<Detection> PeakGradientEstimator::push(const RangeLine& line) {
     return out;
   }
   last_mileage_m_ = line.mileage_m;
-  travel_.push(line.mileage_m, line.p_world_radar, line.q_world_radar);
+  if (options_.travel_direction_m > 0.0) travel_.push(line.mileage_m, line.p_world_radar, line.q_world_radar);
   std::vector<Peak> peaks = find_peaks(line, options_);
   attach_doa(line, peaks);
   stats_.peaks += static_cast<long>(peaks.size());

@@ -23,4 +23,10 @@ namespace omni {
 std::vector<WeightedPoint> spread_about_bearing(const Detection& detection, const Vec2& bearing_xy, double sigma_m,
                                                 int side, const ProjectionOptions& options);
 
+// One track's next spread detection (`points`, one hit in all) weighed down to 1 / k, k its count
+// of spreads so far (`count`, incremented): a track's spreads all carry its fit's one cross-range
+// error, so they confirm the reflector again and again but tell its place once; over N detections
+// they add up to ln(N) + 0.58 hits, not N.
+void weigh_track_spread(std::vector<WeightedPoint>& points, long& count);
+
 }  // namespace omni

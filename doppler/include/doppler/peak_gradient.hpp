@@ -58,7 +58,7 @@ class PeakGradientEstimator {
   DopplerOptions options_;
   RadarParams radar_;
   int window_points_;
-  TravelDirection travel_;
+  TravelDirection travel_;  // fed only with doppler.travel_direction_m > 0 (else the window's chord)
   std::optional<double> last_mileage_m_;
   std::vector<Track> tracks_;
   std::vector<Peak> last_peaks_;

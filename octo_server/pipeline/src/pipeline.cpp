@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "cone_projection/bearing_spread.hpp"
 #include "cone_projection/forward2d.hpp"
 #include "cone_projection/ring3d.hpp"
 #include "cone_projection/sample_split.hpp"
@@ -376,10 +377,8 @@ void MappingPipeline::flush_undecided(SensorChain& chain, TrackSide& track) {
       UndecidedPlacement placed = place_undecided(d, *track.vote->fit(), options_.geometry);
       count_reject(placed.reject);
       if (placed.spread) {
-        // As a decided track's spreads (TrackFusion): they share the fit's error, the k-th weighs 1 / k.
         ++stats_.spread_uncertain;
-        const double w = 1.0 / static_cast<double>(++track.spread);
-        for (WeightedPoint& p : placed.points) p.weight *= w;
+        weigh_track_spread(placed.points, track.spread);  // as a decided track's (TrackFusion)
       } else if (!placed.points.empty()) {
         ++stats_.track_fused;
       }
