@@ -4,6 +4,7 @@
 // tables over 20 layouts), so a regression fails here; radar_quality prints the figures over more.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ostream>
 #include <set>
@@ -224,6 +225,25 @@ TEST(QualityScore, SpreadingFindsTheReflectorsNearTheLineOfTravel) {
   const Summary a = quality::summarize(spread), b = quality::summarize(dropped);
   EXPECT_GE(a.object_recall_mean, b.object_recall_mean + 0.1);
   EXPECT_GE(a.precision_mean, 0.8);
+}
+
+// side2d layout 29: a glass panel 28 deg off the path is seen face-on (its echo at the foot of
+// the perpendicular) over the first 0.8 m only. The rest of the pass looks at it obliquely and
+// gets no echo; with a 60 deg miss view cone those misses cleared it (F1 0.198, panel missed),
+// within the default cone, a flat patch's backscatter lobe, it stays (F1 0.904).
+TEST(QualityScore, AGlassPanelSeenFaceOnBrieflySurvivesTheObliqueMisses) {
+  const std::string config = std::string(OMNI_SOURCE_DIR) + "/config";
+  const auto panel_found = [](const LayoutScore& s) {
+    return std::find(s.missed.begin(), s.missed.end(), "panel") == s.missed.end();
+  };
+  const LayoutScore narrow = quality::score_layout(LayoutGeometry::Side, 29, config);
+  const LayoutScore wide = quality::score_layout(LayoutGeometry::Side, 29, config, {"map.miss_view_cone_deg=60"});
+  std::printf("side2d layout 29: F1 %.3f within the default cone, %.3f within 60 deg\n", narrow.f1,
+              wide.f1);
+  EXPECT_TRUE(panel_found(narrow));
+  EXPECT_FALSE(panel_found(wide));
+  EXPECT_GE(narrow.f1, 0.85);
+  EXPECT_GT(narrow.report["counts"]["free_space_out_of_view"].get<long>(), 0);
 }
 
 }  // namespace

@@ -55,6 +55,24 @@ TEST_P(ViewCone, MissCountsOnlyWithinTheConeOfAHitDirection) {
 
 INSTANTIATE_TEST_SUITE_P(Angles, ViewCone, ::testing::Values(0.0, 20.0, 45.0, 59.0, 61.0, 75.0, 90.0, 135.0, 180.0));
 
+// The default cone is about the backscatter lobe of a flat patch one voxel wide: at 60 GHz
+// (lambda 5.0 mm) and the default 2.5 cm voxel, asin(lambda / 2 w) = 5.7 deg. A miss looking
+// at a hit voxel from 5 deg off its hit direction counts; one from 12 deg off, where a flat
+// patch sends no echo back, does not.
+TEST(HitViews, TheDefaultConeIsAFlatPatchsBackscatterLobe) {
+  const MapOptions defaults;
+  const double lobe_deg = std::asin(299792458.0 / 60e9 / (2.0 * defaults.resolution_m)) * 180.0 / M_PI;
+  EXPECT_NEAR(lobe_deg, 5.73, 0.01);
+  EXPECT_GE(defaults.miss_view_cone_deg, lobe_deg);
+  EXPECT_LE(defaults.miss_view_cone_deg, 2.0 * lobe_deg);
+  RadarMap map(defaults);
+  map.add_evidence(kVoxel, 1.0, 1.0f, dir_deg(90.0));
+  EXPECT_FALSE(map.add_miss(kVoxel, 1.0, dir_deg(102.0)));
+  EXPECT_FALSE(map.add_miss(kVoxel, 1.0, dir_deg(78.0)));
+  EXPECT_TRUE(map.add_miss(kVoxel, 1.0, dir_deg(95.0)));
+  EXPECT_EQ(map.n_misses_out_of_view(), 2u);
+}
+
 TEST(HitViews, ConeOf180CountsEveryMissAndKeepsNoDirections) {
   RadarMap map(cone(180.0));
   map.add_evidence(kVoxel, 1.0, 1.0f, dir_deg(90.0));

@@ -17,10 +17,15 @@ struct MapOptions {
   // A miss lowers a voxel that was hit only when it looks at the voxel from within this angle of
   // a direction a hit came from (180: every miss counts). A flat surface (wall, glass, panel)
   // echoes only near normal incidence: seen from the side it returns nothing, and without this
-  // the free space of a later, oblique pass would erase it. A point or a pole echoes from every
-  // side, so a miss near one of its hit directions still clears a ghost. Misses a voxel took
-  // before its first hit have no direction to be judged by: that hit starts it from the prior.
-  double miss_view_cone_deg = 60.0;
+  // the free space of a later, oblique pass would erase it. How near: a flat patch one voxel
+  // (2.5 cm) wide backscatters only within asin(lambda / 2 w) = 5.7 deg of its normal at 60 GHz,
+  // and a glass panel passed at an angle is seen face-on over a short stretch only; 8 deg leaves
+  // room for the hit direction's own error (a 60 deg cone let a panel 28 deg off the path be
+  // cleared by the misses of the rest of the pass: docs/quality.md, session 12). A point or a
+  // pole echoes from every side and is hit from many directions, so a miss near one of them
+  // still clears a ghost. Misses a voxel took before its first hit have no direction to be judged
+  // by: that hit starts it from the prior.
+  double miss_view_cone_deg = 8.0;
   // z band of the 2D navigation slice, in the world frame. Occupied if any occupied voxel in the
   // band, free if observed free, unknown otherwise.
   double slice_z_min_m = 0.0;
