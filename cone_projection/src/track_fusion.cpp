@@ -41,6 +41,15 @@ bool told_from_a_point(const std::vector<Vec2>& radar_xy, const TrackWallFit& wa
 constexpr std::size_t kSplitRun = 3;
 constexpr double kSplitSigmas = 5.0;
 constexpr double kSplitMin_m = 0.005;
+// The same test on the ratio v_D / v_R, against the slope of the fit's range curve at the
+// detection's position: where two reflectors' peaks crossed, the ranges part slowly (by the
+// difference of their ratios per metre) but the ratios differ at once. The ratio's standard
+// error adds its window fit's, the odometry's parts and this floor (the window's slope is an
+// average over its span, the fit's at its centre).
+constexpr double kSplitRatioFloor = 0.01;
+// A fit whose slopes miss the sightings' ratios by more than this RMS, in their standard errors,
+// is refuted by them (TrackFusion::ratios_agree).
+constexpr double kModelRatioSigmas = 3.0;
 
 // Within this angle of the track's direction of travel (seen from the track's middle), a
 // reflector's range curve cannot tell its radius (see fit_round_reflector's point fallback).
@@ -239,6 +248,12 @@ void TrackFusion::refit(Track& track) {
   // that stands in (near the line of travel neither is told from the other by its aperture,
   // only by its residuals: a panel across the path, tilted, slides its specular point).
   if (track.wall && !(track.fit && stand_in) && !told_from_a_point(track.radar_xy, *track.wall)) track.wall.reset();
+  // The ranges' slopes are measured too, by the detections' ratios: a model whose slopes they
+  // refute (a wall's constant ratio against ratios that turn, a circle whose radius absorbed a
+  // second reflector's ranges) is no explanation, however well it fits the ranges.
+  if (track.fit && !ratios_agree(track, [&](const Vec2& x) { return Vec2(track.fit->centre_xy - x); }))
+    track.fit.reset();
+  if (track.wall && !ratios_agree(track, [&](const Vec2&) { return track.wall->normal_xy; })) track.wall.reset();
   // Both explain the ranges: the better by Akaike's criterion (a radius is a third parameter).
   if (track.fit && track.wall) {
     const double n = static_cast<double>(track.range_m.size());
@@ -318,6 +333,8 @@ void TrackFusion::add(Track& track, const Detection& d) {
     if (const std::optional<DoaBearing> b = doa_bearing(d, *bearing_model_)) track.bearings.push_back(*b);
   track.radar_xy.push_back(d.p_world_radar.head<2>());
   track.range_m.push_back(d.range_m);
+  const std::optional<RatioSighting> r = ratio_sighting(d);
+  track.ratios.push_back(r ? *r : RatioSighting{Vec2::Zero(), d.ratio, 1.0, 0.0});  // zero: no travel, not judged
   if (const std::optional<Vec3> p = own_planar_point(d, track.side)) {
     const double s = std::max(own_cross_range_sigma_m(d), 1e-3);
     track.own_xy.push_back(p->head<2>());
@@ -327,6 +344,7 @@ void TrackFusion::add(Track& track, const Detection& d) {
     const std::size_t drop = kMaxSightings / 4;
     drop_oldest(track.radar_xy, drop);
     drop_oldest(track.range_m, drop);
+    drop_oldest(track.ratios, drop);
     drop_oldest(track.own_xy, drop);
     drop_oldest(track.own_w, drop);
     if (track.bearings.size() > kMaxSightings) drop_oldest(track.bearings, drop);
@@ -345,7 +363,40 @@ bool TrackFusion::misfit(const Track& track, const Detection& d) const {
   } else {
     return false;
   }
-  return std::abs(d.range_m - predicted) > std::max(kSplitSigmas * rms, kSplitMin_m);
+  if (std::abs(d.range_m - predicted) > std::max(kSplitSigmas * rms, kSplitMin_m)) return true;
+  const std::optional<RatioSighting> r = ratio_sighting(d);
+  if (!r) return false;
+  const std::optional<double> z = ratio_z(*r, track.fit ? Vec2(track.fit->centre_xy - x) : track.wall->normal_xy);
+  return z && std::abs(*z) > kSplitSigmas;
+}
+
+template <typename Towards>
+bool TrackFusion::ratios_agree(const Track& track, Towards towards) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < track.ratios.size() && k < track.radar_xy.size(); ++k) {
+    if (const std::optional<double> z = ratio_z(track.ratios[k], towards(track.radar_xy[k]))) {
+      sum += *z * *z;
+      ++n;
+    }
+  }
+  return n == 0 || std::sqrt(sum / n) <= kModelRatioSigmas;
+}
+
+std::optional<TrackFusion::RatioSighting> TrackFusion::ratio_sighting(const Detection& d) {
+  const Vec2 v = d.v_dir_world.head<2>();
+  if (v.norm() < 1e-9) return std::nullopt;
+  const double sigma = std::sqrt(d.ratio_sigma * d.ratio_sigma + d.odometry_ratio_sigma * d.odometry_ratio_sigma +
+                                 kSplitRatioFloor * kSplitRatioFloor);
+  return RatioSighting{v.normalized(), d.ratio, sigma, d.direction_sigma_rad};
+}
+
+std::optional<double> TrackFusion::ratio_z(const RatioSighting& r, const Vec2& towards_xy) {
+  if (towards_xy.norm() < 1e-9 || r.v_dir_xy.norm() < 0.5) return std::nullopt;
+  const double predicted = towards_xy.normalized().dot(r.v_dir_xy);  // -d(range)/d(mileage)
+  const double sine = std::sqrt(std::max(0.0, 1.0 - predicted * predicted));
+  const double sigma = std::hypot(r.sigma, sine * r.direction_sigma_rad);
+  return (r.ratio - predicted) / sigma;
 }
 
 std::vector<FusedDetection> TrackFusion::push(const Detection& d, int side) {

@@ -238,8 +238,7 @@ TEST(QualityScore, AGlassPanelSeenFaceOnBrieflySurvivesTheObliqueMisses) {
   };
   const LayoutScore narrow = quality::score_layout(LayoutGeometry::Side, 29, config);
   const LayoutScore wide = quality::score_layout(LayoutGeometry::Side, 29, config, {"map.miss_view_cone_deg=60"});
-  std::printf("side2d layout 29: F1 %.3f within the default cone, %.3f within 60 deg\n", narrow.f1,
-              wide.f1);
+  std::printf("side2d layout 29: F1 %.3f within the default cone, %.3f within 60 deg\n", narrow.f1, wide.f1);
   EXPECT_TRUE(panel_found(narrow));
   EXPECT_FALSE(panel_found(wide));
   EXPECT_GE(narrow.f1, 0.85);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "cone_projection/pair_fusion.hpp"
@@ -159,6 +160,36 @@ TEST(TrackFusion, ATrackThatMovesOnToAnotherReflectorIsSplit) {
   }
   EXPECT_GE(on_a, static_cast<long>(0.9 * 51));  // 51 detections of A
   EXPECT_GE(on_b, static_cast<long>(0.9 * 50));  // 50 of B
+}
+
+TEST(TrackFusion, WherePeaksCrossTheRatioTellsTheSwitchBeforeTheRanges) {
+  // Two chair legs 15 cm apart at the same range where the track switches from A to B: the
+  // ranges part by only 2.4 mm per 2 cm of travel (their ratios differ by 0.12), within the fit's
+  // 2 mm range noise for several detections, while the fit bends towards B. The ratios differ
+  // at once (by 6 of their standard errors): B's part starts its own segment there and is placed
+  // on B, not on a fit of both.
+  const Vec2 a(0.0, 1.2);
+  const double r_switch = (a - Vec2(0.3, 0.0)).norm();
+  const Vec2 b(0.15, std::sqrt(r_switch * r_switch - 0.15 * 0.15));
+  std::vector<Detection> t = can_track(a, 0.012, -1.0, 0.3, 0.02, 5, 2e-3);
+  const std::vector<Detection> second = can_track(b, 0.012, 0.32, 1.0, 0.02, 6, 2e-3);
+  t.insert(t.end(), second.begin(), second.end());
+  ProjectionOptions opt;
+  opt.max_cross_range_sigma_m = 0.0;
+  TrackFusion fusion(opt);
+  const std::vector<FusedDetection> out = fuse_track(fusion, t, 1, 7);
+  ASSERT_EQ(out.size(), t.size());
+  long on_a = 0, on_b = 0, n_b = 0;
+  for (const FusedDetection& f : out) {
+    const bool first = f.detection.p_world_radar.x() <= 0.3 + 1e-9;
+    n_b += !first;
+    if (!f.p_world) continue;
+    const Vec3 truth = first ? facing_point(f.detection, a, 0.012) : facing_point(f.detection, b, 0.012);
+    if ((*f.p_world - truth).norm() < 0.01) ++(first ? on_a : on_b);
+  }
+  std::printf("on A %ld of %ld, on B %ld of %ld\n", on_a, static_cast<long>(t.size()) - n_b, on_b, n_b);
+  EXPECT_GE(on_a, static_cast<long>(0.9 * (static_cast<long>(t.size()) - n_b)));
+  EXPECT_GE(on_b, static_cast<long>(0.9 * n_b));
 }
 
 TEST(TrackFusion, ADetectionWaitsAtMostMaxWaitDetections) {

@@ -118,5 +118,21 @@ TEST(TrackFusion, AWallsDetectionsArePlacedAlongItsNormal) {
   for (const FusedDetection& f : fuse(t, false)) EXPECT_FALSE(f.p_world);
 }
 
+TEST(TrackFusion, RatiosThatTurnRefuteAWall) {
+  // Ranges a wall 30 deg off the path explains exactly, but ratios that turn from 0.8 to 0.2,
+  // as a reflector's do when it is passed: a wall's ratio is its normal's n . x-hat along a
+  // straight pass, so the ratios refute the wall (by 20 and more of their 0.01 standard errors)
+  // and no detection is placed by it. With the ratios a wall's, the same ranges are its.
+  std::vector<Detection> t = wall_track(kNormal, 1.5, -1.0, 1.0, 0.0, 1e-3);
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    t[k].ratio = 0.8 - 0.6 * static_cast<double>(k) / static_cast<double>(t.size() - 1);
+    t[k].ratio_sigma = 0.01;
+  }
+  for (const FusedDetection& f : fuse(t, true)) EXPECT_FALSE(f.by_wall);
+  long by_wall = 0;
+  for (const FusedDetection& f : fuse(wall_track(kNormal, 1.5, -1.0, 1.0, 0.01, 1e-3), true)) by_wall += f.by_wall;
+  EXPECT_GE(by_wall, 90);
+}
+
 }  // namespace
 }  // namespace omni

@@ -97,6 +97,13 @@ class TrackFusion {
   long unfused() const { return unfused_; }  // released detections left to their own angle
 
  private:
+  // A sighting's ratio v_D / v_R and what it was measured along (ratio_z).
+  struct RatioSighting {
+    Vec2 v_dir_xy = Vec2::UnitX();  // unit horizontal direction of travel
+    double ratio = 0.0;
+    double sigma = 0.0;  // of ratio: its window fit's, the mileage's walk and a floor
+    double direction_sigma_rad = 0.0;
+  };
   struct Waiting {
     Detection detection;
     std::size_t index = 0;  // its place in the track
@@ -109,17 +116,26 @@ class TrackFusion {
     std::vector<double> own_w;  // their inverse cross-range variances
     std::vector<Waiting> waiting;
     std::optional<TrackPointFit> fit;
-    std::optional<TrackWallFit> wall;  // only when no round reflector fits (fit unset)
-    std::size_t pushed = 0;            // detections of the track so far (the sightings keep the newest)
-    std::vector<Detection> held;       // the latest detections whose ranges the fit does not predict
-    long spread = 0;                   // detections spread about the fit's bearing so far
-    std::vector<DoaBearing> bearings;  // with a bearing model: the sightings' DOA bearings
+    std::optional<TrackWallFit> wall;   // only when no round reflector fits (fit unset)
+    std::size_t pushed = 0;             // detections of the track so far (the sightings keep the newest)
+    std::vector<Detection> held;        // the latest detections whose ranges the fit does not predict
+    long spread = 0;                    // detections spread about the fit's bearing so far
+    std::vector<DoaBearing> bearings;   // with a bearing model: the sightings' DOA bearings
+    std::vector<RatioSighting> ratios;  // the sightings' ratios v_D / v_R, beside radar_xy
   };
   // Appends a detection's sighting (and own point) to the track and queues it.
   void add(Track& track, const Detection& detection);
-  // True when the track's fit does not predict the detection's range (a track that moved on to
-  // another reflector where two peaks crossed).
+  // True when the track's fit does not predict the detection's range or its ratio v_D / v_R (a
+  // track that moved on to another reflector where two peaks crossed).
   bool misfit(const Track& track, const Detection& detection) const;
+  // The ratio's error in its standard errors against a reflector `towards` (unit, from the radar:
+  // a round fit's centre, a wall's normal); nullopt without horizontal travel.
+  static std::optional<double> ratio_z(const RatioSighting& r, const Vec2& towards_xy);
+  static std::optional<RatioSighting> ratio_sighting(const Detection& d);
+  // True unless the RMS of the sightings' ratio_z against `towards(radar_xy)` exceeds the
+  // refutation limit.
+  template <typename Towards>
+  static bool ratios_agree(const Track& track, Towards towards);
   void refit(Track& track);
   FusedDetection place(const Track& track, const Detection& detection) const;
   // The waiting detections that are ready (all of them when `all`).
