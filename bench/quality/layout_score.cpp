@@ -13,14 +13,20 @@ namespace omni::quality {
 namespace {
 
 // A mapped point this close to the radar's path line is on the path: both mirror images mark
-// the same obstacle and its side is not judged.
+// the same obstacle and its side is not judged (nor when both lie on one wall, across the path).
 constexpr double kOnPathOffset_m = 0.06;
 // A mapped point (or its mirror image) this close to an object's surface is attributed to it.
 constexpr double kAttributeGate_m = 0.1;
 
-double nearest_surface_m(const std::vector<TruthObject>& objects, const Vec2& p) {
+double nearest_surface_m(const std::vector<TruthObject>& objects, const Vec2& p, std::size_t* index = nullptr) {
   double best = std::numeric_limits<double>::infinity();
-  for (const TruthObject& o : objects) best = std::min(best, distance_to_surface_xy(o, p));
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    const double d = distance_to_surface_xy(objects[i], p);
+    if (d < best) {
+      best = d;
+      if (index) *index = i;
+    }
+  }
   return best;
 }
 
@@ -50,8 +56,14 @@ class SideJudge : public PipelineObserver {
     const double offset_m = (p - origin).dot(normal);
     if (std::abs(offset_m) < kOnPathOffset_m) return;
     const Vec2 mirror = p - 2.0 * offset_m * normal;
-    const double d_mapped = nearest_surface_m(objects_, p), d_mirror = nearest_surface_m(objects_, mirror);
+    std::size_t mapped_object = 0, mirror_object = 0;
+    const double d_mapped = nearest_surface_m(objects_, p, &mapped_object);
+    const double d_mirror = nearest_surface_m(objects_, mirror, &mirror_object);
     if (std::min(d_mapped, d_mirror) > kAttributeGate_m) return;
+    // A wall across the path holds both mirror images: neither side is wrong.
+    if (mapped_object == mirror_object && objects_[mapped_object].kind == ObjectKind::Wall &&
+        std::max(d_mapped, d_mirror) <= kAttributeGate_m)
+      return;
     ++judged;
     if (d_mapped <= d_mirror) ++right;
   }

@@ -30,7 +30,7 @@ template <int D>
 struct RoundFit {
   Eigen::Matrix<double, D, 1> centre;
   double radius_m = 0.0;
-  Eigen::Matrix<double, D, D> cov;  // of the centre (m^2), scaled by the residual RMS
+  Eigen::Matrix<double, D, D> cov;  // of the centre (m^2): the residual RMS's, or the walk's (see below)
   double rms_m = 0.0;
   int n = 0;
   double cost = 0.0;           // the minimised sum of squared (weighted) residuals
@@ -65,11 +65,45 @@ Eigen::MatrixXd walk_covariance(const std::vector<Eigen::Matrix<double, D, 1>>& 
   return walk_per_sqrt_m * walk_per_sqrt_m * cov;
 }
 
+// Generalised least squares under that walk: whitens, in place, the first x.size() rows of the
+// columns of Z (range residuals, or a Jacobian's columns) whose errors are white (sigma0_m) plus
+// the walk of their sightings' positions relative to the newest: row k moves by
+// sensitivity_rows.row(k) . e_k, e_newest = 0, e_k = e_k+1 + N(0, w^2 |x_k+1 - x_k| I). A
+// Kalman filter over the walk's state from the newest sighting back (O(n)): each row becomes its
+// innovation over the innovation's standard deviation, times sigma0_m, so whitened rows are
+// commensurate with white ones of error sigma0_m. With the rows' full error covariance C,
+// Z'^T Z' = sigma0^2 Z^T C^-1 Z.
+template <int D>
+void whiten_walk(const std::vector<Eigen::Matrix<double, D, 1>>& x, const Eigen::MatrixXd& sensitivity_rows,
+                 double sigma0_m, double walk_per_sqrt_m, Eigen::MatrixXd& Z) {
+  const std::size_t n = x.size();
+  if (n == 0 || !(walk_per_sqrt_m > 0.0)) return;
+  const Eigen::Index q = Z.cols();
+  Eigen::Matrix2d P = Eigen::Matrix2d::Zero();
+  Eigen::MatrixXd state = Eigen::MatrixXd::Zero(2, q);
+  const double r0 = sigma0_m * sigma0_m;
+  for (std::size_t j = n; j-- > 0;) {
+    const Eigen::Index k = static_cast<Eigen::Index>(j);
+    if (j + 1 < n) P.diagonal().array() += walk_per_sqrt_m * walk_per_sqrt_m * (x[j + 1] - x[j]).norm();
+    const Eigen::Vector2d h = sensitivity_rows.row(k).transpose();
+    const Eigen::Vector2d Ph = P * h;
+    const double S = h.dot(Ph) + r0;
+    const Eigen::Vector2d K = Ph / S;
+    const Eigen::RowVectorXd innovation = Z.row(k) - h.transpose() * state;
+    state += K * innovation;
+    P -= K * Ph.transpose();
+    Z.row(k) = innovation * (sigma0_m / std::sqrt(S));
+  }
+}
+
 // nullopt when the sightings are fewer than D + 2, the fit does not converge or needs a radius
 // above max_radius_m, its RMS residual exceeds max_rms_m, or its normal matrix is singular.
 // A negative radius is refitted with a = 0 (a point reflector); so is a failed radius fit when
 // `point_fallback` (always with bearings): for a caller that lets a wall's fit compete with the
-// point's, since a wall's ranges, like a near-axis reflector's, run the radius off.
+// point's, since a wall's ranges, like a near-axis reflector's, run the radius off. With
+// walk_per_sqrt_m > 0 (the odometry's translation walk) the range rows are weighed by their
+// errors' covariance (whiten_walk, relative to the newest sighting), and the centre's covariance
+// is that of the generalised least squares, at least the 1 mm white range error's.
 template <int D>
 std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<double, D, 1>>& x,
                                                const std::vector<double>& r, const Eigen::Matrix<double, D, 1>& initial,
@@ -99,18 +133,27 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
     const int p = fit_radius ? D + 1 : D;
     Eigen::MatrixXd J(static_cast<Eigen::Index>(n + m), p);
     Eigen::VectorXd e(static_cast<Eigen::Index>(n + m));
+    // Under the odometry's walk the range rows are whitened (whiten_walk): [J e] of the ranges.
+    Eigen::MatrixXd ranges(static_cast<Eigen::Index>(n), p + 1), towards(static_cast<Eigen::Index>(n), 2);
     auto evaluate = [&](const Eigen::Matrix<double, D + 1, 1>& t, bool jacobian) {
       double cost = 0.0;
       for (std::size_t k = 0; k < n; ++k) {
+        const Eigen::Index i = static_cast<Eigen::Index>(k);
         const VecD d = t.template head<D>() - x[k];
         const double len = std::max(d.norm(), 1e-9);
-        const double res = len - t(D) - r[k];
-        cost += res * res;
+        ranges.row(i).head(p).setZero();
+        ranges.row(i).template head<D>() = (d / len).transpose();
+        if (fit_radius) ranges(i, D) = -1.0;
+        ranges(i, p) = len - t(D) - r[k];
+        towards.row(i) = (d / len).template head<2>().transpose();
+      }
+      whiten_walk<D>(x, towards, kBearingFitRangeSigma_m, walk_per_sqrt_m, ranges);
+      for (std::size_t k = 0; k < n; ++k) {
+        const Eigen::Index i = static_cast<Eigen::Index>(k);
+        cost += ranges(i, p) * ranges(i, p);
         if (jacobian) {
-          const Eigen::Index i = static_cast<Eigen::Index>(k);
-          J.row(i).template head<D>() = (d / len).transpose();
-          if (fit_radius) J(i, D) = -1.0;
-          e(i) = res;
+          J.row(i) = ranges.row(i).head(p);
+          e(i) = ranges(i, p);
         }
       }
       if constexpr (D == 2) {
@@ -187,17 +230,24 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
     fit.radius_m = std::max(0.0, s.theta(D));
     fit.n = static_cast<int>(n);
     double range_cost = 0.0;  // the RMS gate judges the ranges alone
+    Eigen::MatrixXd residuals(static_cast<Eigen::Index>(n), 1), towards(static_cast<Eigen::Index>(n), 2);
     for (std::size_t k = 0; k < n; ++k) {
-      const double res = (s.theta.template head<D>() - x[k]).norm() - s.theta(D) - r[k];
+      const VecD d = s.theta.template head<D>() - x[k];
+      const double res = d.norm() - s.theta(D) - r[k];
       range_cost += res * res;
+      residuals(static_cast<Eigen::Index>(k), 0) = res;
+      towards.row(static_cast<Eigen::Index>(k)) = (d / std::max(d.norm(), 1e-9)).template head<2>().transpose();
     }
     fit.cost = s.cost;
     fit.rms_m = std::sqrt(range_cost / static_cast<double>(n));
+    // The bearings' share of the cost, beside the (whitened) ranges'.
+    whiten_walk<D>(x, towards, kBearingFitRangeSigma_m, walk_per_sqrt_m, residuals);
+    const double whitened_range_cost = residuals.squaredNorm();
     if (fit.rms_m > max_rms_m) return std::nullopt;
     // The bearings must agree with one reflector too: a wall's specular point slides along it,
     // and its bearings keep their direction instead of converging on a point.
     if (m > 0) {
-      const double chi2 = (s.cost - range_cost) / (kBearingFitRangeSigma_m * kBearingFitRangeSigma_m);
+      const double chi2 = (s.cost - whitened_range_cost) / (kBearingFitRangeSigma_m * kBearingFitRangeSigma_m);
       if (chi2 / static_cast<double>(m) > kMaxBearingChi2) return std::nullopt;
     }
     const double sigma =
@@ -205,16 +255,10 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
     Eigen::FullPivLU<Eigen::MatrixXd> lu(s.normal);
     if (!lu.isInvertible()) return std::nullopt;
     const Eigen::MatrixXd normal_inverse = lu.inverse();
-    fit.cov = sigma * sigma * normal_inverse.topLeftCorner(D, D);
-    if (walk_per_sqrt_m > 0.0) {
-      Eigen::MatrixXd rows(static_cast<Eigen::Index>(n), p);
-      for (std::size_t k = 0; k < n; ++k) {
-        const VecD d = s.theta.template head<D>() - x[k];
-        rows.row(static_cast<Eigen::Index>(k)).template head<D>() = (d / std::max(d.norm(), 1e-9)).transpose();
-        if (fit_radius) rows(static_cast<Eigen::Index>(k), D) = -1.0;
-      }
-      fit.cov += walk_covariance<D>(x, rows, rows.leftCols(2), normal_inverse, walk_per_sqrt_m).topLeftCorner(D, D);
-    }
+    // Without the walk the rows' error is the residuals' own; with it the whitened rows hold
+    // the walk's share, known in metres, and the residuals can only widen it.
+    const double scale = walk_per_sqrt_m > 0.0 ? std::max(sigma, kBearingFitRangeSigma_m) : sigma;
+    fit.cov = scale * scale * normal_inverse.topLeftCorner(D, D);
     if (!fit.cov.allFinite()) return std::nullopt;
     return fit;
   };

@@ -61,13 +61,53 @@ double point_fit_nees(double walk_in_fit) {
 }
 
 TEST(OdometryWalk, APointFitsCovarianceHoldsTheWalk) {
-  // Measured: median 1.18 with the walk in the covariance (its tail is heavier than a Gaussian's:
-  // the flat valley of a near-axis fit), 201 without (the residuals barely see the walk).
+  // Measured: median 2.29 with the walk in the fit (generalised least squares; its tail is
+  // heavier than a Gaussian's: the flat valley of a near-axis fit), 201 without (the residuals
+  // barely see the walk).
   const double with = point_fit_nees(kWalk), without = point_fit_nees(0.0);
   std::printf("point fit median NEES: with the walk %.2f, without %.1f\n", with, without);
   EXPECT_GT(with, 0.5);
   EXPECT_LT(with, 2.5);
   EXPECT_GT(without, 20.0);
+}
+
+// RMS error of a point reflector's fitted centre, along and across the line of travel, over 200
+// passes by a reflector near it (as in point_fit_nees).
+Vec2 point_fit_rms_error(double walk_in_fit) {
+  const Vec2 reflector(2.6, 0.15);
+  ProjectionOptions options;
+  options.track_fusion_walk_per_sqrt_m = walk_in_fit;
+  Vec2 sum = Vec2::Zero();
+  int n = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> range_noise(0.0, 3e-4);
+    std::vector<Vec2> truth;
+    const std::vector<Vec2> odometry = walking_pass(1.6, rng, truth);
+    std::vector<double> ranges;
+    for (const Vec2& x : truth) ranges.push_back((reflector - x).norm() + range_noise(rng));
+    const auto fit = fit_track_point(odometry, ranges, reflector + Vec2(0.0, 0.05), options);
+    if (!fit) continue;
+    const Vec2 e = fit->centre_xy - (reflector + (odometry.back() - truth.back()));
+    sum += e.cwiseProduct(e);
+    ++n;
+  }
+  EXPECT_GT(n, 150);
+  return (sum / std::max(1, n)).cwiseSqrt();
+}
+
+TEST(OdometryWalk, APointFitWeighsItsRangesByTheWalk) {
+  // Told the walk, the fit weighs the ranges by their errors' full covariance (generalised least
+  // squares, whiten_walk): the walk bends the range curve that a near-axis reflector's distance
+  // from the path shows only to second order, and an unweighted fit takes the bend for that
+  // distance and its range for the reflector's. Measured on this pass (the reflector 2.6 m ahead,
+  // 0.15 m off the path): along the path 12.4 cm -> 7.7 mm; across it 7.4 -> 8.1 cm, which
+  // neither fit can tell from the ranges (the DOA bearings do, in TrackFusion).
+  const Vec2 weighted = point_fit_rms_error(kWalk), unweighted = point_fit_rms_error(0.0);
+  std::printf("point fit RMS error along / across the path: weighted %.4f / %.4f m, unweighted %.4f / %.4f m\n",
+              weighted.x(), weighted.y(), unweighted.x(), unweighted.y());
+  EXPECT_LT(weighted.x(), 0.2 * unweighted.x());
+  EXPECT_LT(weighted.y(), 1.25 * unweighted.y());
 }
 
 double wall_fit_nees(double walk_in_fit) {
