@@ -37,35 +37,8 @@ struct RoundFit {
   bool radius_failed = false;  // a point stands in for a radius fit that failed (point_fallback)
 };
 
-// The parameters' covariance from a random walk of the sightings' positions (the odometry's
-// translation walk, `walk_per_sqrt_m` per sqrt(m) in the horizontal, isotropic), relative to the
-// newest sighting: position errors that the residuals barely see (smooth along the track) but
-// that bend the fit. jacobian_rows: the fit's Jacobian at the solution (one row per sighting);
-// sensitivity_rows: how each residual moves with its sighting's horizontal position, negated
-// (n x 2; a round fit: the unit vector to the centre, a wall: its normal); normal_inverse: the
-// fit's (J'J)^-1. Position k's error relative to the newest is a sum of the steps after it, so
-// Cov = w^2 sum over steps k of |step k| P_k P_k' with P_k the sum over sightings before step k
-// of (J'J)^-1 J_i' s_i[d], for each horizontal axis d.
-template <int D>
-Eigen::MatrixXd walk_covariance(const std::vector<Eigen::Matrix<double, D, 1>>& x, const Eigen::MatrixXd& jacobian_rows,
-                                const Eigen::MatrixXd& sensitivity_rows, const Eigen::MatrixXd& normal_inverse,
-                                double walk_per_sqrt_m) {
-  const Eigen::Index p = normal_inverse.rows();
-  Eigen::MatrixXd cov = Eigen::MatrixXd::Zero(p, p);
-  if (!(walk_per_sqrt_m > 0.0) || x.size() < 2) return cov;
-  for (int d = 0; d < 2; ++d) {
-    Eigen::VectorXd prefix = Eigen::VectorXd::Zero(p);
-    for (std::size_t k = 0; k + 1 < x.size(); ++k) {
-      const Eigen::Index i = static_cast<Eigen::Index>(k);
-      prefix += normal_inverse * jacobian_rows.row(i).transpose() * sensitivity_rows(i, d);
-      const double step_m = (x[k + 1] - x[k]).norm();
-      cov += step_m * prefix * prefix.transpose();
-    }
-  }
-  return walk_per_sqrt_m * walk_per_sqrt_m * cov;
-}
-
-// Generalised least squares under that walk: whitens, in place, the first x.size() rows of the
+// Generalised least squares under the odometry's translation walk (`walk_per_sqrt_m` per
+// sqrt(m) in the horizontal, isotropic): whitens, in place, the first x.size() rows of the
 // columns of Z (range residuals, or a Jacobian's columns) whose errors are white (sigma0_m) plus
 // the walk of their sightings' positions relative to the newest: row k moves by
 // sensitivity_rows.row(k) . e_k, e_newest = 0, e_k = e_k+1 + N(0, w^2 |x_k+1 - x_k| I). A

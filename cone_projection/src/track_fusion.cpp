@@ -191,18 +191,47 @@ std::optional<TrackWallFit> fit_track_wall(const std::vector<Vec2>& radar_xy, co
   const double sigma = std::max(rms * std::sqrt(static_cast<double>(n) / dof), kMinRangeSigma_m);
   out.normal_sigma_rad = sigma / std::sqrt(jtj);
   if (options.track_fusion_walk_per_sqrt_m > 0.0) {
-    // The odometry's walk of the radar positions (round_reflector_fit.hpp, walk_covariance): the
-    // normal's Jacobian j_k = -t . (x_k - mean), each residual moving with n . dx_k.
-    const Vec2 t(-std::sin(phi), std::cos(phi));
-    Eigen::MatrixXd jacobian(static_cast<Eigen::Index>(n), 1), sensitivity(static_cast<Eigen::Index>(n), 2);
-    for (std::size_t k = 0; k < n; ++k) {
-      jacobian(static_cast<Eigen::Index>(k), 0) = -t.dot(radar_xy[k] - mean);
-      sensitivity.row(static_cast<Eigen::Index>(k)) = nrm.transpose();
+    // Under the odometry's walk: generalised least squares from the plain fit, the rows
+    // [d/dphi, d/doffset | residual] whitened by the walk along the normal (whiten_walk; each
+    // residual moves with n . dx_k), and the normal's error the GLS one.
+    const double w = options.track_fusion_walk_per_sqrt_m;
+    const Eigen::MatrixXd sensitivity = nrm.transpose().replicate(static_cast<Eigen::Index>(n), 1);
+    auto whitened = [&](double at_phi, double at_offset) {
+      const Vec2 nr(std::cos(at_phi), std::sin(at_phi)), t(-std::sin(at_phi), std::cos(at_phi));
+      Eigen::MatrixXd rows(static_cast<Eigen::Index>(n), 3);
+      for (std::size_t k = 0; k < n; ++k) {
+        const Vec2 y = radar_xy[k] - mean;
+        rows.row(static_cast<Eigen::Index>(k)) << -t.dot(y), 1.0, at_offset - nr.dot(y) - range_m[k];
+      }
+      detail::whiten_walk<2>(radar_xy, sensitivity, detail::kBearingFitRangeSigma_m, w, rows);
+      return rows;
+    };
+    Eigen::MatrixXd rows = whitened(phi, offset);
+    double gls_cost = rows.col(2).squaredNorm();
+    for (int it = 0; it < kMaxIterations; ++it) {
+      const Eigen::Matrix2d H = rows.leftCols(2).transpose() * rows.leftCols(2);
+      const Eigen::Vector2d step = -H.ldlt().solve(rows.leftCols(2).transpose() * rows.col(2));
+      if (!step.allFinite()) break;
+      const Eigen::MatrixXd next = whitened(phi + step(0), offset + step(1));
+      const double next_cost = next.col(2).squaredNorm();
+      if (!(next_cost < gls_cost)) break;
+      phi += step(0);
+      offset += step(1);
+      rows = next;
+      const bool done = std::abs(step(0)) < kStepTolerance_rad || gls_cost - next_cost <= 1e-12 * gls_cost;
+      gls_cost = next_cost;
+      if (done) break;
     }
-    const Eigen::MatrixXd normal_inverse = Eigen::MatrixXd::Constant(1, 1, 1.0 / jtj);
-    const double var = detail::walk_covariance<2>(radar_xy, jacobian, sensitivity, normal_inverse,
-                                                  options.track_fusion_walk_per_sqrt_m)(0, 0);
-    out.normal_sigma_rad = std::hypot(out.normal_sigma_rad, std::sqrt(var));
+    const Vec2 gls_normal(std::cos(phi), std::sin(phi));
+    for (const Vec2& x : radar_xy)
+      if (offset - gls_normal.dot(x - mean) <= 0.0) return std::nullopt;
+    const Eigen::Matrix2d H = rows.leftCols(2).transpose() * rows.leftCols(2);
+    const Eigen::Matrix2d cov = H.inverse();
+    if (!cov.allFinite() || !(cov(0, 0) > 0.0)) return std::nullopt;
+    const double scale = std::max(std::sqrt(gls_cost / dof), detail::kBearingFitRangeSigma_m);
+    out.normal_xy = gls_normal;
+    out.offset_m = offset + gls_normal.dot(mean);
+    out.normal_sigma_rad = scale * std::sqrt(cov(0, 0));
   }
   out.rms_m = rms;
   out.n = static_cast<int>(n);

@@ -12,6 +12,8 @@
 #include "cone_projection/track_fusion.hpp"
 #include "cone_projection/track_side.hpp"
 #include "support/cone_geometry_fixtures.hpp"
+// White-box: the walk's whitening is private to cone_projection.
+#include "../cone_projection/src/round_reflector_fit.hpp"
 
 namespace omni {
 namespace {
@@ -71,6 +73,39 @@ TEST(OdometryWalk, APointFitsCovarianceHoldsTheWalk) {
   EXPECT_GT(without, 20.0);
 }
 
+TEST(OdometryWalk, WhiteningIsTheWalksGeneralisedLeastSquares) {
+  // whiten_walk against the rows' dense error covariance C: sigma0^2 on the diagonal plus the
+  // walk, h_k . h_l w^2 (path from the later of k, l to the newest). Z'^T Z' = sigma0^2 Z^T C^-1 Z
+  // for any Z, on a bent, uneven path with turning sensitivities.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const int n = 40;
+  std::vector<Vec2> x;
+  Eigen::MatrixXd h(n, 2), Z(n, 3);
+  for (int k = 0; k < n; ++k) {
+    x.push_back(k == 0 ? Vec2::Zero() : Vec2(x.back() + Vec2(0.02 + 0.01 * unit(rng), 0.005 * unit(rng))));
+    const double a = 0.3 + 0.02 * k;
+    h.row(k) << std::cos(a), std::sin(a);
+    for (int c = 0; c < 3; ++c) Z(k, c) = unit(rng);
+  }
+  const double sigma0 = 1e-3, w = kWalk;
+  std::vector<double> to_newest(n, 0.0);
+  for (int k = n - 2; k >= 0; --k) to_newest[k] = to_newest[k + 1] + (x[k + 1] - x[k]).norm();
+  Eigen::MatrixXd C(n, n);
+  for (int k = 0; k < n; ++k)
+    for (int l = 0; l < n; ++l)
+      C(k, l) = (k == l ? sigma0 * sigma0 : 0.0) + w * w * h.row(k).dot(h.row(l)) * to_newest[std::max(k, l)];
+  const Eigen::MatrixXd expected = sigma0 * sigma0 * Z.transpose() * C.ldlt().solve(Z);
+  Eigen::MatrixXd W = Z;
+  detail::whiten_walk<2>(x, h, sigma0, w, W);
+  const Eigen::MatrixXd got = W.transpose() * W;
+  EXPECT_LT((got - expected).norm(), 1e-9 * expected.norm()) << got << "\n" << expected;
+  // Without the walk nothing changes.
+  Eigen::MatrixXd same = Z;
+  detail::whiten_walk<2>(x, h, sigma0, 0.0, same);
+  EXPECT_EQ(same, Z);
+}
+
 // RMS error of a point reflector's fitted centre, along and across the line of travel, over 200
 // passes by a reflector near it (as in point_fit_nees).
 Vec2 point_fit_rms_error(double walk_in_fit) {
@@ -110,14 +145,14 @@ TEST(OdometryWalk, APointFitWeighsItsRangesByTheWalk) {
   EXPECT_LT(weighted.y(), 1.25 * unweighted.y());
 }
 
-double wall_fit_nees(double walk_in_fit) {
+double wall_fit_nees(double walk_in_fit, double* rms_error_rad = nullptr) {
   // A wall across the path ahead, its normal 20 deg off the line of travel.
   const double phi = 20.0 * M_PI / 180.0;
   const Vec2 normal(std::cos(phi), std::sin(phi));
   const double offset_m = 3.0;
   ProjectionOptions options;
   options.track_fusion_walk_per_sqrt_m = walk_in_fit;
-  double sum = 0.0;
+  double sum = 0.0, squared = 0.0;
   int n = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     std::mt19937_64 rng(seed);
@@ -129,19 +164,25 @@ double wall_fit_nees(double walk_in_fit) {
     if (!fit) continue;
     const double e = std::atan2(fit->normal_xy.y(), fit->normal_xy.x()) - phi;
     sum += e * e / (fit->normal_sigma_rad * fit->normal_sigma_rad);
+    squared += e * e;
     ++n;
   }
   EXPECT_GT(n, 150);
+  if (rms_error_rad) *rms_error_rad = std::sqrt(squared / std::max(1, n));
   return sum / std::max(1, n);
 }
 
 TEST(OdometryWalk, AWallFitsNormalErrorHoldsTheWalk) {
-  // Mean normalised squared error of the normal's direction (1 when right); measured 1.10, 119
-  // without the walk.
-  const double with = wall_fit_nees(kWalk), without = wall_fit_nees(0.0);
-  std::printf("wall fit NEES: with the walk %.2f, without %.1f\n", with, without);
+  // Mean normalised squared error of the normal's direction (1 when right); measured 1.03 with
+  // the walk in the fit (generalised least squares), 119 without. The walk weighs the ranges
+  // too: the normal's RMS error falls (measured 0.88 -> 0.80 deg).
+  double with_rms = 0.0, without_rms = 0.0;
+  const double with = wall_fit_nees(kWalk, &with_rms), without = wall_fit_nees(0.0, &without_rms);
+  std::printf("wall fit NEES: with the walk %.2f, without %.1f; RMS normal error %.3f deg against %.3f deg\n", with,
+              without, with_rms * 180.0 / M_PI, without_rms * 180.0 / M_PI);
   EXPECT_LT(with, 2.5);
   EXPECT_GT(without, 5.0);
+  EXPECT_LT(with_rms, without_rms);
 }
 
 TEST(OdometryWalk, OwnCrossRangeErrorAddsTheOdometrysParts) {
