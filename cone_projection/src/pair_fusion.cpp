@@ -34,13 +34,23 @@ void PairFusion::refit(Track& track) {
   } else {
     return;
   }
-  const auto point = detail::fit_round_reflector<3>(
-      track.radar, track.range_m, initial, options_.track_fusion_max_radius_m, options_.track_fusion_max_rms_m);
+  // The odometry's walk moves both radars of a pair alike (one body, one moment): it walks 0
+  // between a pair's two sightings and the body's travel between pairs.
+  const double walk = options_.track_fusion_walk_per_sqrt_m;
+  std::vector<double> steps;
+  if (walk > 0.0) {
+    for (std::size_t k = 1; k < track.radar.size(); ++k)
+      steps.push_back(k % 2 == 1 ? 0.0 : (track.radar[k] - track.radar[k - 2]).head<2>().norm());
+  }
+  const auto point =
+      detail::fit_round_reflector<3>(track.radar, track.range_m, initial, options_.track_fusion_max_radius_m,
+                                     options_.track_fusion_max_rms_m, {}, false, walk, steps);
   std::vector<Vec2> radar_xy;
   radar_xy.reserve(track.radar.size());
   for (const Vec3& x : track.radar) radar_xy.push_back(x.head<2>());
   const auto pole = detail::fit_round_reflector<2>(radar_xy, track.range_m, Vec2(initial.head<2>()),
-                                                   options_.track_fusion_max_radius_m, options_.track_fusion_max_rms_m);
+                                                   options_.track_fusion_max_radius_m, options_.track_fusion_max_rms_m,
+                                                   {}, false, walk, steps);
   track.centre.reset();
   // The pole has one parameter fewer: it is kept unless the point explains the ranges clearly
   // better (a pole's ranges are also a point's at the mid-height of two radars, exactly).

@@ -46,18 +46,19 @@ struct RoundFit {
 // innovation over the innovation's standard deviation, times sigma0_m, so whitened rows are
 // commensurate with white ones of error sigma0_m. With the rows' full error covariance C,
 // Z'^T Z' = sigma0^2 Z^T C^-1 Z.
-template <int D>
-void whiten_walk(const std::vector<Eigen::Matrix<double, D, 1>>& x, const Eigen::MatrixXd& sensitivity_rows,
-                 double sigma0_m, double walk_per_sqrt_m, Eigen::MatrixXd& Z) {
-  const std::size_t n = x.size();
-  if (n == 0 || !(walk_per_sqrt_m > 0.0)) return;
+// step_m[k]: the path walked between rows k and k + 1 (n - 1 of them; a row seen at the same
+// moment as the one before, from another radar on the same body, walks 0).
+inline void whiten_walk(const std::vector<double>& step_m, const Eigen::MatrixXd& sensitivity_rows, double sigma0_m,
+                        double walk_per_sqrt_m, Eigen::MatrixXd& Z) {
+  const std::size_t n = step_m.size() + 1;
+  if (!(walk_per_sqrt_m > 0.0) || static_cast<Eigen::Index>(n) > Z.rows()) return;
   const Eigen::Index q = Z.cols();
   Eigen::Matrix2d P = Eigen::Matrix2d::Zero();
   Eigen::MatrixXd state = Eigen::MatrixXd::Zero(2, q);
   const double r0 = sigma0_m * sigma0_m;
   for (std::size_t j = n; j-- > 0;) {
     const Eigen::Index k = static_cast<Eigen::Index>(j);
-    if (j + 1 < n) P.diagonal().array() += walk_per_sqrt_m * walk_per_sqrt_m * (x[j + 1] - x[j]).norm();
+    if (j + 1 < n) P.diagonal().array() += walk_per_sqrt_m * walk_per_sqrt_m * step_m[j];
     const Eigen::Vector2d h = sensitivity_rows.row(k).transpose();
     const Eigen::Vector2d Ph = P * h;
     const double S = h.dot(Ph) + r0;
@@ -69,20 +70,37 @@ void whiten_walk(const std::vector<Eigen::Matrix<double, D, 1>>& x, const Eigen:
   }
 }
 
+// The path between consecutive sightings x (the walk's steps along one radar's path).
+template <int D>
+std::vector<double> path_steps(const std::vector<Eigen::Matrix<double, D, 1>>& x) {
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < x.size(); ++k) steps.push_back((x[k] - x[k - 1]).norm());
+  return steps;
+}
+
+template <int D>
+void whiten_walk(const std::vector<Eigen::Matrix<double, D, 1>>& x, const Eigen::MatrixXd& sensitivity_rows,
+                 double sigma0_m, double walk_per_sqrt_m, Eigen::MatrixXd& Z) {
+  if (x.empty()) return;
+  whiten_walk(path_steps<D>(x), sensitivity_rows, sigma0_m, walk_per_sqrt_m, Z);
+}
+
 // nullopt when the sightings are fewer than D + 2, the fit does not converge or needs a radius
 // above max_radius_m, its RMS residual exceeds max_rms_m, or its normal matrix is singular.
 // A negative radius is refitted with a = 0 (a point reflector); so is a failed radius fit when
 // `point_fallback` (always with bearings): for a caller that lets a wall's fit compete with the
 // point's, since a wall's ranges, like a near-axis reflector's, run the radius off. With
 // walk_per_sqrt_m > 0 (the odometry's translation walk) the range rows are weighed by their
-// errors' covariance (whiten_walk, relative to the newest sighting), and the centre's covariance
-// is that of the generalised least squares, at least the 1 mm white range error's.
+// errors' covariance (whiten_walk, relative to the newest sighting; walk_steps_m the path between
+// consecutive sightings, by default along x), and the centre's covariance is that of the
+// generalised least squares, at least the 1 mm white range error's.
 template <int D>
 std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<double, D, 1>>& x,
                                                const std::vector<double>& r, const Eigen::Matrix<double, D, 1>& initial,
                                                double max_radius_m, double max_rms_m,
                                                const std::vector<BearingSighting>& bearings = {},
-                                               bool point_fallback = false, double walk_per_sqrt_m = 0.0) {
+                                               bool point_fallback = false, double walk_per_sqrt_m = 0.0,
+                                               std::vector<double> walk_steps_m = {}) {
   static_assert(D == 2 || D == 3, "planar or spatial fits");
   using VecD = Eigen::Matrix<double, D, 1>;
   constexpr int kMaxIterations = 40;
@@ -95,6 +113,7 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
   if (n < static_cast<std::size_t>(D + 2) || r.size() != n) return std::nullopt;
   // Bearings enter planar fits only; each is one more residual row, in units of the range error.
   const std::size_t m = D == 2 ? bearings.size() : 0;
+  if (walk_per_sqrt_m > 0.0 && walk_steps_m.size() + 1 != n) walk_steps_m = path_steps<D>(x);
 
   struct Solution {
     Eigen::Matrix<double, D + 1, 1> theta;
@@ -120,7 +139,7 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
         ranges(i, p) = len - t(D) - r[k];
         towards.row(i) = (d / len).template head<2>().transpose();
       }
-      whiten_walk<D>(x, towards, kBearingFitRangeSigma_m, walk_per_sqrt_m, ranges);
+      whiten_walk(walk_steps_m, towards, kBearingFitRangeSigma_m, walk_per_sqrt_m, ranges);
       for (std::size_t k = 0; k < n; ++k) {
         const Eigen::Index i = static_cast<Eigen::Index>(k);
         cost += ranges(i, p) * ranges(i, p);
@@ -214,7 +233,7 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
     fit.cost = s.cost;
     fit.rms_m = std::sqrt(range_cost / static_cast<double>(n));
     // The bearings' share of the cost, beside the (whitened) ranges'.
-    whiten_walk<D>(x, towards, kBearingFitRangeSigma_m, walk_per_sqrt_m, residuals);
+    whiten_walk(walk_steps_m, towards, kBearingFitRangeSigma_m, walk_per_sqrt_m, residuals);
     const double whitened_range_cost = residuals.squaredNorm();
     if (fit.rms_m > max_rms_m) return std::nullopt;
     // The bearings must agree with one reflector too: a wall's specular point slides along it,

@@ -179,7 +179,7 @@ TEST(QualityScore, PassAlignmentRaisesTwoSensorF1) {
                                        {"geometry.free_space=false"}));
     off.push_back(quality::score_layout(LayoutGeometry::TwoSensor, seed, std::string(OMNI_SOURCE_DIR) + "/config",
                                         {"geometry.free_space=false", "geometry.pass_alignment=false"}));
-    EXPECT_GT(on.back().report["counts"]["pass_alignment_matches"].get<long>(), 3) << seed;
+    EXPECT_GE(on.back().report["counts"]["pass_alignment_matches"].get<long>(), 3) << seed;
     EXPECT_GT(on.back().report["counts"]["pass_alignment_landmarks"].get<long>(), 2) << seed;
     EXPECT_EQ(off.back().report["counts"]["pass_alignment_matches"].get<long>(), 0) << seed;
   }

@@ -12,7 +12,7 @@ namespace {
 const Eigen::Matrix2d kFitCov = Eigen::Matrix2d::Identity() * 1e-6;  // a 1 mm fit
 
 // Fits trusted to their own 1 mm (floored at 2 mm): the filter's arithmetic alone. The shipped
-// floor (2 cm) weighs each match against fits that the odometry's drift along a pass bends.
+// floor (1 cm) weighs each match against the model's own error beyond a fit's covariance.
 PassAlignmentOptions exact_fits() {
   PassAlignmentOptions o;
   o.fit_sigma_floor_m = 0.002;
@@ -70,7 +70,7 @@ TEST(PassAlignment, TwoLandmarksTellTheYaw) {
 
 // A final fit 15 cm from a landmark (within twice the 10 cm gate) becomes none; one 1.5 m away
 // does. Live fits: one 9 cm from a landmark and 16 cm from the next matches neither (ambiguous),
-// one 30 cm off is beyond the gate, and one known to 2 cm only is ignored.
+// one 30 cm off is beyond the gate, and one known to 4 cm only is ignored.
 TEST(PassAlignment, FarAmbiguousAndUncertainFitsDoNotMatch) {
   PassAlignment a{PassAlignmentOptions{}};
   drive(a, 0.0, 1.0);
@@ -87,7 +87,7 @@ TEST(PassAlignment, FarAmbiguousAndUncertainFitsDoNotMatch) {
   drive(b, 1.01, 4.0);
   EXPECT_FALSE(b.observe({3, 3}, Vec2(0.5, 1.09), kFitCov, false));  // 9 and 16 cm: ambiguous
   EXPECT_FALSE(b.observe({4, 4}, Vec2(0.8, 1.0), kFitCov, false));   // 30 cm off: beyond the gate
-  EXPECT_FALSE(b.observe({5, 5}, Vec2(0.51, 1.0), Eigen::Matrix2d::Identity() * 4e-4, false));
+  EXPECT_FALSE(b.observe({5, 5}, Vec2(0.51, 1.0), Eigen::Matrix2d::Identity() * 16e-4, false));
   EXPECT_EQ(b.matches(), 0);
   EXPECT_NEAR(b.to_map(Vec3(3.0, 0.0, 0.0)).x(), 3.0, 1e-12);  // no correction
 }

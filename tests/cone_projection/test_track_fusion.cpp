@@ -2,6 +2,7 @@
 // every detection of the track is placed on the bearing to it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -325,6 +326,50 @@ TEST(PairFusion, BothRadarsRangesPlaceAPointReflector) {
     ASSERT_TRUE(f.p_world);
     EXPECT_LT((*f.p_world - p).norm(), 1e-3);  // not the 3 cm offset own point
   }
+}
+
+// Median normalised squared error (2 degrees of freedom: 1.39 when right) of the final pair fit
+// of a point reflector over 100 passes whose odometry walks 5 mm per sqrt(m), both radars with
+// the body; the fit told the walk (walk_per_sqrt_m) or not.
+double pair_fit_nees(double walk_per_sqrt_m) {
+  const Vec3 p(0.9, 0.8, 1.25);
+  std::vector<double> nees;
+  for (std::uint64_t seed = 1; seed <= 100; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> step(0.0, 0.005 * std::sqrt(0.02));
+    ProjectionOptions opt;
+    opt.track_fusion_walk_per_sqrt_m = walk_per_sqrt_m;
+    PairFusion fusion(opt);
+    fusion.report_fits(true);
+    std::vector<PairSighting> track = pair_track(p, false, 0.0);
+    Vec3 walk = Vec3::Zero();
+    for (PairSighting& s : track) {
+      walk += Vec3(step(rng), step(rng), 0.0);
+      s.a.p_world_radar += walk;  // the odometry's positions; the ranges stay the true ones
+      s.b.p_world_radar += walk;
+      fusion.push(s.a, s.b, s.own);
+    }
+    fusion.end_track(0, 3);
+    const std::vector<PairFit> fits = fusion.take_fits();
+    if (fits.empty() || !fits.back().final) continue;
+    // Where the reflector lies in the odometry's frame as it stands at the newest pair.
+    const Eigen::Vector2d e = (fits.back().centre - (p + walk)).head<2>();
+    nees.push_back(e.dot(fits.back().cov.topLeftCorner<2, 2>().inverse() * e));
+  }
+  EXPECT_GT(nees.size(), 80u);
+  if (nees.empty()) return 1e9;
+  std::sort(nees.begin(), nees.end());
+  return nees[nees.size() / 2];
+}
+
+TEST(PairFusion, TheFitsCovarianceHoldsTheOdometrysWalk) {
+  // The walk moves both radars alike: 0 between a pair's two sightings, the body's travel
+  // between pairs (generalised least squares, as the planar track fits').
+  const double told = pair_fit_nees(0.005), untold = pair_fit_nees(0.0);
+  std::printf("pair fit median NEES: told the walk %.2f, not told %.1f\n", told, untold);
+  EXPECT_GT(told, 0.3);
+  EXPECT_LT(told, 4.0);
+  EXPECT_GT(untold, 10.0);
 }
 
 TEST(PairFusion, APoleEchoesAtEachRadarsOwnHeight) {

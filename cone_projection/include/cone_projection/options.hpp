@@ -73,9 +73,13 @@ struct ProjectionOptions {
   // everything mapped after (hits, free space) is placed in the corrected frame. The odometry's
   // translation walk is doppler.odometry_noise_per_sqrt_m (the pipeline passes it on).
   bool pass_alignment = true;
-  double pass_alignment_gate_m = 0.10;                   // a fit matches a landmark only this close (m)
-  double pass_alignment_max_fit_sigma_m = 0.01;          // fits less certain than this are not used (m)
-  double pass_alignment_fit_sigma_floor_m = 0.02;        // a fit's place is never taken as better known (m)
+  double pass_alignment_gate_m = 0.10;  // a fit matches a landmark only this close (m)
+  // The pair fits' covariances hold the odometry's walk along their tracks (generalised least
+  // squares, whiten_walk): a fit 3 cm uncertain still helps, and 1 cm stands for the model's
+  // own error (a pole's radius, the heading's walk). Against 1 cm and 2 cm before the fits knew
+  // the walk: two_sensor3d F1 0.750 -> 0.783 on random layouts 1-20 (docs/quality.md, session 12).
+  double pass_alignment_max_fit_sigma_m = 0.03;          // fits less certain than this are not used (m)
+  double pass_alignment_fit_sigma_floor_m = 0.01;        // a fit's place is never taken as better known (m)
   double pass_alignment_yaw_noise_deg_per_sqrt_m = 0.2;  // the odometry's heading walk (deg per sqrt(m))
 
   // ring3d: a detection's unit of evidence is shared along its visible arc by arc length times a

@@ -25,9 +25,9 @@ struct PassAlignmentOptions {
   double translation_noise_per_sqrt_m = 0.005;  // odometry's random walk in x and y (m per sqrt(m), 1 sigma)
   double yaw_noise_deg_per_sqrt_m = 0.2;        // ... in yaw (deg per sqrt(m))
   double gate_m = 0.10;                         // a fit matches a landmark only this close (after the correction)
-  double max_fit_sigma_m = 0.01;    // fits less certain than this (their covariance's largest axis, m) are ignored
-  double fit_sigma_floor_m = 0.02;  // a fit's place is never taken as better known (m): its covariance
-                                    // is the ranges', blind to the odometry's drift along the pass
+  double max_fit_sigma_m = 0.03;    // fits less certain than this (their covariance's largest axis, m) are ignored
+  double fit_sigma_floor_m = 0.01;  // a fit's place is never taken as better known (m): the model's own
+                                    // error (a pole's radius, the heading's walk), beyond its covariance
 };
 
 class PassAlignment {

@@ -77,6 +77,13 @@ Detection with_fitted_cone_angle(const FusedDetection& f) {
   return d;
 }
 
+// two_sensor3d's pair fits, told the odometry's walk as the planar track fits are.
+ProjectionOptions pair_fusion_options(const PipelineOptions& options) {
+  ProjectionOptions o = options.geometry;
+  o.track_fusion_walk_per_sqrt_m = options.doppler.odometry_noise_per_sqrt_m;
+  return o;
+}
+
 bool is_3d(GeometryMode mode) {
   return mode == GeometryMode::Ring3d || mode == GeometryMode::TwoSensor3d;
 }
@@ -84,7 +91,7 @@ bool is_3d(GeometryMode mode) {
 }  // namespace
 
 MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
-    : options_(options), map_(map), pair_fusion_(options.geometry) {
+    : options_(options), map_(map), pair_fusion_(pair_fusion_options(options)) {
   const AngleCompensation& table = options.doppler.angle_compensation;
   if (table.azimuth_deg.size() != table.factor.size() ||
       !std::is_sorted(table.azimuth_deg.begin(), table.azimuth_deg.end()))
