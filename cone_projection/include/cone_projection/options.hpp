@@ -64,9 +64,10 @@ struct ProjectionOptions {
   // side2d, forward2d: a track no round reflector explains is fitted as a wall (a plane seen at
   // its foot points, track_fusion.hpp, fit_track_wall): its detections share the wall's normal.
   bool track_fusion_walls = true;
-  // The odometry's translation walk (m per sqrt(m), 1 sigma): a track fit's covariance holds what
-  // it does to the fit (track_fusion.hpp). Not a key of its own: the pipeline passes
-  // doppler.odometry_noise_per_sqrt_m on.
+  // The odometry's translation walk (m per sqrt(m), 1 sigma): the track and pair fits weigh their
+  // ranges by it (generalised least squares) and their covariances hold it (track_fusion.hpp,
+  // pair_fusion.hpp). Not a key of its own: the pipeline passes doppler.odometry_noise_per_sqrt_m
+  // on.
   double track_fusion_walk_per_sqrt_m = 0.0;
   // two_sensor3d: passes aligned on the reflectors they share (pass_alignment.hpp): the track
   // pairs' fits re-observing an earlier pass's landmark correct the odometry's drift since, and

@@ -103,12 +103,13 @@ MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
                                   InterferenceGuard(options.doppler.interference), std::nullopt, std::nullopt});
     // ring3d fits no walls: its wall tracks keep their own cone angles (docs/quality.md, session 9).
     ProjectionOptions fusion_options = options.geometry;
-    // The planar geometries' fits know the odometry's walk and the DOA bearings; ring3d's planar
-    // fits are its rings' (a place at the ring's radius in the plane of the pass), which neither
-    // the walk's covariance nor a bearing describes.
+    // Every geometry's track fits weigh their ranges by the odometry's walk (whiten_walk: the
+    // walk moves the sightings in the plane, as it moves ring3d's rings along and off the pass);
+    // the planar ones also take the DOA bearings, which ring3d's rings (a place at the ring's
+    // radius in the plane of the pass) do not describe.
     const bool ring = options.geometry.mode == GeometryMode::Ring3d;
     if (ring) fusion_options.track_fusion_walls = false;
-    if (!ring) fusion_options.track_fusion_walk_per_sqrt_m = options.doppler.odometry_noise_per_sqrt_m;
+    fusion_options.track_fusion_walk_per_sqrt_m = options.doppler.odometry_noise_per_sqrt_m;
     chains_.back().fusion =
         ring ? TrackFusion(fusion_options) : TrackFusion(fusion_options, side_evidence_model(options));
   }
