@@ -107,8 +107,11 @@ TEST_P(QualityFloors, HoldOnFixedSeeds) {
 // Set a little below the figures of the current method on kSeeds (docs/quality.md).
 INSTANTIATE_TEST_SUITE_P(
     Geometries, QualityFloors,
-    // measured on kSeeds: side2d 0.857 [0.772] P 0.876; forward2d 0.882 [0.748] P 0.833 objects
-    // 0.926 side 1.000; ring3d 0.615 [0.351] P 0.594; two_sensor3d 0.720 [0.551] P 0.621 (session
+    // measured on kSeeds: side2d 0.861 [0.776] P 0.887; forward2d 0.925 [0.841] P 0.921 objects
+    // 0.907 side 1.000; ring3d 0.629 [0.374] P 0.613; two_sensor3d 0.720 [0.555] P 0.621 (session
+    // 12: the fits weigh their ranges by the odometry's walk, the ratios in the track splits and
+    // model checks; before: side2d 0.857 [0.772] P 0.876; forward2d 0.882 [0.748] P 0.833 objects
+    // 0.926; ring3d 0.615 [0.351] P 0.594; two_sensor3d 0.720 [0.551] P 0.621) (session
     // 11: the odometry's walk in the fits' and own angles' errors, fit spreads, DOA bearings in the
     // planar fits; before: side2d 0.843 [0.773] P 0.845 objects 1.000 side 1.000 pos 0.006;
     // forward2d 0.873 [0.742] P 0.855 objects 0.852 side 0.998 pos 0.006 (before the mileage over
@@ -124,9 +127,9 @@ INSTANTIATE_TEST_SUITE_P(
     // their own intersections' agreement: 0.522 [0.455] P 0.379) (before geometry.track_fusion: side2d 0.789 P 0.747,
     // forward2d 0.777 P 0.733, two_sensor3d 0.477 P 0.334)
     ::testing::Values(
-        Floors{LayoutGeometry::Side, 0.84, 0.75, 0.99, 0.85, 0.99, 0.025},
-        Floors{LayoutGeometry::Forward, 0.86, 0.72, 0.90, 0.81, 0.98, 0.015},
-        Floors{LayoutGeometry::Ring, 0.59, 0.34, 0.8, 0.55, 0.0, 0.015},
+        Floors{LayoutGeometry::Side, 0.84, 0.75, 0.99, 0.87, 0.99, 0.025},
+        Floors{LayoutGeometry::Forward, 0.90, 0.82, 0.90, 0.90, 0.98, 0.015},
+        Floors{LayoutGeometry::Ring, 0.61, 0.36, 0.8, 0.59, 0.0, 0.015},
         Floors{LayoutGeometry::TwoSensor, 0.70, 0.53, 0.99, 0.60, 0.0, 0.025, {"geometry.free_space=false"}}),
     [](const auto& info) { return std::string(layout_geometry_name(info.param.geometry)); });
 
