@@ -35,13 +35,17 @@ std::vector<Vec2> walking_pass(double length_m, std::mt19937_64& rng, std::vecto
   return odometry;
 }
 
-// Median normalised squared error of a point reflector's fitted centre (2 degrees of freedom:
-// 1.39 when the covariance is right) over 200 passes, the reflector near the line of travel.
-double point_fit_nees(double walk_in_fit) {
+// A point reflector near the line of travel, fitted on 200 passes: each fit's centre error (in
+// the odometry's frame as it stands at the newest sighting) and covariance.
+struct PointFitError {
+  Vec2 error;
+  Eigen::Matrix2d cov;
+};
+std::vector<PointFitError> point_fit_errors(double walk_in_fit) {
   const Vec2 reflector(2.6, 0.15);
   ProjectionOptions options;
   options.track_fusion_walk_per_sqrt_m = walk_in_fit;
-  std::vector<double> all;
+  std::vector<PointFitError> all;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     std::mt19937_64 rng(seed);
     std::normal_distribution<double> range_noise(0.0, 3e-4);
@@ -50,16 +54,28 @@ double point_fit_nees(double walk_in_fit) {
     std::vector<double> ranges;
     for (const Vec2& x : truth) ranges.push_back((reflector - x).norm() + range_noise(rng));
     const auto fit = fit_track_point(odometry, ranges, reflector + Vec2(0.0, 0.05), options);
-    if (!fit) continue;
-    // Where the reflector is in the odometry's frame as it stands at the newest sighting.
-    const Vec2 expected = reflector + (odometry.back() - truth.back());
-    const Vec2 e = fit->centre_xy - expected;
-    all.push_back(e.dot(fit->cov_xy.inverse() * e));
+    if (fit) all.push_back({fit->centre_xy - (reflector + (odometry.back() - truth.back())), fit->cov_xy});
   }
   EXPECT_GT(all.size(), 150u);
+  return all;
+}
+
+// Median normalised squared error of the fitted centre (2 degrees of freedom: 1.39 when the
+// covariance is right).
+double point_fit_nees(double walk_in_fit) {
+  std::vector<double> all;
+  for (const PointFitError& f : point_fit_errors(walk_in_fit)) all.push_back(f.error.dot(f.cov.inverse() * f.error));
   if (all.empty()) return 1e9;
   std::sort(all.begin(), all.end());
   return all[all.size() / 2];
+}
+
+// RMS error of the fitted centre along and across the line of travel.
+Vec2 point_fit_rms_error(double walk_in_fit) {
+  const std::vector<PointFitError> all = point_fit_errors(walk_in_fit);
+  Vec2 sum = Vec2::Zero();
+  for (const PointFitError& f : all) sum += f.error.cwiseProduct(f.error);
+  return (sum / static_cast<double>(std::max<std::size_t>(1, all.size()))).cwiseSqrt();
 }
 
 TEST(OdometryWalk, APointFitsCovarianceHoldsTheWalk) {
@@ -104,31 +120,6 @@ TEST(OdometryWalk, WhiteningIsTheWalksGeneralisedLeastSquares) {
   Eigen::MatrixXd same = Z;
   detail::whiten_walk<2>(x, h, sigma0, 0.0, same);
   EXPECT_EQ(same, Z);
-}
-
-// RMS error of a point reflector's fitted centre, along and across the line of travel, over 200
-// passes by a reflector near it (as in point_fit_nees).
-Vec2 point_fit_rms_error(double walk_in_fit) {
-  const Vec2 reflector(2.6, 0.15);
-  ProjectionOptions options;
-  options.track_fusion_walk_per_sqrt_m = walk_in_fit;
-  Vec2 sum = Vec2::Zero();
-  int n = 0;
-  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> range_noise(0.0, 3e-4);
-    std::vector<Vec2> truth;
-    const std::vector<Vec2> odometry = walking_pass(1.6, rng, truth);
-    std::vector<double> ranges;
-    for (const Vec2& x : truth) ranges.push_back((reflector - x).norm() + range_noise(rng));
-    const auto fit = fit_track_point(odometry, ranges, reflector + Vec2(0.0, 0.05), options);
-    if (!fit) continue;
-    const Vec2 e = fit->centre_xy - (reflector + (odometry.back() - truth.back()));
-    sum += e.cwiseProduct(e);
-    ++n;
-  }
-  EXPECT_GT(n, 150);
-  return (sum / std::max(1, n)).cwiseSqrt();
 }
 
 TEST(OdometryWalk, APointFitWeighsItsRangesByTheWalk) {
