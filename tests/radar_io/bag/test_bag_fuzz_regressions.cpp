@@ -132,6 +132,24 @@ TEST(BagFuzzRegressions, IndexedBagWithAHugeChunkHeaderLengthIsScannedNotAllocat
   EXPECT_NE(reader.status().stop_reason.find("byte 4117"), std::string::npos) << reader.status().stop_reason;
 }
 
+TEST(BagFuzzRegressions, AMessageRecordLongerThanItsChunkIsScannedNotAllocated) {
+  // fuzz_bag's find (tests/fuzz/bag/corpus/regression_chunk_message_2GB.bag, session 12): one byte
+  // of a message record's data length inside an uncompressed chunk mutated, so the record claims
+  // 2.7 GB. rosbag_storage's indexed reader copies a message by that length unchecked against
+  // its chunk (libFuzzer: out-of-memory); now the record check walks the records of each
+  // uncompressed chunk and sends the bag to the scanner, which stops at that record.
+  const std::string path = std::string(OMNI_SOURCE_DIR) + "/tests/fuzz/bag/corpus/regression_chunk_message_2GB.bag";
+  BagReader reader(path, BagOptions{});
+  EXPECT_FALSE(reader.status().indexed);
+  EXPECT_NE(reader.status().index_problem.find("past the chunk's end"), std::string::npos)
+      << reader.status().index_problem;
+  BagMessage m;
+  while (reader.next(m)) {
+  }
+  EXPECT_TRUE(reader.status().stopped_early) << reader.status().stop_reason;
+  EXPECT_LE(reader.progress(), 1.0);
+}
+
 TEST(BagFuzzRegressions, FileCutInsideItsHeaderRecordEndsAtOnceWithProgressOne) {
   // fuzz_bag's find (tests/fuzz/bag/corpus/regression_file_header_past_end.bag): the seed bag cut
   // to 3310 bytes, inside the 4027 bytes of padding of its file header record. The scanner used

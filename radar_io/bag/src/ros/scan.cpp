@@ -59,6 +59,33 @@ std::uint32_t u32_at(const std::uint8_t* p) {
 
 }  // namespace
 
+namespace {
+
+// The records of an uncompressed chunk's data (data_len bytes from byte `begin`): each header and
+// data length must end within it. Empty when they do.
+std::string chunk_record_problem(std::ifstream& file, std::uint64_t begin, std::uint32_t data_len) {
+  std::uint64_t at = 0;
+  while (at < data_len) {
+    std::uint8_t len[4];
+    if (data_len - at < 8) return "a record at byte " + std::to_string(begin + at) + " is cut off by the chunk's end";
+    file.seekg(static_cast<std::streamoff>(begin + at));
+    if (!file.read(reinterpret_cast<char*>(len), 4)) return "read error at byte " + std::to_string(begin + at);
+    const std::uint32_t header_len = u32_at(len);
+    if (header_len > data_len - at - 8)
+      return "the record at byte " + std::to_string(begin + at) + " has a header past the chunk's end";
+    file.seekg(static_cast<std::streamoff>(begin + at + 4 + header_len));
+    if (!file.read(reinterpret_cast<char*>(len), 4)) return "read error at byte " + std::to_string(begin + at);
+    const std::uint32_t record_data = u32_at(len);
+    if (record_data > data_len - at - 8 - header_len)
+      return "the record at byte " + std::to_string(begin + at) + " has " + std::to_string(record_data) +
+             " bytes of data, past the chunk's end";
+    at += 8ull + header_len + record_data;
+  }
+  return "";
+}
+
+}  // namespace
+
 std::string index_record_problem(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) return "";
@@ -95,6 +122,15 @@ std::string index_record_problem(const std::string& path) {
     if (op == rosbag::OP_CHUNK && field(fields, rosbag::SIZE_FIELD_NAME, chunk_size) && chunk_size > kMaxChunkBytes)
       return "the chunk at byte " + std::to_string(pos) + " claims " + std::to_string(chunk_size) +
              " bytes uncompressed";
+    const auto compression = fields.find(rosbag::COMPRESSION_FIELD_NAME);
+    if (op == rosbag::OP_CHUNK && compression != fields.end() && compression->second == rosbag::COMPRESSION_NONE) {
+      // rosbag_storage copies a message's data by the length its record gives, unchecked
+      // against the chunk (fuzz_bag's find: a 2.7 GB allocation): every record inside an
+      // uncompressed chunk must end within it.
+      const std::uint64_t chunk_data = pos + 8ull + header_len;
+      const std::string inner = chunk_record_problem(file, chunk_data, data_len);
+      if (!inner.empty()) return "the chunk at byte " + std::to_string(pos) + ": " + inner;
+    }
     std::uint64_t chunk_pos = 0;
     if (op == rosbag::OP_CHUNK_INFO && field(fields, rosbag::CHUNK_POS_FIELD_NAME, chunk_pos))
       chunk_positions.insert(chunk_pos);
