@@ -92,6 +92,11 @@ class IndexedImpl : public BagReader::Impl {
     out.type_ok = expected_type(out.kind, m.getDataType(), m.getMD5Sum());
     out.record_time_s = m.getTime().toSec();
     out.size = out.type_ok ? m.size() : 0;
+    // A compressed chunk's records are not walked beforehand (index_record_problem): a message
+    // longer than any chunk is a corrupt length, not one to allocate.
+    if (out.size > kMaxChunkBytes)
+      throw rosbag::BagFormatException("a message on " + m.getTopic() + " claims " + std::to_string(out.size) +
+                                       " bytes, more than any chunk holds");
     buffer_.resize(out.size);
     if (out.type_ok) {
       ros::serialization::OStream stream(buffer_.data(), out.size);

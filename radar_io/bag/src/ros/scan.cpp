@@ -18,9 +18,8 @@ namespace {
 using Fields = std::map<std::string, std::string>;
 constexpr char kVersionLine[] = "#ROSBAG V2.0\n";
 constexpr std::uint32_t kMaxHeaderBytes = 1u << 26;
-// Largest uncompressed chunk accepted from a compressed chunk's size field (rosbag record writes
-// 768 KiB chunks; --chunksize is given in KiB): a corrupt size must not allocate gigabytes.
-constexpr std::uint32_t kMaxChunkBytes = 1u << 28;
+// kMaxChunkBytes (scan.hpp) bounds a compressed chunk's size field (--chunksize is given in KiB):
+// a corrupt size must not allocate gigabytes.
 
 // Header bytes (repeated u32 length + "name=value") into fields; false for a field that runs past
 // the header or has no '='. Not cpp_common's ros::Header::parse, which trusts each field's length

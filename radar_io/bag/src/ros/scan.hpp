@@ -16,10 +16,16 @@ namespace omni {
 // Why `path` must not be opened through its index with rosbag_storage, which allocates what a
 // record's header length or a chunk's size field says before it checks it against the file: a
 // top-level record that runs past the end of the file or has a header over 64 MiB, a chunk of
-// more than 256 MiB uncompressed, or an index_pos / chunk_pos that is not the start of a record.
+// more than 256 MiB uncompressed, a record inside an uncompressed chunk that runs past the chunk
+// (rosbag_storage copies a message by its record's length), or an index_pos / chunk_pos that is
+// not the start of a record.
 // "" when those records are whole, and also when the file has no index (index_pos 0 or past the
 // end: rosbag_storage refuses that itself, with its own reason) or no readable file header.
 std::string index_record_problem(const std::string& path);
+
+// The largest uncompressed chunk accepted (rosbag record writes 768 KiB chunks): no message of a
+// bag can be longer.
+inline constexpr std::uint32_t kMaxChunkBytes = 1u << 28;
 
 class BagScanner {
  public:
