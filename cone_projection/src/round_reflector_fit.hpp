@@ -133,7 +133,6 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
         const Eigen::Index i = static_cast<Eigen::Index>(k);
         const VecD d = t.template head<D>() - x[k];
         const double len = std::max(d.norm(), 1e-9);
-        ranges.row(i).head(p).setZero();
         ranges.row(i).template head<D>() = (d / len).transpose();
         if (fit_radius) ranges(i, D) = -1.0;
         ranges(i, p) = len - t(D) - r[k];
@@ -232,14 +231,13 @@ std::optional<RoundFit<D>> fit_round_reflector(const std::vector<Eigen::Matrix<d
     }
     fit.cost = s.cost;
     fit.rms_m = std::sqrt(range_cost / static_cast<double>(n));
-    // The bearings' share of the cost, beside the (whitened) ranges'.
-    whiten_walk(walk_steps_m, towards, kBearingFitRangeSigma_m, walk_per_sqrt_m, residuals);
-    const double whitened_range_cost = residuals.squaredNorm();
     if (fit.rms_m > max_rms_m) return std::nullopt;
     // The bearings must agree with one reflector too: a wall's specular point slides along it,
-    // and its bearings keep their direction instead of converging on a point.
+    // and its bearings keep their direction instead of converging on a point. Their share of the
+    // cost is what the (whitened) ranges leave of it.
     if (m > 0) {
-      const double chi2 = (s.cost - whitened_range_cost) / (kBearingFitRangeSigma_m * kBearingFitRangeSigma_m);
+      whiten_walk(walk_steps_m, towards, kBearingFitRangeSigma_m, walk_per_sqrt_m, residuals);
+      const double chi2 = (s.cost - residuals.squaredNorm()) / (kBearingFitRangeSigma_m * kBearingFitRangeSigma_m);
       if (chi2 / static_cast<double>(m) > kMaxBearingChi2) return std::nullopt;
     }
     const double sigma =

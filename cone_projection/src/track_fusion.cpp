@@ -196,6 +196,7 @@ std::optional<TrackWallFit> fit_track_wall(const std::vector<Vec2>& radar_xy, co
     // residual moves with n . dx_k), and the normal's error the GLS one.
     const double w = options.track_fusion_walk_per_sqrt_m;
     const Eigen::MatrixXd sensitivity = nrm.transpose().replicate(static_cast<Eigen::Index>(n), 1);
+    const std::vector<double> steps = detail::path_steps<2>(radar_xy);  // once, for every iteration
     auto whitened = [&](double at_phi, double at_offset) {
       const Vec2 nr(std::cos(at_phi), std::sin(at_phi)), t(-std::sin(at_phi), std::cos(at_phi));
       Eigen::MatrixXd rows(static_cast<Eigen::Index>(n), 3);
@@ -203,7 +204,7 @@ std::optional<TrackWallFit> fit_track_wall(const std::vector<Vec2>& radar_xy, co
         const Vec2 y = radar_xy[k] - mean;
         rows.row(static_cast<Eigen::Index>(k)) << -t.dot(y), 1.0, at_offset - nr.dot(y) - range_m[k];
       }
-      detail::whiten_walk<2>(radar_xy, sensitivity, detail::kBearingFitRangeSigma_m, w, rows);
+      detail::whiten_walk(steps, sensitivity, detail::kBearingFitRangeSigma_m, w, rows);
       return rows;
     };
     Eigen::MatrixXd rows = whitened(phi, offset);

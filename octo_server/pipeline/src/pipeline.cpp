@@ -77,8 +77,9 @@ Detection with_fitted_cone_angle(const FusedDetection& f) {
   return d;
 }
 
-// two_sensor3d's pair fits, told the odometry's walk as the planar track fits are.
-ProjectionOptions pair_fusion_options(const PipelineOptions& options) {
+// The geometry's options with the odometry's walk told to the track, side-vote and pair fits
+// (one statement of it: doppler.odometry_noise_per_sqrt_m).
+ProjectionOptions with_odometry_walk(const PipelineOptions& options) {
   ProjectionOptions o = options.geometry;
   o.track_fusion_walk_per_sqrt_m = options.doppler.odometry_noise_per_sqrt_m;
   return o;
@@ -91,7 +92,7 @@ bool is_3d(GeometryMode mode) {
 }  // namespace
 
 MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
-    : options_(options), map_(map), pair_fusion_(pair_fusion_options(options)) {
+    : options_(options), map_(map), pair_fusion_(with_odometry_walk(options)) {
   const AngleCompensation& table = options.doppler.angle_compensation;
   if (table.azimuth_deg.size() != table.factor.size() ||
       !std::is_sorted(table.azimuth_deg.begin(), table.azimuth_deg.end()))
@@ -102,14 +103,13 @@ MappingPipeline::MappingPipeline(const PipelineOptions& options, RadarMap& map)
                                   PeakGradientEstimator(options.doppler, options.radar),
                                   InterferenceGuard(options.doppler.interference), std::nullopt, std::nullopt});
     // ring3d fits no walls: its wall tracks keep their own cone angles (docs/quality.md, session 9).
-    ProjectionOptions fusion_options = options.geometry;
+    ProjectionOptions fusion_options = with_odometry_walk(options);
     // Every geometry's track fits weigh their ranges by the odometry's walk (whiten_walk: the
     // walk moves the sightings in the plane, as it moves ring3d's rings along and off the pass);
     // the planar ones also take the DOA bearings, which ring3d's rings (a place at the ring's
     // radius in the plane of the pass) do not describe.
     const bool ring = options.geometry.mode == GeometryMode::Ring3d;
     if (ring) fusion_options.track_fusion_walls = false;
-    fusion_options.track_fusion_walk_per_sqrt_m = options.doppler.odometry_noise_per_sqrt_m;
     chains_.back().fusion =
         ring ? TrackFusion(fusion_options) : TrackFusion(fusion_options, side_evidence_model(options));
   }
@@ -405,11 +405,7 @@ void MappingPipeline::map_forward_tracks(SensorChain& chain, const std::vector<D
   for (const Detection& d : detections) {
     TrackSide& track = chain.track_sides[d.track_id];
     if (track.side == 0) {
-      if (!track.vote) {
-        ProjectionOptions vote_options = g;  // its fit knows the odometry's walk, as the fusion's
-        vote_options.track_fusion_walk_per_sqrt_m = options_.doppler.odometry_noise_per_sqrt_m;
-        track.vote.emplace(vote_options, model);
-      }
+      if (!track.vote) track.vote.emplace(with_odometry_walk(options_), model);  // its fit knows the walk too
       const double llr = track.vote->add(d);
       if (llr >= g.side_decision_llr) track.side = static_cast<int>(PathSide::Left);
       if (llr <= -g.side_decision_llr) track.side = static_cast<int>(PathSide::Right);
